@@ -1,0 +1,89 @@
+cmake_minimum_required(VERSION 3.25)
+project(rasterlab VERSION 0.1 LANGUAGES CXX)
+
+# ---------------------------------------------------------------- options
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every program lands in build/<preset>/bin, where ./lab runs it.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+
+# Which labs are compiled from the student folder: all, none, or a list ("3", "1;2;3").
+set(RASTERLAB_STUDENT_LABS "none" CACHE STRING "Labs built from the student folder: all, none or a list")
+# The student folder (may be outside the repo, e.g. a submission being graded).
+set(RASTERLAB_LABS_DIR "${CMAKE_SOURCE_DIR}/labs" CACHE PATH "Folder holding the student's NN_topic/ sources")
+option(RASTERLAB_BUILD_TESTS "Build the Catch2 tests" ON)
+option(RASTERLAB_COMMON_TESTS "Build the tests of common/ and the tools (not lab tests)" ON)
+option(RASTERLAB_HIDDEN_TESTS "Compile tests/labNN/hidden/ when present" ON)
+option(RASTERLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+# Determinism: GCC would otherwise fuse a*b+c into FMA and change float results.
+add_compile_options(-ffp-contract=off)
+if(RASTERLAB_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings: errors in trusted code (common/, solutions/, apps, tests); plain warnings
+# in student code, which is still being written.
+# -Wrestrict is off: GCC 12 at -O3 reports false positives inside
+# libstdc++'s std::string concatenation (GCC bug 105329).
+set(RASTERLAB_STRICT_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wno-restrict)
+set(RASTERLAB_STUDENT_WARNINGS -Wall -Wextra -Wpedantic -Wno-unused-parameter)
+
+# ---------------------------------------------------------------- dependencies (Debian 12)
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs quality)
+find_package(TinyGLTF REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Threads REQUIRED)
+if(RASTERLAB_BUILD_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  include(Catch)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+include(cmake/Rasterlab.cmake)
+
+add_subdirectory(common)
+
+# ---------------------------------------------------------------- labs, in the notes' order
+# rasterlab_add_lab(NUMBER TOPIC [DEPENDS lower labs])
+rasterlab_add_lab(01 transforms)
+rasterlab_add_lab(02 viewing DEPENDS 01)
+rasterlab_add_lab(03 rasterization DEPENDS 02)
+
+if(EXISTS "${CMAKE_SOURCE_DIR}/labs/apps/CMakeLists.txt")
+  add_subdirectory(labs/apps)
+endif()
+
+if(RASTERLAB_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+# `cmake --build … --target sync` writes labs/ skeletons from solutions/;
+# `sync_check` fails when labs/ is stale.
+if(EXISTS "${CMAKE_SOURCE_DIR}/solutions")
+  add_custom_target(sync
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/skelgen.py
+            --solutions ${CMAKE_SOURCE_DIR}/solutions --labs ${CMAKE_SOURCE_DIR}/labs
+    COMMENT "Writing labs/ skeletons from solutions/")
+  add_custom_target(sync_check
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/skelgen.py --check
+            --solutions ${CMAKE_SOURCE_DIR}/solutions --labs ${CMAKE_SOURCE_DIR}/labs
+    COMMENT "Checking that labs/ skeletons match solutions/")
+endif()
+
+# ---------------------------------------------------------------- figures
+# One program runs every lab's registered figures (labs/NN_topic/figures*.cpp).
+get_property(RASTERLAB_FIGURE_SOURCES GLOBAL PROPERTY RASTERLAB_FIGURE_SOURCES)
+get_property(RASTERLAB_LAB_NUMBERS GLOBAL PROPERTY RASTERLAB_LAB_NUMBERS)
+add_executable(rasterlab_figures labs/apps/figures_main.cpp ${RASTERLAB_FIGURE_SOURCES})
+target_compile_options(rasterlab_figures PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+foreach(num IN LISTS RASTERLAB_LAB_NUMBERS)
+  target_link_libraries(rasterlab_figures PRIVATE lab${num})
+endforeach()
+target_link_libraries(rasterlab_figures PRIVATE rasterlab_common)

@@ -1,0 +1,87 @@
+# Helpers that pick, per lab, where its function bodies come from.
+#
+# A lab NN_topic has one contract header, labs/NN_topic/topic.hpp (always taken from
+# this source tree, so a submission cannot change the contract), and one or more
+# body files. The reference bodies are solutions/NN_topic/*.cpp; the student's are
+# the files of the same names in ${RASTERLAB_LABS_DIR}/NN_topic/. The library target
+# is `labNN` in either variant, so every test and demo links exactly one variant.
+
+set(RASTERLAB_HAVE_SOLUTIONS OFF)
+if(EXISTS "${CMAKE_SOURCE_DIR}/solutions")
+  set(RASTERLAB_HAVE_SOLUTIONS ON)
+endif()
+
+# TRUE when lab NUM is compiled from the student folder.
+function(rasterlab_lab_is_student NUM OUT)
+  set(result FALSE)
+  if(NOT RASTERLAB_HAVE_SOLUTIONS OR RASTERLAB_STUDENT_LABS STREQUAL "all")
+    set(result TRUE)
+  elseif(NOT RASTERLAB_STUDENT_LABS STREQUAL "none")
+    math(EXPR n "${NUM}")  # "03" -> 3
+    foreach(item IN LISTS RASTERLAB_STUDENT_LABS)
+      math(EXPR m "${item}")
+      if(n EQUAL m)
+        set(result TRUE)
+      endif()
+    endforeach()
+  endif()
+  set(${OUT} ${result} PARENT_SCOPE)
+endfunction()
+
+function(rasterlab_add_lab NUM TOPIC)
+  cmake_parse_arguments(LAB "" "" "DEPENDS" ${ARGN})
+  set(dir "${NUM}_${TOPIC}")
+  rasterlab_lab_is_student(${NUM} student)
+  # The body files: named by the reference when it exists.
+  if(RASTERLAB_HAVE_SOLUTIONS)
+    file(GLOB names RELATIVE "${CMAKE_SOURCE_DIR}/solutions/${dir}"
+         CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/solutions/${dir}/*.cpp")
+  else()
+    file(GLOB names RELATIVE "${CMAKE_SOURCE_DIR}/labs/${dir}"
+         CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/labs/${dir}/*.cpp")
+    list(FILTER names EXCLUDE REGEX "^(demo|figures).*\\.cpp$")
+  endif()
+  if(NOT names)
+    message(WARNING "lab ${NUM} ${TOPIC}: no sources yet; skipped")
+    return()
+  endif()
+  if(student)
+    set(root "${RASTERLAB_LABS_DIR}/${dir}")
+    set(variant student)
+  else()
+    set(root "${CMAKE_SOURCE_DIR}/solutions/${dir}")
+    set(variant reference)
+  endif()
+  set(sources "")
+  foreach(name IN LISTS names)
+    if(NOT EXISTS "${root}/${name}")
+      message(FATAL_ERROR "lab ${NUM}: ${root}/${name} is missing")
+    endif()
+    list(APPEND sources "${root}/${name}")
+  endforeach()
+  add_library(lab${NUM} STATIC ${sources})
+  target_include_directories(lab${NUM} PUBLIC "${CMAKE_SOURCE_DIR}/labs")
+  target_link_libraries(lab${NUM} PUBLIC rasterlab_common)
+  foreach(dep IN LISTS LAB_DEPENDS)
+    target_link_libraries(lab${NUM} PUBLIC lab${dep})
+  endforeach()
+  if(student)
+    target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STUDENT_WARNINGS})
+  else()
+    target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+  endif()
+  target_compile_definitions(lab${NUM} PUBLIC RASTERLAB_LAB${NUM}_VARIANT="${variant}")
+  message(STATUS "rasterlab: lab ${NUM} ${TOPIC}: ${variant} (${root})")
+
+  # The demo, when the lab has one.
+  if(EXISTS "${CMAKE_SOURCE_DIR}/labs/${dir}/demo.cpp")
+    add_executable(demo_lab${NUM} "${CMAKE_SOURCE_DIR}/labs/${dir}/demo.cpp")
+    target_link_libraries(demo_lab${NUM} PRIVATE lab${NUM})
+    target_compile_options(demo_lab${NUM} PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+  endif()
+  # Figure sources are compiled into the one `rasterlab_figures` program (labs/apps).
+  file(GLOB figs CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/labs/${dir}/figures*.cpp")
+  set_property(GLOBAL APPEND PROPERTY RASTERLAB_FIGURE_SOURCES ${figs})
+  set_property(GLOBAL APPEND PROPERTY RASTERLAB_LAB_NUMBERS ${NUM})
+  set_property(GLOBAL PROPERTY RASTERLAB_LAB${NUM}_DIR "${dir}")
+endfunction()

@@ -1,0 +1,56 @@
+# Catch2 v2 tests. One executable per lab (test_labNN) and one for common/
+# (test_common); catch_discover_tests makes every TEST_CASE its own ctest test,
+# labelled with its lab ("lab01", "common", "tools").
+add_library(rasterlab_catch_main OBJECT main.cpp)
+target_link_libraries(rasterlab_catch_main PUBLIC Catch2::Catch2)
+
+# Test-only helpers (image comparison reports, tolerances) live in tests/support.
+add_library(rasterlab_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/support.cpp)
+target_include_directories(rasterlab_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(rasterlab_test_support PUBLIC rasterlab_common Catch2::Catch2)
+target_compile_options(rasterlab_test_support PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+
+set(RASTERLAB_TEST_TIMEOUT 120)
+
+function(rasterlab_add_test_exe NAME LABEL)
+  add_executable(${NAME} ${ARGN} $<TARGET_OBJECTS:rasterlab_catch_main>)
+  target_link_libraries(${NAME} PRIVATE rasterlab_test_support Catch2::Catch2)
+  target_compile_options(${NAME} PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+  target_compile_definitions(${NAME} PRIVATE
+    RASTERLAB_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    RASTERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  catch_discover_tests(${NAME}
+    PROPERTIES LABELS "${LABEL}" TIMEOUT ${RASTERLAB_TEST_TIMEOUT}
+               ENVIRONMENT "RASTERLAB_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch")
+endfunction()
+
+if(RASTERLAB_COMMON_TESTS)
+  file(GLOB common_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp")
+  if(common_tests)
+    rasterlab_add_test_exe(test_common common ${common_tests})
+    target_link_libraries(test_common PRIVATE ${OpenCV_LIBS})
+  endif()
+  # The skeleton generator: its own unit tests, and "labs/ is up to date".
+  add_test(NAME tools.skelgen.unit
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_skelgen.py)
+  set_tests_properties(tools.skelgen.unit PROPERTIES LABELS tools)
+  if(RASTERLAB_HAVE_SOLUTIONS)
+    add_test(NAME tools.skelgen.labs_in_sync
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/skelgen.py --check
+                     --solutions ${CMAKE_SOURCE_DIR}/solutions --labs ${CMAKE_SOURCE_DIR}/labs)
+    set_tests_properties(tools.skelgen.labs_in_sync PROPERTIES LABELS tools)
+  endif()
+endif()
+
+get_property(lab_numbers GLOBAL PROPERTY RASTERLAB_LAB_NUMBERS)
+foreach(num IN LISTS lab_numbers)
+  file(GLOB public_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lab${num}/*.cpp")
+  set(hidden_tests "")
+  if(RASTERLAB_HIDDEN_TESTS)
+    file(GLOB hidden_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lab${num}/hidden/*.cpp")
+  endif()
+  if(public_tests OR hidden_tests)
+    rasterlab_add_test_exe(test_lab${num} lab${num} ${public_tests} ${hidden_tests})
+    target_link_libraries(test_lab${num} PRIVATE lab${num})
+  endif()
+endforeach()
