@@ -1,0 +1,297 @@
+#include "rasterlab/image_io.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "rasterlab/color.hpp"
+#include "rasterlab/error.hpp"
+
+namespace rasterlab {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Larger images are refused before allocating: a corrupt header must not
+// make us ask for terabytes.
+constexpr long long kMaxPixels = 1LL << 28;
+
+// OpenImageIO keeps errors in per-object and per-thread queues; we always take
+// them (so it never prints "pending error" warnings at exit) and fold them into
+// the InputError message, trimmed to one line.
+std::string tidy(std::string msg) {
+    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
+    for (char& c : msg)
+        if (c == '\n') c = ' ';
+    return msg;
+}
+
+std::string with_detail(const std::string& reason, const std::string& detail) {
+    const std::string d = tidy(detail);
+    return d.empty() ? reason : reason + " (" + d + ")";
+}
+
+void check_readable(const fs::path& path) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(path, ec);
+    if (!fs::exists(st)) throw InputError(path.string(), "no such file");
+    if (fs::is_directory(st)) throw InputError(path.string(), "is a directory, not an image file");
+}
+
+void check_writable(const fs::path& path) {
+    fs::path dir = path.parent_path();
+    if (dir.empty()) dir = ".";
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec))
+        throw InputError(path.string(), "cannot write: directory " + dir.string() + " does not exist");
+}
+
+// libpng prints "libpng error: ..." to stderr by itself before OpenImageIO hears of
+// the error, so a damaged PNG would be noisy. We therefore check a PNG's chunk
+// structure (every length within the file, every CRC, IHDR first, IEND last) before
+// decoding: truncated or corrupted files then fail quietly with a clear reason.
+// Damage that keeps valid CRCs (a bad deflate stream written by a buggy encoder)
+// is still caught, by libpng, but may print its one line.
+std::uint32_t crc32(const unsigned char* p, std::size_t n, std::uint32_t crc) {
+    static const auto table = [] {
+        std::array<std::uint32_t, 256> t{};
+        for (std::uint32_t i = 0; i < 256; ++i) {
+            std::uint32_t c = i;
+            for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+            t[i] = c;
+        }
+        return t;
+    }();
+    for (std::size_t i = 0; i < n; ++i) crc = table[(crc ^ p[i]) & 0xffu] ^ (crc >> 8);
+    return crc;
+}
+
+std::uint32_t be32(const unsigned char* p) {
+    return (std::uint32_t(p[0]) << 24) | (std::uint32_t(p[1]) << 16) | (std::uint32_t(p[2]) << 8) |
+           std::uint32_t(p[3]);
+}
+
+// Empty when the file is not a PNG at all (OpenImageIO decides) or is well formed.
+std::string png_structure_problem(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return "cannot open for reading";
+    const std::vector<unsigned char> f((std::istreambuf_iterator<char>(in)),
+                                       std::istreambuf_iterator<char>());
+    static const unsigned char sig[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (f.size() < 8 || std::memcmp(f.data(), sig, 8) != 0) return {};
+    std::size_t pos = 8;
+    bool first = true;
+    while (pos + 8 <= f.size()) {
+        const std::uint32_t len = be32(&f[pos]);
+        const std::string type(reinterpret_cast<const char*>(&f[pos + 4]), 4);
+        if (first && type != "IHDR") return "corrupt PNG: first chunk is not IHDR";
+        first = false;
+        if (len > 0x7fffffffu || f.size() - pos - 8 < std::size_t(len) + 4)
+            return "truncated PNG: chunk " + type + " at byte " + std::to_string(pos) +
+                   " runs past the end of the file (" + std::to_string(f.size()) + " bytes)";
+        const std::uint32_t crc = crc32(&f[pos + 4], std::size_t(len) + 4, 0xffffffffu) ^ 0xffffffffu;
+        if (crc != be32(&f[pos + 8 + len]))
+            return "corrupt PNG: CRC mismatch in chunk " + type + " at byte " + std::to_string(pos);
+        if (type == "IEND") return {};
+        pos += std::size_t(len) + 12;
+    }
+    return "truncated PNG: file ends before the IEND chunk";
+}
+
+// Pixels as stored in the file (top row first), in one of three types.
+struct RawImage {
+    int width = 0, height = 0, channels = 0;
+    OIIO::TypeDesc type;
+    std::vector<unsigned char> bytes;
+};
+
+RawImage read_raw(const fs::path& path) {
+    check_readable(path);
+    if (const std::string problem = png_structure_problem(path); !problem.empty())
+        throw InputError(path.string(), problem);
+    OIIO::geterror();  // drop any stale message of this thread
+    OIIO::ImageSpec config;
+    // Keep alpha as stored: OpenImageIO would otherwise premultiply on read.
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    auto in = OIIO::ImageInput::open(path.string(), &config);
+    if (!in) throw InputError(path.string(), with_detail("not a readable image", OIIO::geterror()));
+    const OIIO::ImageSpec spec = in->spec();
+    auto fail = [&](const std::string& reason) {
+        in->geterror();
+        in->close();
+        return InputError(path.string(), reason);
+    };
+    if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1)
+        throw fail("unsupported image size " + std::to_string(spec.width) + "x" +
+                   std::to_string(spec.height) + "x" + std::to_string(spec.depth));
+    if (static_cast<long long>(spec.width) * spec.height > kMaxPixels)
+        throw fail("image too large (" + std::to_string(spec.width) + "x" +
+                   std::to_string(spec.height) + ")");
+    if (spec.nchannels < 1 || spec.nchannels > 4)
+        throw fail("unsupported channel count " + std::to_string(spec.nchannels) +
+                   " (1 to 4 are supported)");
+
+    RawImage raw;
+    raw.width = spec.width;
+    raw.height = spec.height;
+    raw.channels = spec.nchannels;
+    if (spec.format == OIIO::TypeDesc::UINT8)
+        raw.type = OIIO::TypeDesc::UINT8;
+    else if (spec.format == OIIO::TypeDesc::UINT16)
+        raw.type = OIIO::TypeDesc::UINT16;
+    else
+        raw.type = OIIO::TypeDesc::FLOAT;  // half/float files, and anything else, as float
+    raw.bytes.resize(static_cast<std::size_t>(raw.width) * raw.height * raw.channels *
+                     raw.type.size());
+    if (!in->read_image(0, 0, 0, raw.channels, raw.type, raw.bytes.data())) {
+        const std::string detail = in->geterror();
+        in->close();
+        throw InputError(path.string(), with_detail("corrupt or truncated image data", detail));
+    }
+    in->close();
+    in->geterror();
+    return raw;
+}
+
+// Copy file rows (top first) into an Image (bottom first), converting each value.
+template <class Out, class In, class F>
+Image<Out> from_file_rows(const RawImage& raw, F convert) {
+    Image<Out> img(raw.width, raw.height, raw.channels);
+    const auto* src = reinterpret_cast<const In*>(raw.bytes.data());
+    const std::size_t row = static_cast<std::size_t>(raw.width) * raw.channels;
+    for (int y = 0; y < raw.height; ++y) {
+        const In* s = src + static_cast<std::size_t>(raw.height - 1 - y) * row;
+        Out* d = img.pixel(0, y);
+        for (std::size_t i = 0; i < row; ++i)
+            d[i] = convert(s[i], static_cast<int>(i % static_cast<std::size_t>(raw.channels)));
+    }
+    return img;
+}
+
+// Image rows (bottom first) into file order (top first).
+template <class T>
+std::vector<T> to_file_rows(const Image<T>& img) {
+    std::vector<T> out(img.size());
+    const std::size_t row = static_cast<std::size_t>(img.width()) * img.channels();
+    for (int y = 0; y < img.height(); ++y)
+        std::memcpy(out.data() + static_cast<std::size_t>(img.height() - 1 - y) * row,
+                    img.pixel(0, y), row * sizeof(T));
+    return out;
+}
+
+template <class T>
+void check_writable_image(const fs::path& path, const Image<T>& img) {
+    if (img.empty()) throw InputError(path.string(), "cannot write an empty image");
+    if (img.channels() < 1 || img.channels() > 4)
+        throw InputError(path.string(), "cannot write " + std::to_string(img.channels()) +
+                                            " channels (1 to 4 are supported)");
+    check_writable(path);
+}
+
+// `format` names the OpenImageIO writer, so the file's extension does not pick it.
+void write_raw(const fs::path& path, const char* format, int width, int height, int channels,
+               OIIO::TypeDesc type, const void* file_rows, const char* colorspace) {
+    OIIO::geterror();
+    auto out = OIIO::ImageOutput::create(format);
+    if (!out)
+        throw InputError(path.string(), with_detail(std::string("no ") + format + " writer",
+                                                    OIIO::geterror()));
+    OIIO::ImageSpec spec(width, height, channels, type);
+    if (channels == 1) spec.channelnames = {"Y"};
+    if (channels == 2) {
+        spec.channelnames = {"Y", "A"};
+        spec.alpha_channel = 1;
+    }
+    spec.attribute("oiio:UnassociatedAlpha", 1);  // write alpha as given, no un-premultiply
+    if (colorspace) spec.attribute("oiio:ColorSpace", colorspace);
+    if (std::strcmp(format, "openexr") == 0) spec.attribute("compression", "zip");  // lossless
+    if (!out->open(path.string(), spec)) {
+        const std::string detail = out->geterror();
+        throw InputError(path.string(), with_detail("cannot open for writing", detail));
+    }
+    const bool wrote = out->write_image(type, file_rows);
+    const std::string write_detail = wrote ? std::string() : out->geterror();
+    const bool closed = out->close();
+    if (!wrote || !closed) {
+        const std::string detail = wrote ? out->geterror() : write_detail;
+        throw InputError(path.string(), with_detail("write failed", detail));
+    }
+}
+
+}  // namespace
+
+ImageF read_image(const fs::path& path, Encoding enc) {
+    const RawImage raw = read_raw(path);
+    const bool srgb = enc == Encoding::srgb;
+    const int ch = raw.channels;
+    if (raw.type == OIIO::TypeDesc::UINT8)
+        return from_file_rows<float, std::uint8_t>(raw, [&](std::uint8_t v, int c) {
+            return srgb && !is_alpha_channel(c, ch) ? srgb8_to_linear(v) : from_unorm8(v);
+        });
+    if (raw.type == OIIO::TypeDesc::UINT16)
+        return from_file_rows<float, std::uint16_t>(raw, [&](std::uint16_t v, int c) {
+            return srgb && !is_alpha_channel(c, ch) ? srgb16_to_linear(v) : from_unorm16(v);
+        });
+    return from_file_rows<float, float>(raw, [](float v, int) { return v; });
+}
+
+Image8 read_image8(const fs::path& path) {
+    const RawImage raw = read_raw(path);
+    if (raw.type != OIIO::TypeDesc::UINT8)
+        throw InputError(path.string(), std::string("is a ") + raw.type.c_str() +
+                                            " image; read_image8 expects 8-bit data");
+    return from_file_rows<std::uint8_t, std::uint8_t>(raw, [](std::uint8_t v, int) { return v; });
+}
+
+void write_png(const fs::path& path, const ImageF& img, const PngOptions& opt) {
+    if (opt.bits != 8 && opt.bits != 16)
+        throw InputError(path.string(),
+                         "PNG bit depth " + std::to_string(opt.bits) + " (8 or 16 are supported)");
+    check_writable_image(path, img);
+    const bool srgb = opt.enc == Encoding::srgb;
+    const char* cs = srgb ? "sRGB" : nullptr;  // data images carry no colour-space tag
+    const int ch = img.channels();
+    auto encode = [&](auto to_code, auto to_unorm) {
+        using Code = decltype(to_unorm(0.0f));
+        Image<Code> q(img.width(), img.height(), ch);
+        for (std::size_t i = 0; i < img.size(); ++i) {
+            const int c = static_cast<int>(i % static_cast<std::size_t>(ch));
+            q.data()[i] = srgb && !is_alpha_channel(c, ch) ? to_code(img.data()[i])
+                                                           : to_unorm(img.data()[i]);
+        }
+        return q;
+    };
+    if (opt.bits == 8) {
+        const Image8 q = encode(linear_to_srgb8, to_unorm8);
+        const auto rows = to_file_rows(q);
+        write_raw(path, "png", q.width(), q.height(), ch, OIIO::TypeDesc::UINT8, rows.data(), cs);
+    } else {
+        const Image16 q = encode(linear_to_srgb16, to_unorm16);
+        const auto rows = to_file_rows(q);
+        write_raw(path, "png", q.width(), q.height(), ch, OIIO::TypeDesc::UINT16, rows.data(), cs);
+    }
+}
+
+void write_png8(const fs::path& path, const Image8& img) {
+    check_writable_image(path, img);
+    const auto rows = to_file_rows(img);
+    write_raw(path, "png", img.width(), img.height(), img.channels(), OIIO::TypeDesc::UINT8,
+              rows.data(), nullptr);
+}
+
+void write_exr(const fs::path& path, const ImageF& img) {
+    check_writable_image(path, img);
+    const auto rows = to_file_rows(img);
+    write_raw(path, "openexr", img.width(), img.height(), img.channels(), OIIO::TypeDesc::FLOAT,
+              rows.data(), "Linear");
+}
+
+}  // namespace rasterlab
