@@ -1,0 +1,84 @@
+#include "rasterlab/report.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+
+namespace rasterlab {
+namespace {
+template <class V>
+V* find(std::vector<std::pair<std::string, V>>& v, const std::string& key) {
+    for (auto& kv : v)
+        if (kv.first == key) return &kv.second;
+    return nullptr;
+}
+template <class V>
+const V* find(const std::vector<std::pair<std::string, V>>& v, const std::string& key) {
+    for (const auto& kv : v)
+        if (kv.first == key) return &kv.second;
+    return nullptr;
+}
+double now_ms() {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+}  // namespace
+
+void RunReport::add_time(const std::string& stage, double ms) {
+    if (double* t = find(stages_, stage))
+        *t += ms;
+    else
+        stages_.emplace_back(stage, ms);
+}
+
+void RunReport::add_count(const std::string& counter, long long n) {
+    if (long long* c = find(counters_, counter))
+        *c += n;
+    else
+        counters_.emplace_back(counter, n);
+}
+
+void RunReport::left_out(const std::string& what, const std::string& why) { omitted_.emplace_back(what, why); }
+
+double RunReport::time_ms(const std::string& stage) const {
+    const double* t = find(stages_, stage);
+    return t ? *t : 0.0;
+}
+
+long long RunReport::count(const std::string& counter) const {
+    const long long* c = find(counters_, counter);
+    return c ? *c : 0;
+}
+
+std::string RunReport::format() const {
+    std::string out;
+    double total = 0;
+    for (const auto& [name, ms] : stages_) total += ms;
+    std::size_t w = 5;
+    for (const auto& [name, ms] : stages_) w = std::max(w, name.size());
+    for (const auto& [name, n] : counters_) w = std::max(w, name.size());
+    if (!stages_.empty()) {
+        out += "time\n";
+        for (const auto& [name, ms] : stages_)
+            out += fmt::format("  {:<{}}  {:10.3f} ms  {:5.1f} %\n", name, w, ms,
+                               total > 0 ? 100.0 * ms / total : 0.0);
+        out += fmt::format("  {:<{}}  {:10.3f} ms\n", "total", w, total);
+    }
+    if (!counters_.empty()) {
+        out += "counts\n";
+        for (const auto& [name, n] : counters_) out += fmt::format("  {:<{}}  {:>12}\n", name, w, n);
+    }
+    if (!omitted_.empty()) {
+        out += "left out\n";
+        for (const auto& [what, why] : omitted_) out += fmt::format("  {}: {}\n", what, why);
+    }
+    return out;
+}
+
+ScopedStage::ScopedStage(RunReport& report, std::string stage)
+    : report_(report), stage_(std::move(stage)), start_ms_(now_ms()) {}
+
+ScopedStage::~ScopedStage() { report_.add_time(stage_, now_ms() - start_ms_); }
+
+}  // namespace rasterlab
