@@ -1,0 +1,22 @@
+# Programs that compose common/ and the labs.
+
+# rasterlab_inspect SCENE.gltf|.glb : what a scene file holds, or one line saying why it is bad.
+add_executable(rasterlab_inspect inspect.cpp)
+target_link_libraries(rasterlab_inspect PRIVATE rasterlab_common)
+target_compile_options(rasterlab_inspect PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+
+# (figures target is added by the lead)
+
+if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
+  set(fx "${CMAKE_SOURCE_DIR}/tests/common/fixtures")
+  add_test(NAME common.inspect.fixture COMMAND rasterlab_inspect "${fx}/quad_textured.gltf")
+  set_tests_properties(common.inspect.fixture PROPERTIES LABELS common
+    PASS_REGULAR_EXPRESSION "meshes: 1 \\(2 triangles, 4 vertices\\)")
+  # A bad file: one line naming the file and the reason.
+  add_test(NAME common.inspect.bad_input COMMAND rasterlab_inspect "${fx}/external/missing_buffer.gltf")
+  set_tests_properties(common.inspect.bad_input PROPERTIES LABELS common
+    PASS_REGULAR_EXPRESSION "^rasterlab inspect: [^\n]*missing_buffer\\.gltf: [^\n]*does_not_exist\\.bin\n$")
+  add_test(NAME common.inspect.write_benchmark
+           COMMAND rasterlab_inspect --write-benchmark "${CMAKE_CURRENT_BINARY_DIR}/benchmark.glb")
+  set_tests_properties(common.inspect.write_benchmark PROPERTIES LABELS common PASS_REGULAR_EXPRESSION "^wrote ")
+endif()
