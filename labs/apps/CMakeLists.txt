@@ -12,10 +12,12 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   add_test(NAME common.inspect.fixture COMMAND rasterlab_inspect "${fx}/quad_textured.gltf")
   set_tests_properties(common.inspect.fixture PROPERTIES LABELS common
     PASS_REGULAR_EXPRESSION "meshes: 1 \\(2 triangles, 4 vertices\\)")
-  # A bad file: one line naming the file and the reason.
-  add_test(NAME common.inspect.bad_input COMMAND rasterlab_inspect "${fx}/external/missing_buffer.gltf")
-  set_tests_properties(common.inspect.bad_input PROPERTIES LABELS common
-    PASS_REGULAR_EXPRESSION "^rasterlab inspect: [^\n]*missing_buffer\\.gltf: [^\n]*does_not_exist\\.bin\n$")
+  # A bad file: exit status 1 and exactly one line naming the file and the reason.
+  # (PASS_REGULAR_EXPRESSION alone would ignore the exit status, so the shell checks both.)
+  add_test(NAME common.inspect.bad_input
+           COMMAND sh -c "out=$(\"$0\" \"$1\" 2>&1); code=$?; printf '%s\\n' \"$out\"; [ $code -eq 1 ] && [ $(printf '%s\\n' \"$out\" | wc -l) -eq 1 ] && printf '%s' \"$out\" | grep -q '^rasterlab inspect: .*missing_buffer\\.gltf: .*does_not_exist\\.bin$'"
+                   $<TARGET_FILE:rasterlab_inspect> "${fx}/external/missing_buffer.gltf")
+  set_tests_properties(common.inspect.bad_input PROPERTIES LABELS common)
   add_test(NAME common.inspect.write_benchmark
            COMMAND rasterlab_inspect --write-benchmark "${CMAKE_CURRENT_BINARY_DIR}/benchmark.glb")
   set_tests_properties(common.inspect.write_benchmark PROPERTIES LABELS common PASS_REGULAR_EXPRESSION "^wrote ")
