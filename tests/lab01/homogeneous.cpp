@@ -1,0 +1,45 @@
+// Lab 1, Part B — homogeneous coordinates (齐次坐标): points have w = 1,
+// vectors w = 0, and the bookkeeping of w (w坐标的意义).
+#include <catch2/catch.hpp>
+
+#include "01_transforms/transforms.hpp"
+#include "lab01_util.hpp"
+#include "rasterlab/error.hpp"
+
+using namespace rasterlab::lab1;
+
+TEST_CASE("lab1.homogeneous.point_vector", "[lab01][points:3]") {
+    const Vec3 p = homogeneous_point(Vec2(3, 4));
+    const Vec3 q = homogeneous_point(Vec2(-1, 2));
+    const Vec3 v = homogeneous_vector(Vec2(0.5, -2));
+    CHECK(p == Vec3(3, 4, 1));
+    CHECK(v == Vec3(0.5, -2, 0));
+    // point − point = vector; point + vector = point; vector + vector = vector.
+    CHECK((p - q).z == 0.0);
+    CHECK((p + v).z == 1.0);
+    CHECK((v + v).z == 0.0);
+    // point + point has w = 2 and stands for the midpoint.
+    CHECK((p + q).z == 2.0);
+    CHECK(from_homogeneous(p + q) == Vec2(1, 3));
+    // 3D: the same rules with four coordinates.
+    const Vec4 P = homogeneous_point(Vec3(1, 2, 3));
+    const Vec4 Q = homogeneous_point(Vec3(3, 0, -1));
+    CHECK(P == Vec4(1, 2, 3, 1));
+    CHECK(homogeneous_vector(Vec3(1, 2, 3)) == Vec4(1, 2, 3, 0));
+    CHECK((P - Q).w == 0.0);
+    CHECK(from_homogeneous(P + Q) == Vec3(2, 1, 1));
+}
+
+TEST_CASE("lab1.homogeneous.from_homogeneous", "[lab01][points:2][extreme]") {
+    CHECK(from_homogeneous(Vec3(2, 4, 2)) == Vec2(1, 2));
+    CHECK(from_homogeneous(Vec3(-3, 6, -3)) == Vec2(1, -2));  // negative w is fine
+    CHECK(from_homogeneous(Vec3(1, 1, 0.5)) == Vec2(2, 2));
+    CHECK(from_homogeneous(Vec4(2, 4, 6, 2)) == Vec3(1, 2, 3));
+    // Every multiple k·(x, y, w), k ≠ 0, is the same point.
+    for (double k : {1.0, -2.0, 1e-3, 1e5})
+        CHECK(glm::length(from_homogeneous(k * Vec3(3, 6, 1.5)) - Vec2(2, 4)) <= 1e-12);
+    // w = 0 is a direction: no point to return.
+    CHECK_THROWS_AS(from_homogeneous(Vec3(1, 2, 0)), rasterlab::InputError);
+    CHECK_THROWS_AS(from_homogeneous(Vec4(1, 2, 3, 0)), rasterlab::InputError);
+    CHECK_THROWS_WITH(from_homogeneous(Vec3(1, 2, 0)), Catch::Contains("from_homogeneous"));
+}

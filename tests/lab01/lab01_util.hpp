@@ -1,0 +1,46 @@
+#pragma once
+// Small comparison helpers shared by the lab 1 tests (public and hidden).
+// Expected values in the tests come from analysis or from GLM, never from the
+// code under test.
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace lab1test {
+
+inline constexpr double pi = std::numbers::pi;
+
+// Largest absolute difference of two GLM matrices / vectors of the same shape.
+template <int C, int R>
+double max_abs_diff(const glm::mat<C, R, double>& a, const glm::mat<C, R, double>& b) {
+    double m = 0;
+    for (int c = 0; c < C; ++c)
+        for (int r = 0; r < R; ++r) m = std::max(m, std::abs(a[c][r] - b[c][r]));
+    return m;
+}
+template <int N>
+double max_abs_diff(const glm::vec<N, double>& a, const glm::vec<N, double>& b) {
+    double m = 0;
+    for (int i = 0; i < N; ++i) m = std::max(m, std::abs(a[i] - b[i]));
+    return m;
+}
+
+// max |RᵀR − I|: how far a matrix is from orthonormal.
+inline double orthonormality_error(const glm::dmat3& r) {
+    return max_abs_diff(glm::transpose(r) * r, glm::dmat3(1.0));
+}
+
+// Distance between two quaternions as rotations: q and −q are the same rotation.
+inline double quat_distance(const glm::dquat& a, const glm::dquat& b) {
+    const glm::dquat d = a - b, s = a + b;
+    return std::min(std::sqrt(glm::dot(d, d)), std::sqrt(glm::dot(s, s)));
+}
+
+inline bool all_finite(const glm::dquat& q) {
+    return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z);
+}
+
+}  // namespace lab1test
