@@ -1,0 +1,71 @@
+#pragma once
+// Pixel rectangles, per-tile coverage masks and the colour buffer.
+//
+// Plain machinery shared by the pipeline (pipeline.hpp) and the labs: a tile of
+// the screen is a PixelRect, a lab's coverage function fills a CoverageMask for
+// one triangle in one tile, and the pipeline writes the covered pixels into a
+// Framebuffer. Screen y grows upward and pixel (x, y) is row y of the Image
+// (row 0 = bottom), so no flip happens here.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "rasterlab/image.hpp"
+
+namespace rasterlab {
+
+// Tiles are at most this many pixels wide and tall: one uint64 holds a row.
+inline constexpr int kTileSize = 64;
+
+// Half-open rectangle of pixels: x in [x0, x1), y in [y0, y1).
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const noexcept { return x0 >= x1 || y0 >= y1; }
+    int width() const noexcept { return std::max(0, x1 - x0); }
+    int height() const noexcept { return std::max(0, y1 - y0); }
+    long long area() const noexcept { return static_cast<long long>(width()) * height(); }
+    bool contains(int x, int y) const noexcept { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+    bool operator==(const PixelRect&) const = default;
+};
+
+inline PixelRect intersect(const PixelRect& a, const PixelRect& b) noexcept {
+    return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// Coverage of one triangle within one tile. rows[j] describes pixel row
+// tile.y0 + j; bit i of it is pixel tile.x0 + i. Rows at or beyond
+// tile.height() are unused.
+struct CoverageMask {
+    PixelRect tile;
+    std::array<std::uint64_t, kTileSize> rows{};
+
+    bool covered(int x, int y) const noexcept {
+        if (!tile.contains(x, y)) return false;
+        return (rows[static_cast<std::size_t>(y - tile.y0)] >> (x - tile.x0)) & 1u;
+    }
+    long long count() const noexcept;
+};
+
+// RGBA linear float colour buffer (4 channels), row 0 = bottom.
+class Framebuffer {
+public:
+    Framebuffer() = default;
+    Framebuffer(int width, int height) : color_(width, height, 4) {}
+    int width() const noexcept { return color_.width(); }
+    int height() const noexcept { return color_.height(); }
+    PixelRect rect() const noexcept { return {0, 0, width(), height()}; }
+
+    void clear(const glm::vec4& rgba);
+    // Writes `rgba` into every pixel the mask covers (pixels of the tile only).
+    void write(const CoverageMask& mask, const glm::vec4& rgba);
+
+    ImageF& color() noexcept { return color_; }
+    const ImageF& color() const noexcept { return color_; }
+
+private:
+    ImageF color_;
+};
+
+}  // namespace rasterlab

@@ -1,0 +1,108 @@
+#pragma once
+// The tiled pipeline: screen tiles, binning, and the parallel tile loop.
+//
+// The order of a frame (no lesson in it; the labs supply the per-triangle work):
+//   1. the caller sets up its triangles in submission order (vertex transform,
+//      clipping, snapping, setup: lab code) and gives each its screen bounding box;
+//   2. Binner::build puts every triangle index into the bin of every tile its box
+//      overlaps, in submission order (a counting sort: two passes, no per-triangle
+//      allocation);
+//   3. for_each_tile runs the tiles on a ThreadPool; a worker takes a whole tile
+//      and processes that tile's bin in order.
+// Each pixel belongs to exactly one tile and each tile sees its triangles in
+// submission order, so the picture is bit-identical at any thread count.
+//
+// How the labs plug in: for_each_tile is a template, instantiated by the program
+// with the lab's coverage and shading as plain callables, so the per-triangle and
+// per-pixel calls are direct (inlinable) calls, not virtual ones. Common never
+// includes labs/.
+#include <cstdint>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "rasterlab/framebuffer.hpp"
+#include "rasterlab/report.hpp"
+#include "rasterlab/scene.hpp"
+#include "rasterlab/thread_pool.hpp"
+
+namespace rasterlab {
+
+// The screen cut into tile x tile squares (the last column/row may be smaller),
+// numbered row by row from the bottom-left.
+struct TileGrid {
+    int width = 0, height = 0, tile = kTileSize;
+    int cols = 0, rows = 0;
+
+    TileGrid() = default;
+    TileGrid(int width, int height, int tile = kTileSize);
+    int count() const noexcept { return cols * rows; }
+    PixelRect rect(int index) const noexcept;
+    PixelRect screen() const noexcept { return {0, 0, width, height}; }
+};
+
+// Per-tile lists of triangle indices. Storage is kept between frames (build
+// reuses its vectors), so a steady stream of frames allocates nothing.
+class Binner {
+public:
+    // Bins triangle i (box boxes[i], already clipped to the screen or empty)
+    // into every tile it overlaps, in increasing i.
+    void build(const TileGrid& grid, std::span<const PixelRect> boxes);
+    std::span<const std::uint32_t> bin(int tile) const noexcept {
+        return {items_.data() + offsets_[static_cast<std::size_t>(tile)],
+                items_.data() + offsets_[static_cast<std::size_t>(tile) + 1]};
+    }
+    // Sum of all bin sizes (a triangle in k tiles counts k times).
+    std::size_t entries() const noexcept { return items_.size(); }
+
+private:
+    std::vector<std::uint32_t> offsets_, cursor_, items_;
+};
+
+// Runs fn(tile_rect, bin, worker) for every tile of the grid on the pool. fn
+// typically walks the bin in order with worker-private scratch (indexed by
+// worker), writing only pixels of tile_rect.
+template <class Fn>
+void for_each_tile(ThreadPool& pool, const TileGrid& grid, const Binner& bins, Fn&& fn) {
+    const ThreadPool::Body body = [&](int tile, int worker) {
+        fn(grid.rect(tile), bins.bin(tile), worker);
+    };
+    pool.parallel_for(grid.count(), body);
+}
+
+// ---------------------------------------------------------------- render plan
+
+enum class CullMode { none, back };
+
+// What the user asked for (rasterlab_render's options).
+struct RenderOptions {
+    int width = 1920, height = 1080;
+    int camera = -1;  // index into Scene::cameras; -1 = the first, or a default framing
+    int threads = 0;  // 0 = hardware threads
+    CullMode cull = CullMode::back;
+};
+
+// Decided from the scene and the options before any work is done: what runs,
+// which buffers exist, which attributes are interpolated, and what was left out.
+struct RenderPlan {
+    int width = 0, height = 0, threads = 1, tile = kTileSize;
+    CullMode cull = CullMode::back;
+    std::vector<std::string> passes;      // in order
+    std::vector<std::string> buffers;     // e.g. "colour RGBA32F 1920x1080"
+    std::vector<std::string> attributes;  // interpolated per fragment (none yet)
+    std::string camera;                   // where the camera comes from
+    std::vector<std::pair<std::string, std::string>> left_out;  // what, why
+
+    std::string format() const;
+};
+
+// The plan of the current build (colour only, flat colour per material: Lab 3).
+// `camera_description` says where the camera came from (the program decides).
+RenderPlan make_render_plan(const Scene& scene, const RenderOptions& options,
+                            const std::string& camera_description);
+
+// Copies the plan's omissions into a report (so --stats lists them too).
+void record_left_out(const RenderPlan& plan, RunReport& report);
+
+}  // namespace rasterlab
