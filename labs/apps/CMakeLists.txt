@@ -5,7 +5,12 @@ add_executable(rasterlab_inspect inspect.cpp)
 target_link_libraries(rasterlab_inspect PRIVATE rasterlab_common)
 target_compile_options(rasterlab_inspect PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
-# (figures target is added by the lead)
+# rasterlab_render SCENE -o OUT.png : renders any glTF with the labs of the current build.
+add_executable(rasterlab_render render.cpp)
+target_link_libraries(rasterlab_render PRIVATE lab03 rasterlab_common)
+target_compile_options(rasterlab_render PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+
+# (rasterlab_figures is defined in the top CMakeLists.txt: it links every lab.)
 
 if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   set(fx "${CMAKE_SOURCE_DIR}/tests/common/fixtures")
