@@ -15,15 +15,6 @@ using namespace lab2test;
 
 namespace {
 
-glm::dmat4 diag(double a, double b, double c, double d) {
-    glm::dmat4 m(0.0);
-    m[0][0] = a;
-    m[1][1] = b;
-    m[2][2] = c;
-    m[3][3] = d;
-    return m;
-}
-
 // All the checks one camera must pass; fovy and aspect as passed (float).
 void check_camera(float fovy, float aspect, float n, float f) {
     INFO("fovy " << fovy << ", aspect " << aspect << ", n " << n << ", f " << f);

@@ -28,6 +28,16 @@ inline glm::dmat4 flip_z() {
     return s;
 }
 
+// The diagonal matrix diag(a, b, c, d).
+inline glm::dmat4 diag(double a, double b, double c, double d) {
+    glm::dmat4 m(0.0);
+    m[0][0] = a;
+    m[1][1] = b;
+    m[2][2] = c;
+    m[3][3] = d;
+    return m;
+}
+
 inline double max_abs(const glm::dmat4& m) {
     double r = 0;
     for (int c = 0; c < 4; ++c)

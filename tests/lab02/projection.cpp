@@ -26,14 +26,6 @@ glm::dmat4 rows(const double (&a)[4][4]) {
         for (int c = 0; c < 4; ++c) m[c][r] = a[r][c];
     return m;
 }
-glm::dmat4 diag(double a, double b, double c, double d) {
-    glm::dmat4 m(0.0);
-    m[0][0] = a;
-    m[1][1] = b;
-    m[2][2] = c;
-    m[3][3] = d;
-    return m;
-}
 }  // namespace
 
 // ---------------------------------------------------------------- Lab2.T3 orthographic

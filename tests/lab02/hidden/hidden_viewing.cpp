@@ -17,15 +17,6 @@ using rasterlab::InputError;
 
 namespace {
 
-glm::dmat4 diag(double a, double b, double c, double d) {
-    glm::dmat4 m(0.0);
-    m[0][0] = a;
-    m[1][1] = b;
-    m[2][2] = c;
-    m[3][3] = d;
-    return m;
-}
-
 struct Rng {
     std::mt19937 gen{20240601u};
     double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen); }
