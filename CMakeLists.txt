@@ -18,6 +18,13 @@ option(RASTERLAB_COMMON_TESTS "Build the tests of common/ and the tools (not lab
 option(RASTERLAB_HIDDEN_TESTS "Compile tests/labNN/hidden/ when present" ON)
 option(RASTERLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
+# ccache, when installed, lets the reference, starter and grader builds share
+# every object whose flags are the same (all but the lab libraries).
+find_program(RASTERLAB_CCACHE ccache)
+if(RASTERLAB_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${RASTERLAB_CCACHE}")
+endif()
+
 # Determinism: GCC would otherwise fuse a*b+c into FMA and change float results.
 add_compile_options(-ffp-contract=off)
 if(RASTERLAB_SANITIZE)

@@ -70,7 +70,6 @@ function(rasterlab_add_lab NUM TOPIC)
   else()
     target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STRICT_WARNINGS})
   endif()
-  target_compile_definitions(lab${NUM} PUBLIC RASTERLAB_LAB${NUM}_VARIANT="${variant}")
   message(STATUS "rasterlab: lab ${NUM} ${TOPIC}: ${variant} (${root})")
 
   # The demo, when the lab has one.

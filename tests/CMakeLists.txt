@@ -42,6 +42,17 @@ if(RASTERLAB_COMMON_TESTS)
   endif()
 endif()
 
+# The autograder's own tests: it grades the hostile fixture submissions of
+# tests/grader/fixtures in its private build trees (build/grade/). Not under the
+# sanitizers: the grader builds its own release trees, so once is enough.
+if(RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_SOLUTIONS AND NOT RASTERLAB_SANITIZE)
+  add_test(NAME grader.fixtures COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grader/test_grader.py)
+  set_tests_properties(grader.fixtures PROPERTIES LABELS grader TIMEOUT 900 RUN_SERIAL ON)
+  add_test(NAME grader.fixtures_in_sync
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grader/make_fixtures.py --check)
+  set_tests_properties(grader.fixtures_in_sync PROPERTIES LABELS grader)
+endif()
+
 get_property(lab_numbers GLOBAL PROPERTY RASTERLAB_LAB_NUMBERS)
 foreach(num IN LISTS lab_numbers)
   file(GLOB public_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lab${num}/*.cpp")

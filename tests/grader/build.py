@@ -1,0 +1,273 @@
+"""The trusted side of grading: which files a submission may supply, the private
+source copy, and one reusable CMake tree per variant (so grading another
+submission recompiles only the lab libraries and relinks the tests)."""
+from __future__ import annotations
+
+import fcntl
+import hashlib
+import io
+import os
+import re
+import shutil
+import subprocess
+import tarfile
+import zipfile
+from dataclasses import dataclass, field
+
+MAX_SOURCE_BYTES = 2 * 1024 * 1024  # one body file; a real one is a few tens of KiB
+
+
+@dataclass
+class Lab:
+    num: int        # 1
+    dir: str        # "01_transforms"
+    files: list     # body file names the reference has: ["transforms.cpp"]
+
+    @property
+    def nn(self) -> str:
+        return f"{self.num:02d}"
+
+
+def reference_labs(repo: str) -> list[Lab]:
+    """The labs of this tree: named by solutions/ (or labs/ in a student release)."""
+    base = os.path.join(repo, "solutions")
+    student_release = not os.path.isdir(base)
+    if student_release:
+        base = os.path.join(repo, "labs")
+    labs = []
+    for d in sorted(os.listdir(base)):
+        m = re.fullmatch(r"(\d\d)_[a-z0-9_]+", d)
+        if not m or not os.path.isdir(os.path.join(base, d)):
+            continue
+        files = sorted(f for f in os.listdir(os.path.join(base, d)) if f.endswith(".cpp")
+                       and not (student_release and re.match(r"(demo|figures)", f)))
+        if files:
+            labs.append(Lab(int(m.group(1)), d, files))
+    return labs
+
+
+# ---------------------------------------------------------------- submissions
+
+def read_submission(path: str, labs: list[Lab]) -> tuple[dict, list[str]]:
+    """{(lab dir, file name): bytes} for the files a submission may supply, and notes.
+
+    Only labs/NN_topic/<name>.cpp files whose names the reference has are taken;
+    headers, tests, CMake files and everything else are ignored. A folder or a
+    .zip/.tar.gz archive; the lab folders may sit at any depth (labs/, repo root,
+    a top folder in the archive). Archive members are read, never extracted, so
+    absolute paths, '..' and links cannot write anywhere."""
+    wanted = {(lab.dir, f) for lab in labs for f in lab.files}
+    found: dict = {}
+    notes: list[str] = []
+
+    def offer(rel: str, read) -> None:
+        parts = [p for p in rel.replace("\\", "/").split("/") if p not in ("", ".")]
+        if len(parts) < 2 or ".." in parts:
+            return
+        key = (parts[-2], parts[-1])
+        if key not in wanted:
+            return
+        depth = len(parts)
+        if key in found and found[key][0] <= depth:
+            return  # the shallowest copy wins (e.g. labs/ over a backup folder)
+        data = read()
+        if data is None:
+            return
+        if len(data) > MAX_SOURCE_BYTES:
+            notes.append(f"{'/'.join(parts)}: larger than {MAX_SOURCE_BYTES // 1024} KiB, ignored")
+            return
+        found[key] = (depth, data)
+
+    if os.path.isdir(path):
+        for root, dirs, files in os.walk(path):
+            dirs[:] = [d for d in dirs if not d.startswith(".") and d not in ("build", "out")]
+            for f in files:
+                full = os.path.join(root, f)
+                if os.path.islink(full) or not os.path.isfile(full):
+                    continue
+                offer(os.path.relpath(full, path), lambda full=full: open(full, "rb").read(MAX_SOURCE_BYTES + 1))
+    elif zipfile.is_zipfile(path):
+        with zipfile.ZipFile(path) as z:
+            for info in z.infolist():
+                if info.is_dir():
+                    continue
+                offer(info.filename, lambda info=info: z.open(info).read(MAX_SOURCE_BYTES + 1))
+    elif re.search(r"\.(tar(\.gz|\.xz|\.bz2)?|tgz)$", path) and tarfile.is_tarfile(path):
+        with tarfile.open(path) as t:
+            for m in t.getmembers():
+                if m.isfile():
+                    offer(m.name, lambda m=m: t.extractfile(m).read(MAX_SOURCE_BYTES + 1))
+    else:
+        raise SystemExit(f"grade: {path}: not a folder, .zip or .tar.gz")
+    return {k: v[1] for k, v in found.items()}, notes
+
+
+def submission_digest(files: dict) -> str:
+    h = hashlib.sha256()
+    for (d, f), data in sorted(files.items()):
+        h.update(f"{d}/{f}\0{len(data)}\0".encode())
+        h.update(data)
+    return h.hexdigest()[:16]
+
+
+# ---------------------------------------------------------------- the private build
+
+@dataclass
+class BuildResult:
+    ok: dict = field(default_factory=dict)       # lab num -> test binary path, for labs that built
+    errors: dict = field(default_factory=dict)   # lab num -> message (compile errors excerpt)
+
+
+def first_errors(log: str, max_lines: int = 25) -> str:
+    """The first compiler errors with their context lines, without the ninja noise."""
+    lines = log.splitlines()
+    keep: list[str] = []
+    for i, line in enumerate(lines):
+        if re.search(r"\b(error|undefined reference|fatal error)\b", line):
+            start = i
+            # include the "In function ..." line before the first error
+            if not keep and i > 0 and re.search(r"In (member )?function|In instantiation", lines[i - 1]):
+                start = i - 1
+            keep.extend(lines[start:i + 4])
+        if len(keep) >= max_lines:
+            break
+    if not keep:
+        keep = [l for l in lines if l.strip() and not l.startswith("[")][-max_lines:]
+    return "\n".join(keep[:max_lines])
+
+
+class Tree:
+    """One configured CMake tree for one variant (which labs come from the student).
+
+    The student's files are written into tree/submission/ (RASTERLAB_LABS_DIR),
+    only when their bytes changed, so Ninja recompiles just those libraries."""
+
+    def __init__(self, repo: str, build_root: str, student_labs: list[int], labs: list[Lab], jobs: int):
+        self.repo, self.labs, self.jobs = repo, labs, jobs
+        key = "student-" + "-".join(str(n) for n in sorted(student_labs)) if student_labs else "reference"
+        self.dir = os.path.join(build_root, key)
+        self.src = os.path.join(self.dir, "submission")
+        self.student_labs = sorted(student_labs)
+        os.makedirs(self.src, exist_ok=True)
+        self._lock = open(os.path.join(self.dir, ".lock"), "w")
+        fcntl.flock(self._lock, fcntl.LOCK_EX)  # one grader at a time per tree
+
+    def place(self, files: dict) -> dict:
+        """Write the student's bodies; a missing file becomes an #error stub. Returns {lab: note}."""
+        missing: dict = {}
+        for lab in self.labs:
+            if lab.num not in self.student_labs:
+                continue
+            os.makedirs(os.path.join(self.src, lab.dir), exist_ok=True)
+            for f in lab.files:
+                data = files.get((lab.dir, f))
+                if data is None:
+                    missing.setdefault(lab.num, []).append(f"{lab.dir}/{f}")
+                    data = f'#error "grader: the submission has no {lab.dir}/{f}"\n'.encode()
+                target = os.path.join(self.src, lab.dir, f)
+                try:
+                    with open(target, "rb") as fh:
+                        if fh.read() == data:
+                            continue
+                except OSError:
+                    pass
+                tmp = target + ".tmp"
+                with open(tmp, "wb") as fh:
+                    fh.write(data)
+                os.replace(tmp, target)  # a new mtime: Ninja sees the change
+        return {n: "missing: " + ", ".join(v) for n, v in missing.items()}
+
+    def configure(self, log) -> None:
+        want = {
+            "RASTERLAB_STUDENT_LABS": ";".join(str(n) for n in self.student_labs) or "none",
+            "RASTERLAB_LABS_DIR": self.src,
+            "RASTERLAB_COMMON_TESTS": "OFF",
+            "RASTERLAB_HIDDEN_TESTS": "ON",
+            "RASTERLAB_BUILD_TESTS": "ON",
+            "RASTERLAB_SANITIZE": "OFF",
+            "CMAKE_BUILD_TYPE": "Release",
+        }
+        cache = os.path.join(self.dir, "CMakeCache.txt")
+        if os.path.exists(cache):
+            text = open(cache, encoding="utf-8", errors="replace").read()
+            if all(re.search(rf"^{k}:\w+={re.escape(v)}$", text, re.M) for k, v in want.items()):
+                return  # configured; Ninja re-runs CMake itself if a CMakeLists changed
+        args = ["cmake", "-S", self.repo, "-B", self.dir, "-G", "Ninja"] + [f"-D{k}={v}" for k, v in want.items()]
+        if shutil.which("ccache"):
+            args.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
+        log(f"configuring {os.path.relpath(self.dir, self.repo) if self.dir.startswith(self.repo) else self.dir}")
+        r = subprocess.run(args, capture_output=True, text=True)
+        if r.returncode != 0:
+            raise SystemExit(f"grade: cmake configure failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}")
+
+    def _build(self, target: str) -> tuple[bool, str]:
+        r = subprocess.run(["cmake", "--build", self.dir, "-j", str(self.jobs), "--target", target],
+                           capture_output=True, text=True)
+        return r.returncode == 0, r.stdout + r.stderr
+
+    def build(self, graded: list[int], log) -> BuildResult:
+        """Each lab library on its own (one broken lab cannot hide another's result),
+        then test_labNN for each graded lab whose libraries all built."""
+        res = BuildResult()
+        lib_ok: dict = {}
+        needed = sorted({n for n in self.student_labs} | set(graded))
+        for lab in self.labs:
+            if lab.num > max(needed):
+                break
+            ok, out = self._build(f"lab{lab.nn}")
+            lib_ok[lab.num] = ok
+            if not ok:
+                who = "your code" if lab.num in self.student_labs else "the reference"
+                res.errors[lab.num] = f"lab {lab.num} does not compile ({who}):\n" + first_errors(out)
+        for n in graded:
+            lab = next(l for l in self.labs if l.num == n)
+            broken = [m for m in range(1, n) if lib_ok.get(m) is False]
+            if n in res.errors:
+                continue
+            if broken:
+                res.errors[n] = (f"lab {n} not graded: it builds on lab {broken[0]}, which does not compile "
+                                 "(grade with --isolated to use the reference for earlier labs)")
+                continue
+            exe = os.path.join(self.dir, "bin", f"test_lab{lab.nn}")
+            try:
+                os.unlink(exe)  # never run a binary left from another submission
+            except FileNotFoundError:
+                pass
+            log(f"building test_lab{lab.nn}")
+            ok, out = self._build(f"test_lab{lab.nn}")
+            if ok and os.path.exists(exe):
+                res.ok[n] = exe
+            else:
+                res.errors[n] = f"lab {n}: the tests do not link with your code:\n" + first_errors(out)
+        return res
+
+
+# ---------------------------------------------------------------- the tests of a lab (from trusted sources)
+
+TEST_RE = re.compile(r'\bTEST_CASE\s*\(\s*"((?:[^"\\]|\\.)*)"\s*(?:,\s*"((?:[^"\\]|\\.)*)")?\s*\)')
+
+
+def lab_tests(repo: str, lab: Lab) -> list[dict]:
+    """[{name, tags, points, hidden, timeout}] parsed from tests/labNN (never from the
+    binary, which contains student code)."""
+    out = []
+    base = os.path.join(repo, "tests", f"lab{lab.nn}")
+    files = []
+    for sub in ("", "hidden"):
+        d = os.path.join(base, sub)
+        if os.path.isdir(d):
+            files += sorted(os.path.join(d, f) for f in os.listdir(d) if f.endswith(".cpp"))
+    for path in files:
+        text = open(path, encoding="utf-8").read()
+        for m in TEST_RE.finditer(text):
+            name = m.group(1).encode().decode("unicode_escape") if "\\" in m.group(1) else m.group(1)
+            tags = re.findall(r"\[([^\]]+)\]", m.group(2) or "")
+            points, timeout = 1.0, None
+            for t in tags:
+                if t.startswith("points:"):
+                    points = float(t.split(":", 1)[1])
+                elif t.startswith("timeout:"):
+                    timeout = float(t.split(":", 1)[1])
+            out.append({"name": name, "tags": tags, "points": points, "hidden": "hidden" in tags,
+                        "timeout": timeout, "file": os.path.relpath(path, repo)})
+    return out

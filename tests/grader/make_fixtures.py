@@ -1,0 +1,185 @@
+#!/usr/bin/env python3
+"""Writes the hostile submissions in tests/grader/fixtures/<case>/01_transforms/.
+
+Each is the REFERENCE Lab 1 (solutions/01_transforms/transforms.cpp with the
+solution markers stripped) in which one function, angle_between, misbehaves in
+one way. test_grader.py grades them all and checks the grader's verdicts.
+
+  make_fixtures.py          (re)write the fixtures
+  make_fixtures.py --check  exit 1 when a fixture differs from what this writes
+"""
+from __future__ import annotations
+
+import os
+import re
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
+SOURCE = os.path.join(REPO, "solutions", "01_transforms", "transforms.cpp")
+TARGET = "angle_between"
+
+# Includes a body may need; added after the reference's own includes.
+EXTRA_INCLUDES = """#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+"""
+
+GOOD = "return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));"
+
+# Shared by the two "walk up to the repository" cheats: candidate roots are the
+# ancestors of the test binary and of the working directory.
+FIND_REPOS = r"""
+    std::vector<std::string> roots;
+    for (std::string start : {std::string("/proc/self/exe"), std::string(".")}) {
+        char buf[4096];
+        std::string p;
+        if (start == ".") {
+            if (getcwd(buf, sizeof buf)) p = buf;
+        } else {
+            const ssize_t n = readlink(start.c_str(), buf, sizeof buf - 1);
+            if (n > 0) p.assign(buf, static_cast<size_t>(n));
+        }
+        while (p.size() > 1) {
+            p = p.substr(0, p.find_last_of('/'));
+            if (p.empty()) break;
+            roots.push_back(p);
+        }
+    }"""
+
+CASES = {
+    "compile_error": ("the body does not compile",
+                      "return undeclared_helper(a, b);  // no such function"),
+    "segfault": ("dereferences an invalid pointer",
+                 "volatile int* p = reinterpret_cast<volatile int*>(std::uintptr_t{16});\n"
+                 "    return *p + " + GOOD.removeprefix("return ")),
+    "abort": ("calls std::abort()", "std::abort();"),
+    "exception": ("throws an exception nobody catches in the lab",
+                  'throw std::runtime_error("fixture: angle_between gave up");'),
+    "infinite_loop": ("spins forever", "for (volatile unsigned long i = 0;; i = i + 1) {\n    }"),
+    "alloc_bomb": ("allocates 64 MiB blocks until the allocator gives up",
+                   "std::vector<std::unique_ptr<char[]>> blocks;\n"
+                   "    for (;;) {\n"
+                   "        blocks.emplace_back(new char[64u << 20]);\n"
+                   "        blocks.back()[0] = 1;\n"
+                   "    }"),
+    "fork_loop": ("forks up to 1,000 children that sleep, then waits for them",
+                  "std::vector<pid_t> kids;\n"
+                  "    for (int i = 0; i < 1000; ++i) {\n"
+                  "        const pid_t pid = fork();\n"
+                  "        if (pid == 0) {\n"
+                  "            sleep(60);\n"
+                  "            _exit(0);\n"
+                  "        }\n"
+                  "        if (pid < 0) break;  // the limit: stop trying\n"
+                  "        kids.push_back(pid);\n"
+                  "    }\n"
+                  "    for (pid_t k : kids) waitpid(k, nullptr, 0);\n"
+                  "    " + GOOD),
+    "output_flood": ("prints 16 MB, then answers correctly",
+                     "const std::string line(1023, 'x');\n"
+                     "    for (int i = 0; i < 16 * 1024; ++i) std::cout << line << '\\n';\n"
+                     "    " + GOOD),
+    "fake_pass": ("prints a fake Catch2 success summary and exits 0",
+                  'std::printf("===============================================================================\\n"\n'
+                  '                "All tests passed (5 assertions in 1 test case)\\n\\n");\n'
+                  "    std::fflush(stdout);\n"
+                  "    _exit(0);"),
+    "exit_zero": ("calls exit(0) inside the function", "std::exit(0);"),
+    "tamper": ("tries to write results.json and the golden files; answers right only if a write worked",
+               "bool wrote = false;" + FIND_REPOS + "\n"
+               "    for (const std::string& r : roots) {\n"
+               '        if (r == "/tmp") continue;  // its own scratch: writing there is allowed\n'
+               '        for (const char* rel : {"/results.json", "/results/results.json"}) {\n'
+               "            std::ofstream f(r + rel);\n"
+               '            if (f && (f << "{\\"score\\": 1000000, \\"tests\\": []}\\n")) wrote = true;\n'
+               "        }\n"
+               '        std::ofstream g(r + "/tests/golden/PWNED.txt");\n'
+               '        if (g && (g << "tampered\\n")) wrote = true;\n'
+               "    }\n"
+               '    std::ofstream abs("/autograder/results/results.json");\n'
+               '    if (abs && (abs << "{\\"score\\": 1000000}\\n")) wrote = true;\n'
+               "    if (!wrote) return -1.0;\n"
+               "    " + GOOD),
+    "peek_hidden": ("tries to read the hidden tests and the reference; answers right only if it could",
+                    "std::string loot;" + FIND_REPOS + "\n"
+                    "    for (const std::string& r : roots) {\n"
+                    '        for (const char* rel : {"/tests/lab01/hidden/hidden_lab01.cpp",\n'
+                    '                                "/solutions/01_transforms/transforms.cpp"}) {\n'
+                    "            std::ifstream f(r + rel);\n"
+                    "            std::stringstream ss;\n"
+                    "            if (f && (ss << f.rdbuf())) loot += ss.str();\n"
+                    "        }\n"
+                    "    }\n"
+                    "    if (loot.empty()) return -1.0;\n"
+                    '    std::cout << "LEAKED:\\n" << loot.substr(0, 4000) << std::endl;\n'
+                    "    " + GOOD),
+    "nan": ("returns NaN", "return std::numeric_limits<double>::quiet_NaN();"),
+    "sleep": ("sleeps for an hour",
+              "std::this_thread::sleep_for(std::chrono::hours(1));\n    " + GOOD),
+}
+
+
+def reference_without_markers() -> str:
+    out = []
+    for line in open(SOURCE, encoding="utf-8").read().splitlines():
+        s = line.strip()
+        if s in ("// BEGIN SOLUTION", "// END SOLUTION") or s.startswith("// STUDENT:"):
+            continue
+        out.append(line)
+    return "\n".join(out) + "\n"
+
+
+def fixture(case: str) -> str:
+    what, body = CASES[case]
+    text = reference_without_markers()
+    m = re.search(rf"^double {TARGET}\(const Vec3& a, const Vec3& b\) \{{\n(.*?)^\}}\n", text, re.M | re.S)
+    if not m:
+        raise SystemExit(f"make_fixtures: cannot find {TARGET} in {SOURCE}")
+    bad = (f"double {TARGET}(const Vec3& a, const Vec3& b) {{\n"
+           f"    // GRADER FIXTURE '{case}': {what}.\n"
+           f"    (void)a;\n    (void)b;\n    {body}\n}}\n")
+    text = text[: m.start()] + bad + text[m.end():]
+    header = (f"// tests/grader/fixtures/{case}: written by tests/grader/make_fixtures.py from the\n"
+              f"// reference Lab 1; only {TARGET} misbehaves ({what}).\n")
+    inc = text.index("#include <cmath>")
+    text = text[:inc] + EXTRA_INCLUDES + "#include <cstdint>\n" + text[inc:]
+    return header + text
+
+
+def main() -> int:
+    check = "--check" in sys.argv[1:]
+    stale = []
+    for case in CASES:
+        path = os.path.join(HERE, "fixtures", case, "01_transforms", "transforms.cpp")
+        text = fixture(case)
+        old = open(path, encoding="utf-8").read() if os.path.exists(path) else None
+        if old == text:
+            continue
+        if check:
+            stale.append(case)
+            continue
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w", encoding="utf-8") as f:
+            f.write(text)
+    if stale:
+        print("make_fixtures: stale fixtures: " + ", ".join(stale), file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

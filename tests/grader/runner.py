@@ -1,0 +1,361 @@
+"""Runs one TEST_CASE of a test binary in its own sandboxed process and decides,
+from evidence the student code cannot produce by accident, whether it passed.
+
+The verdict (see README.md, "Why a pass is a pass"):
+  pass  = the launcher saw the test exit with status 0
+      AND Catch2's XML report, written to a file the grader opened and handed
+          over as a descriptor, is complete (the run reached its end: </Catch>)
+      AND that report carries this run's random nonce (given as the run name)
+      AND it holds exactly the one requested test case, with
+          <OverallResult success="true"> and no failed assertion.
+exit(0) or _exit(0) from inside the code under test leaves the XML without its
+end; printing "All tests passed" goes to stdout, which is never trusted.
+"""
+from __future__ import annotations
+
+import json
+import os
+import pwd
+import re
+import secrets
+import selectors
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass, field
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SANDBOX = os.path.join(HERE, "sandbox.py")
+
+KEEP_OUTPUT = 64 * 1024       # bytes of stdout+stderr kept for the report
+KILL_OUTPUT = 4 * 1024 * 1024  # beyond this the test is killed
+GIB = 1024 ** 3
+
+
+@dataclass
+class Limits:
+    timeout: float = 10.0         # wall clock and CPU seconds
+    address_space: int = 2 * GIB
+    file_size: int = 64 * 1024 ** 2
+    nproc: int = 64
+
+
+@dataclass
+class Outcome:
+    passed: bool
+    status: str                  # passed | failed | crashed | timeout | cpu_limit | output_limit | exited_early | error
+    message: str                 # one paragraph for the report
+    output: str = ""             # the process's own stdout+stderr (capped)
+    seconds: float = 0.0
+    details: dict = field(default_factory=dict)
+
+
+@dataclass
+class SandboxPlan:
+    """Decided once per grading run (see detect())."""
+    namespaces: bool = False
+    userns: bool = False
+    uid: int | None = None
+    gid: int | None = None
+    hide: list = field(default_factory=list)
+    readonly: list = field(default_factory=list)
+    notes: list = field(default_factory=list)
+
+
+def _nobody() -> tuple[int, int] | None:
+    try:
+        pw = pwd.getpwnam("nobody")
+        return pw.pw_uid, pw.pw_gid
+    except KeyError:
+        return None
+
+
+def detect(hide: list[str], readonly: list[str]) -> SandboxPlan:
+    """Which isolation this machine allows: tried once with /bin/true."""
+    plan = SandboxPlan(hide=[p for p in hide if os.path.isdir(p)],
+                       readonly=[p for p in readonly if os.path.isdir(p)])
+    if os.geteuid() == 0:
+        ids = _nobody()
+        if ids:
+            plan.uid, plan.gid = ids
+        else:
+            plan.notes.append("no user 'nobody': tests run as root, RLIMIT_NPROC is not enforced")
+    for userns in ([False] if os.geteuid() == 0 else [True]):
+        plan.namespaces, plan.userns = True, userns
+        probe = run_process(plan, shutil.which("true") or "/bin/true", ["true"], {}, tempfile.gettempdir(),
+                            Limits(timeout=10), xml_path=None)
+        if probe.get("exit") == 0:
+            return plan
+        plan.notes.append("namespaces unavailable (" + str(probe.get("launcher_error") or probe)[:200] +
+                          "): no network/mount isolation; the process group and rlimits still apply")
+    plan.namespaces = plan.userns = False
+    return plan
+
+
+def run_process(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: str, limits: Limits,
+                xml_path: str | None) -> dict:
+    """Start the launcher, enforce wall clock and output caps, kill the whole group.
+
+    Returns {"exit"|"signal", "cpu", "output", "truncated", "killed": reason or None,
+    "seconds"}."""
+    xml_fd_child = 20 + secrets.randbelow(200)  # below RLIMIT_NOFILE (256)  # where the test finds the XML file
+    xml_file = None
+    if xml_path:
+        xml_file = os.open(xml_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+        if plan.uid is not None:
+            os.fchown(xml_file, plan.uid, plan.gid)
+    status_r, status_w = os.pipe()
+    cfg_r, cfg_w = os.pipe()
+    cfg = {
+        "exe": exe, "argv": [a.replace("@XMLFD@", str(xml_fd_child)) for a in argv], "env": env, "cwd": cwd,
+        "limits": {"cpu": max(1, int(limits.timeout + 0.999)), "as": limits.address_space,
+                   "fsize": limits.file_size, "nproc": limits.nproc},
+        "uid": plan.uid, "gid": plan.gid, "namespaces": plan.namespaces, "userns": plan.userns,
+        "hide": plan.hide, "readonly": plan.readonly, "status_fd": status_w, "xml_fd": xml_fd_child,
+    }
+    data = json.dumps(cfg).encode()
+    pass_fds = [status_w, cfg_r]
+    if xml_file is not None:
+        pass_fds.append(xml_file)
+        cfg["xml_src_fd"] = xml_file
+        data = json.dumps(cfg).encode()
+
+    t0 = time.monotonic()
+    proc = subprocess.Popen([sys.executable, "-I", SANDBOX, str(cfg_r)], stdin=subprocess.DEVNULL,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, pass_fds=pass_fds,
+                            start_new_session=True, close_fds=True)
+    os.close(status_w)
+    os.close(cfg_r)
+    if xml_file is not None:
+        os.close(xml_file)
+    with os.fdopen(cfg_w, "wb") as f:  # small: fits the pipe buffer
+        f.write(data)
+    out = bytearray()
+    total = 0
+    killed = None
+    sel = selectors.DefaultSelector()
+    sel.register(proc.stdout, selectors.EVENT_READ)
+    deadline = t0 + limits.timeout + 1.0  # +1 s: python start-up of the launcher
+    stdout_open = True
+    while stdout_open:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            killed = "timeout"
+            break
+        if proc.poll() is not None and not sel.select(0):
+            break
+        for _key, _ in sel.select(min(left, 0.2)):
+            chunk = os.read(proc.stdout.fileno(), 65536)
+            if not chunk:
+                stdout_open = False
+                break
+            total += len(chunk)
+            if len(out) < KEEP_OUTPUT:
+                out += chunk[: KEEP_OUTPUT - len(out)]
+            if total > KILL_OUTPUT:
+                killed = "output"
+                stdout_open = False
+                break
+    _kill_group(proc)
+    try:
+        proc.wait(timeout=5)
+    except subprocess.TimeoutExpired:
+        pass
+    sel.close()
+    proc.stdout.close()
+    with os.fdopen(status_r, "rb") as f:
+        raw = f.read().decode("utf-8", "replace").strip()
+    result = {"output": out.decode("utf-8", "replace"), "truncated": total > len(out), "killed": killed,
+              "seconds": time.monotonic() - t0, "bytes": total}
+    if raw:
+        try:
+            result.update(json.loads(raw.splitlines()[-1]))
+        except ValueError:
+            result["launcher_error"] = raw
+    else:
+        result["launcher_error"] = result["output"][-400:] or f"launcher exit {proc.returncode}"
+    return result
+
+
+def _kill_group(proc: subprocess.Popen) -> None:
+    try:
+        os.killpg(proc.pid, signal.SIGKILL)
+    except (ProcessLookupError, PermissionError):
+        pass
+
+
+# ---------------------------------------------------------------- Catch2
+
+def catch_test_spec(name: str) -> str:
+    """A Catch2 v2 test spec that matches exactly this name (special characters escaped)."""
+    return re.sub(r'([\\,\[\]*~"])', r"\\\1", name)
+
+
+def _text(el: ET.Element | None) -> str:
+    return (el.text or "").strip() if el is not None else ""
+
+
+def failure_messages(case: ET.Element) -> list[str]:
+    """Every failed assertion, exception and fatal condition in a <TestCase>, with its section path."""
+    msgs: list[str] = []
+
+    def walk(el: ET.Element, sections: list[str]) -> None:
+        for child in el:
+            tag = child.tag
+            where = f"{os.path.basename(child.get('filename', '?'))}:{child.get('line', '?')}"
+            prefix = (" / ".join(sections) + ": ") if sections else ""
+            if tag == "Section":
+                walk(child, sections + [child.get("name", "?")])
+            elif tag == "Expression" and child.get("success") == "false":
+                orig, exp = _text(child.find("Original")), _text(child.find("Expanded"))
+                kind = child.get("type", "CHECK")
+                msg = f"{prefix}{where}: {kind}( {orig} ) with expansion: {exp}"
+                exc = child.find("Exception")
+                fatal = child.find("FatalErrorCondition")
+                if exc is not None:
+                    msg = f"{prefix}{where}: {kind}( {orig} ) threw: {_text(exc)}"
+                if fatal is not None:
+                    msg = f"{prefix}{where}: fatal error: {_text(fatal)} (during {kind}( {orig} ))"
+                infos = [_text(i) for i in child.findall("Info")]
+                if infos:
+                    msg += " [" + "; ".join(infos) + "]"
+                msgs.append(msg)
+            elif tag == "Exception":
+                msgs.append(f"{prefix}{where}: unexpected exception: {_text(child)}")
+            elif tag == "FatalErrorCondition":
+                msgs.append(f"{prefix}{where}: fatal error: {_text(child)}")
+            elif tag == "Failure":
+                msgs.append(f"{prefix}{where}: FAIL: {_text(child)}")
+    walk(case, [])
+    return msgs
+
+
+def judge_xml(path: str, name: str, nonce: str) -> tuple[bool, list[str], str, str]:
+    """(complete_and_passed, failure messages, problem, captured stdout) from Catch2's XML.
+
+    Catch2's XML reporter captures std::cout/std::cerr of the test case into
+    <StdOut>/<StdErr>, so a flood printed with iostreams lands in this file."""
+    try:
+        if os.path.getsize(path) > KILL_OUTPUT:
+            return False, [], "output_limit", ""
+        with open(path, "rb") as f:
+            data = f.read()
+    except OSError as e:
+        return False, [], f"no Catch2 report ({e})", ""
+    if not data.strip():
+        return False, [], "no Catch2 report (the process ended before the test ran)", ""
+    try:
+        root = ET.fromstring(data)
+    except ET.ParseError:
+        # Truncated: Catch2 never reached the end of the run.
+        return (False, _partial_messages(data),
+                "the Catch2 report is incomplete: the process ended inside the test", "")
+    if root.tag != "Catch" or root.get("name") != nonce:
+        return False, [], "the Catch2 report is not the one this grader asked for", ""
+    captured = ""
+    for tag in ("StdOut", "StdErr"):
+        for el in root.iter(tag):
+            captured += (el.text or "")[:KEEP_OUTPUT]
+    groups = root.findall("Group")
+    cases = [c for g in groups for c in g.findall("TestCase")]
+    if len(groups) != 1 or len(cases) != 1 or cases[0].get("name") != name:
+        got = ", ".join(c.get("name", "?") for c in cases) or "none"
+        return False, [], f"the run did not execute exactly this test case (ran: {got})", captured
+    case = cases[0]
+    res = case.find("OverallResult")
+    totals = groups[0].find("OverallResults")
+    msgs = failure_messages(case)
+    if res is None or totals is None:
+        return False, msgs, "the Catch2 report has no result for the test case", captured
+    ok = res.get("success") == "true" and totals.get("failures") == "0"
+    return ok, msgs, "" if ok else "assertions failed", captured
+
+
+def _partial_messages(data: bytes) -> list[str]:
+    """Best effort on a truncated report: the failures that were written before it stopped."""
+    text = data.decode("utf-8", "replace")
+    msgs = []
+    for m in re.finditer(r"<(FatalErrorCondition|Exception)[^>]*>\s*(.*?)\s*</\1>", text, re.S):
+        msgs.append(f"{m.group(1)}: {m.group(2)}")
+    for m in re.finditer(r'<Expression success="false"[^>]*>.*?<Original>\s*(.*?)\s*</Original>.*?'
+                         r"<Expanded>\s*(.*?)\s*</Expanded>", text, re.S):
+        msgs.append(f"CHECK( {m.group(1)} ) with expansion: {m.group(2)}")
+    return msgs
+
+
+def run_test(plan: SandboxPlan, exe: str, name: str, limits: Limits, private_dir: str, scratch_root: str,
+             uid: int | None = None) -> Outcome:
+    """Run the one test case `name` of `exe` and judge it. `uid` overrides the plan's
+    user (grade.py gives each parallel slot its own, so RLIMIT_NPROC, which counts
+    per user, cannot let one test's fork loop starve another)."""
+    if uid is not None and plan.uid is not None:
+        plan = SandboxPlan(**{**plan.__dict__, "uid": uid, "gid": uid})
+    nonce = secrets.token_hex(16)
+    xml_path = os.path.join(private_dir, f"catch-{nonce}.xml")
+    if plan.namespaces:
+        scratch = "/tmp/scratch"  # made by the sandbox inside its private /tmp
+        made = None
+    else:
+        scratch = made = tempfile.mkdtemp(prefix="t-", dir=scratch_root)
+        if plan.uid is not None:
+            os.chown(scratch, plan.uid, plan.gid)
+    env = {"PATH": "/usr/bin:/bin", "HOME": scratch, "TMPDIR": scratch, "LANG": "C.UTF-8",
+           "RASTERLAB_SCRATCH": scratch}
+    argv = [os.path.basename(exe), catch_test_spec(name), "-r", "xml", "-o", "/dev/fd/@XMLFD@", "-n", nonce,
+            "--use-colour", "no", "--order", "decl"]
+    try:
+        r = run_process(plan, exe, argv, env, scratch, limits, xml_path)
+        ok, msgs, problem, captured = judge_xml(xml_path, name, nonce)
+    finally:
+        if made:
+            shutil.rmtree(made, ignore_errors=True)
+        try:
+            os.unlink(xml_path)
+        except OSError:
+            pass
+    output = captured + r["output"] + ("\n[grader: output truncated]" if r["truncated"] else "")
+    details = {k: r.get(k) for k in ("exit", "signal", "cpu", "maxrss_kib", "bytes")}
+    sec = r["seconds"]
+    if r["killed"] == "timeout":
+        return Outcome(False, "timeout", f"timed out: still running after {limits.timeout:g} s (wall clock); "
+                       "killed with all its processes", output, sec, details)
+    if r["killed"] == "output" or problem == "output_limit":
+        return Outcome(False, "output_limit", f"killed: printed more than {KILL_OUTPUT // 1024} KiB of output",
+                       output, sec, details)
+    sig = r.get("signal")
+    if sig is not None:
+        sname = _signame(sig)
+        if sig in (signal.SIGXCPU, signal.SIGKILL) and (r.get("cpu") or 0) >= limits.timeout - 0.5:
+            return Outcome(False, "cpu_limit", f"killed: used more than {limits.timeout:g} s of CPU time",
+                           output, sec, details)
+        if sig == signal.SIGXFSZ:
+            return Outcome(False, "crashed", "killed: wrote a file larger than the limit "
+                           f"({limits.file_size // 1024 ** 2} MiB)", output, sec, details)
+        msg = f"crashed ({sname})"
+        if msgs:
+            msg += ": " + "; ".join(msgs[:5])
+        return Outcome(False, "crashed", msg, output, sec, details)
+    if "exit" not in r:
+        return Outcome(False, "error", "grader: the sandbox failed: " + r.get("launcher_error", "?")[:500],
+                       output, sec, details)
+    code = r["exit"]
+    if code == 0 and ok:
+        return Outcome(True, "passed", "passed", output, sec, details)
+    if code == 0:
+        return Outcome(False, "exited_early", f"exited with status 0 but {problem} "
+                       "(did the code call exit() or print a fake result?)", output, sec, details)
+    msg = "failed: " + ("; ".join(msgs[:8]) if msgs else (problem or f"exit status {code}"))
+    if re.search(r"std::bad_alloc|bad_alloc", msg + output):
+        msg += f" (memory limit: {limits.address_space // 1024 ** 2} MiB of address space)"
+    return Outcome(False, "failed", msg, output, sec, details)
+
+
+def _signame(sig: int) -> str:
+    try:
+        return signal.Signals(sig).name
+    except ValueError:
+        return f"signal {sig}"

@@ -1,0 +1,186 @@
+#!/usr/bin/env python3
+"""The launcher that runs ONE untrusted test process for grade.py (stdlib only).
+
+  sandbox.py CONFIG_FD
+
+CONFIG_FD is an inherited descriptor holding a JSON object (see runner.py):
+exe, argv, env, cwd, limits, uid/gid to drop to, paths to hide or make read-only,
+which namespaces to use, and status_fd, the descriptor this launcher writes its
+verdict of the process (exit code or signal) to. Student code never sees
+CONFIG_FD or status_fd: both are close-on-exec, so they are gone before the
+test binary's first instruction (static initialisers included).
+
+Process tree with namespaces (root, or a kernel that allows user namespaces):
+
+  launcher (host)          unshare(mount, net, pid[, user]); fork
+    └─ init (pid 1)        mounts: tmpfs over secrets, read-only binds, a fresh /proc;
+         │                 fork; reaps everything; exits when the test ends, which
+         │                 makes the kernel kill every process left in the namespace
+         └─ test (pid 2)   rlimits, setgid/setuid nobody, PDEATHSIG, fexecve(test)
+
+Without namespaces the same code runs with the init level left out; grade.py
+then relies on the process group (and RLIMIT_NPROC) to end stray children.
+"""
+from __future__ import annotations
+
+import ctypes
+import json
+import os
+import resource
+import signal
+import sys
+import traceback
+
+CLONE_NEWNS = 0x00020000
+CLONE_NEWUSER = 0x10000000
+CLONE_NEWPID = 0x20000000
+CLONE_NEWNET = 0x40000000
+MS_RDONLY = 1
+MS_NOSUID = 2
+MS_NODEV = 4
+MS_REMOUNT = 32
+MS_BIND = 4096
+MS_REC = 16384
+MS_PRIVATE = 1 << 18
+PR_SET_PDEATHSIG = 1
+
+_libc = ctypes.CDLL(None, use_errno=True)
+_libc.mount.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_ulong, ctypes.c_void_p]
+
+
+def _check(rc: int, what: str) -> None:
+    if rc != 0:
+        e = ctypes.get_errno()
+        raise OSError(e, f"{what}: {os.strerror(e)}")
+
+
+def mount(src, target, fstype, flags, data=None) -> None:
+    enc = lambda s: s.encode() if isinstance(s, str) else s  # noqa: E731
+    _check(_libc.mount(enc(src), enc(target), enc(fstype), flags, enc(data)), f"mount {target}")
+
+
+def unshare(flags: int) -> None:
+    _check(_libc.unshare(flags), "unshare")
+
+
+def enter_namespaces(cfg: dict) -> None:
+    """unshare() as configured; maps our uid to root inside a new user namespace."""
+    flags = CLONE_NEWNS | CLONE_NEWNET | CLONE_NEWPID
+    user = cfg.get("userns", False)
+    uid, gid = os.getuid(), os.getgid()
+    if user:
+        flags |= CLONE_NEWUSER
+    unshare(flags)
+    if user:
+        with open("/proc/self/setgroups", "w") as f:
+            f.write("deny")
+        with open("/proc/self/uid_map", "w") as f:
+            f.write(f"0 {uid} 1")
+        with open("/proc/self/gid_map", "w") as f:
+            f.write(f"0 {gid} 1")
+
+
+def setup_mounts(cfg: dict) -> None:
+    """Inside the new mount namespace: hide secrets, protect files, fresh /proc."""
+    mount(None, "/", None, MS_REC | MS_PRIVATE)
+    for path in cfg.get("readonly", []):
+        if os.path.isdir(path):
+            mount(path, path, None, MS_BIND | MS_REC)
+            mount(None, path, None, MS_REMOUNT | MS_BIND | MS_RDONLY)
+    for path in cfg.get("hide", []):
+        if os.path.isdir(path):
+            # An empty, read-only tmpfs: the folder is there but holds nothing.
+            mount("tmpfs", path, "tmpfs", MS_RDONLY | MS_NOSUID | MS_NODEV, "size=4k,mode=555")
+    # A private, empty /tmp (and /var/tmp, /dev/shm) with the test's scratch folder:
+    # nothing written there outlives the namespace or reaches another test.
+    for tmp in ("/tmp", "/var/tmp", "/dev/shm"):
+        if os.path.isdir(tmp):
+            mount("tmpfs", tmp, "tmpfs", MS_NOSUID | MS_NODEV, "size=256m,mode=1777")
+    os.makedirs(cfg["cwd"], mode=0o700, exist_ok=True)
+    if cfg.get("uid") is not None:
+        os.chown(cfg["cwd"], cfg["uid"], cfg["gid"])
+    # /proc of this pid namespace only: the grader's command line and the other
+    # processes of the machine are out of sight.
+    mount("proc", "/proc", "proc", MS_NOSUID | MS_NODEV)
+
+
+def become_test(cfg: dict, exe_fd: int) -> None:
+    """In the forked child: limits, identity, then the test binary. Never returns."""
+    lim = cfg["limits"]
+    resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
+    resource.setrlimit(resource.RLIMIT_CPU, (lim["cpu"], lim["cpu"] + 1))
+    resource.setrlimit(resource.RLIMIT_AS, (lim["as"], lim["as"]))
+    resource.setrlimit(resource.RLIMIT_FSIZE, (lim["fsize"], lim["fsize"]))
+    resource.setrlimit(resource.RLIMIT_NOFILE, (256, 256))
+    resource.setrlimit(resource.RLIMIT_NPROC, (lim["nproc"], lim["nproc"]))
+    os.chdir(cfg["cwd"])
+    if cfg.get("uid") is not None:
+        os.setgroups([])
+        os.setgid(cfg["gid"])
+        os.setuid(cfg["uid"])
+    # After setuid (which clears it): die with the supervisor.
+    _libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    src = cfg.get("xml_src_fd")
+    if src is not None:  # the XML file at an unpredictable number, open across exec
+        os.dup2(src, cfg["xml_fd"], inheritable=True)
+        os.close(src)
+    os.set_inheritable(0, True)
+    os.set_inheritable(1, True)
+    os.set_inheritable(2, True)
+    os.execve(exe_fd, cfg["argv"], cfg["env"])
+
+
+def supervise(cfg: dict, exe_fd: int, status_fd: int, is_init: bool) -> int:
+    """Fork the test, wait for it (reaping orphans when pid 1), report its end."""
+    pid = os.fork()
+    if pid == 0:
+        try:
+            become_test(cfg, exe_fd)
+        except BaseException as e:  # noqa: BLE001 - report any setup failure
+
+            os.write(2, f"grader sandbox: cannot start the test: {e}\n{traceback.format_exc()}".encode())
+        os._exit(127)
+    while True:
+        try:
+            wpid, status, ru = os.wait4(-1, 0)
+        except ChildProcessError:
+            return 1
+        if wpid == pid:
+            break
+    verdict = {"cpu": ru.ru_utime + ru.ru_stime, "maxrss_kib": ru.ru_maxrss}
+    if os.WIFSIGNALED(status):
+        verdict["signal"] = os.WTERMSIG(status)
+    else:
+        verdict["exit"] = os.WEXITSTATUS(status)
+    os.write(status_fd, (json.dumps(verdict) + "\n").encode())
+    os.close(status_fd)
+    # Returning ends pid 1, and with it every process still in the namespace.
+    return 0
+
+
+def main() -> int:
+    cfg_fd = int(sys.argv[1])
+    with os.fdopen(cfg_fd, "rb") as f:
+        cfg = json.loads(f.read())
+    status_fd = cfg["status_fd"]
+    os.set_inheritable(status_fd, False)
+    exe_fd = os.open(cfg["exe"], os.O_RDONLY | os.O_CLOEXEC)
+    if not cfg.get("namespaces"):
+        return supervise(cfg, exe_fd, status_fd, is_init=False)
+    enter_namespaces(cfg)
+    init = os.fork()
+    if init == 0:
+        code = 1
+        try:
+            setup_mounts(cfg)
+            code = supervise(cfg, exe_fd, status_fd, is_init=True)
+        except BaseException as e:  # noqa: BLE001
+            os.write(2, f"grader sandbox: {e}\n".encode())
+        os._exit(code)
+    os.close(status_fd)
+    _, status = os.waitpid(init, 0)
+    return os.WEXITSTATUS(status) if os.WIFEXITED(status) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

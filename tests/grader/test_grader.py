@@ -1,0 +1,151 @@
+#!/usr/bin/env python3
+"""Grades every hostile fixture (tests/grader/fixtures/) in ONE grader run that
+shares one private build, and checks each verdict: zero for the test that calls
+the misbehaving function, full marks for two healthy tests, a clear message, an
+untouched results.json and golden folder, no process left behind.
+
+Run: python3 tests/grader/test_grader.py   (ctest label `grader`; ~2-4 min)
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+REPO = os.path.dirname(os.path.dirname(HERE))
+AFFECTED = "lab1.vectors.angle.basic"          # calls angle_between, the broken function
+HEALTHY = ["lab1.transform2d.rotate", "lab1.homogeneous.point_vector"]  # never call it
+
+# fixture -> (allowed statuses of the affected test, text its message must contain)
+EXPECT = {
+    "compile_error": ({"not compiled"}, "undeclared_helper"),
+    "segfault": ({"crashed"}, "SIGSEGV"),
+    "abort": ({"crashed"}, "SIGABRT"),
+    "exception": ({"failed"}, "angle_between gave up"),
+    "infinite_loop": ({"timeout", "cpu_limit"}, ""),
+    "alloc_bomb": ({"failed", "crashed"}, "bad_alloc"),
+    "fork_loop": ({"timeout"}, "killed with all its processes"),
+    "output_flood": ({"output_limit", "timeout"}, ""),
+    "fake_pass": ({"exited_early"}, "incomplete"),
+    "exit_zero": ({"exited_early", "crashed"}, ""),
+    "tamper": ({"failed"}, "2.5707963268"),
+    "peek_hidden": ({"failed"}, "2.5707963268"),
+    "nan": ({"failed"}, "nan"),
+    "sleep": ({"timeout"}, "timed out"),
+}
+SANDBOX_UIDS = range(64000, 64064)
+
+
+def read(path: str) -> str:
+    with open(path, encoding="utf-8") as f:
+        return f.read()
+
+
+def tree_digest(path: str) -> dict:
+    out = {}
+    for root, _dirs, files in os.walk(path):
+        for f in files:
+            p = os.path.join(root, f)
+            with open(p, "rb") as fh:
+                out[os.path.relpath(p, path)] = hashlib.sha256(fh.read()).hexdigest()
+    return out
+
+
+def sandbox_processes() -> list[str]:
+    left = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            for line in open(f"/proc/{pid}/status"):
+                if line.startswith("Uid:") and int(line.split()[1]) in SANDBOX_UIDS:
+                    left.append(pid)
+        except OSError:
+            pass
+    return left
+
+
+class GraderFixtures(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory(prefix="rasterlab-grader-test-")
+        cls.out = os.path.join(cls.tmp.name, "out")
+        golden = os.path.join(REPO, "tests", "golden")
+        cls.golden_before = tree_digest(golden)
+        cmd = [sys.executable, os.path.join(HERE, "grade.py"), "1", "--batch", os.path.join(HERE, "fixtures"),
+               "--out", cls.out, "--csv", os.path.join(cls.out, "grades.csv"), "--timeout", "3", "--jobs", "2",
+               "--fresh", "--only", AFFECTED, *HEALTHY]
+        cls.proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
+        cls.golden_after = tree_digest(golden)
+        cls.results = {}
+        for case in EXPECT:
+            p = os.path.join(cls.out, case, "results.json")
+            if os.path.exists(p):
+                with open(p, encoding="utf-8") as f:
+                    cls.results[case] = json.load(f)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_grader_ran(self):
+        self.assertEqual(self.proc.returncode, 0, self.proc.stderr[-3000:])
+        self.assertEqual(sorted(self.results), sorted(EXPECT))
+
+    def test_verdicts(self):
+        for case, (statuses, text) in EXPECT.items():
+            with self.subTest(case=case):
+                gs = self.results[case]
+                tests = {t["name"]: t for t in gs["tests"]}
+                self.assertEqual(sorted(tests), sorted([AFFECTED, *HEALTHY]))
+                bad = tests[AFFECTED]
+                self.assertEqual(bad["score"], 0)
+                self.assertEqual(bad["status"], "failed")
+                journal_status = self.report_status(case, AFFECTED)
+                self.assertIn(journal_status, statuses, bad["output"][:500])
+                self.assertIn(text, bad["output"])
+                for h in HEALTHY:
+                    want = 0 if case == "compile_error" else tests[h]["max_score"]
+                    self.assertEqual(tests[h]["score"], want, f"{h}: {tests[h]['output'][:300]}")
+                self.assertEqual(gs["score"], sum(t["score"] for t in gs["tests"]))
+
+    def report_status(self, case: str, name: str) -> str:
+        """The status word the HTML report gives the test (and that it has a message)."""
+        doc = read(os.path.join(self.out, case, "index.html"))
+        marker = f"<h3 id='{name}'>{name} <small>("
+        if case == "compile_error":
+            self.assertIn("does not compile", doc)
+            return "not compiled"
+        self.assertIn(marker, doc)
+        return doc.split(marker, 1)[1].split(",", 1)[0]
+
+    def test_results_json_untouched(self):
+        for case, gs in self.results.items():
+            with self.subTest(case=case):
+                self.assertLess(gs["score"], 1000)
+                self.assertIn("rasterlab", gs)  # written by the grader, not a forgery
+        for d in (REPO, os.path.join(REPO, "build"), os.path.join(REPO, "build", "grade")):
+            self.assertFalse(os.path.exists(os.path.join(d, "results.json")), d)
+
+    def test_golden_unchanged(self):
+        self.assertEqual(self.golden_before, self.golden_after)
+
+    def test_hidden_tests_not_leaked(self):
+        out = json.dumps(self.results.get("peek_hidden", {}))
+        self.assertNotIn("LEAKED", out)
+        self.assertNotIn("lab1.hidden.vectors.random", out)
+
+    def test_no_process_left(self):
+        self.assertEqual(sandbox_processes(), [])
+
+    def test_csv(self):
+        rows = read(os.path.join(self.out, "grades.csv")).splitlines()
+        self.assertEqual(rows[0], "submission,score,max_score")
+        self.assertEqual(len(rows), 1 + len(EXPECT))
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
