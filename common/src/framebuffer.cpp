@@ -1,6 +1,7 @@
 #include "rasterlab/framebuffer.hpp"
 
 #include <bit>
+#include <cstring>
 
 namespace rasterlab {
 
@@ -24,21 +25,26 @@ void Framebuffer::clear(const glm::vec4& rgba) {
 
 void Framebuffer::write(const CoverageMask& mask, const glm::vec4& rgba) {
     const PixelRect t = intersect(mask.tile, rect());
-    for (int y = t.y0; y < t.y1; ++y) {
-        std::uint64_t bits = mask.rows[static_cast<std::size_t>(y - mask.tile.y0)];
-        // Only bits of columns inside the framebuffer count.
-        const int shift = t.x0 - mask.tile.x0;
-        bits >>= shift;
-        const int w = t.width();
-        if (w < 64) bits &= (std::uint64_t{1} << w) - 1;
+    if (t.empty()) return;
+    // Only bits of columns inside the framebuffer count.
+    const int shift = t.x0 - mask.tile.x0;
+    const int w = t.width();
+    const std::uint64_t keep = w < 64 ? (std::uint64_t{1} << w) - 1 : ~std::uint64_t{0};
+    const float c[4] = {rgba.r, rgba.g, rgba.b, rgba.a};
+    const std::size_t stride = static_cast<std::size_t>(width()) * 4;
+    const std::uint64_t* rows = mask.rows.data() + (t.y0 - mask.tile.y0);
+    float* row = color_.pixel(t.x0, t.y0);
+    for (int j = 0, h = t.height(); j < h; ++j, row += stride) {
+        std::uint64_t bits = (rows[j] >> shift) & keep;
+        // Walk the runs of set bits: a triangle covers one run per row, so
+        // this is a countr_zero pair and a straight fill.
         while (bits) {
             const int i = std::countr_zero(bits);
-            bits &= bits - 1;
-            float* p = color_.pixel(t.x0 + i, y);
-            p[0] = rgba.r;
-            p[1] = rgba.g;
-            p[2] = rgba.b;
-            p[3] = rgba.a;
+            const std::uint64_t rest = ~(bits >> i);  // its first set bit ends the run
+            const int n = rest == 0 ? 64 - i : std::countr_zero(rest);
+            float* p = row + 4 * static_cast<std::size_t>(i);
+            for (int k = 0; k < n; ++k, p += 4) std::memcpy(p, c, sizeof c);
+            bits = i + n >= 64 ? 0 : bits & (~std::uint64_t{0} << (i + n));
         }
     }
 }

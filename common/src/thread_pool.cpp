@@ -1,8 +1,35 @@
 #include "rasterlab/thread_pool.hpp"
 
 #include <atomic>
+#include <chrono>
 
 namespace rasterlab {
+
+namespace {
+
+// How long a thread busy-waits for the next loop (or for the end of the
+// current one) before it blocks on a condition variable.
+constexpr std::chrono::microseconds kSpin{200};
+
+inline void cpu_relax() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#else
+    std::this_thread::yield();
+#endif
+}
+
+// Spins until done() or kSpin has passed; the clock is read every 64 rounds.
+template <class Done>
+void spin_until(Done done) {
+    const auto until = std::chrono::steady_clock::now() + kSpin;
+    for (int i = 1; !done(); ++i) {
+        cpu_relax();
+        if (i % 64 == 0 && std::chrono::steady_clock::now() > until) return;
+    }
+}
+
+}  // namespace
 
 int ThreadPool::hardware_threads() noexcept {
     const unsigned n = std::thread::hardware_concurrency();
@@ -42,7 +69,10 @@ void ThreadPool::run_items(int worker) {
 void ThreadPool::worker_main(int worker) {
     std::uint64_t seen = 0;
     for (;;) {
+        spin_until([&] { return stop_.load(std::memory_order_relaxed) || generation_.load(std::memory_order_relaxed) != seen; });
         {
+            // Taken even after a successful spin: the lock orders the loop's
+            // fields (body_, count_) before this worker reads them.
             std::unique_lock<std::mutex> lock(mutex_);
             start_cv_.wait(lock, [&] { return stop_ || generation_ != seen; });
             if (stop_) return;
@@ -71,6 +101,7 @@ void ThreadPool::parallel_for(int count, const Body& fn) {
     start_cv_.notify_all();
     run_items(0);
     std::exception_ptr error;
+    spin_until([&] { return active_.load(std::memory_order_relaxed) == 0; });
     {
         std::unique_lock<std::mutex> lock(mutex_);
         done_cv_.wait(lock, [&] { return active_ == 0; });

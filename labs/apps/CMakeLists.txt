@@ -10,6 +10,11 @@ add_executable(rasterlab_render render.cpp)
 target_link_libraries(rasterlab_render PRIVATE lab03 rasterlab_common)
 target_compile_options(rasterlab_render PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
+# rasterlab_bench [--threads N --frames N --warmup N] : times Lab 3 on the standard benchmark scene.
+add_executable(rasterlab_bench bench.cpp)
+target_link_libraries(rasterlab_bench PRIVATE lab03 rasterlab_common)
+target_compile_options(rasterlab_bench PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+
 # (rasterlab_figures is defined in the top CMakeLists.txt: it links every lab.)
 
 if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
@@ -26,4 +31,17 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   add_test(NAME common.inspect.write_benchmark
            COMMAND rasterlab_inspect --write-benchmark "${CMAKE_CURRENT_BINARY_DIR}/benchmark.glb")
   set_tests_properties(common.inspect.write_benchmark PROPERTIES LABELS common PASS_REGULAR_EXPRESSION "^wrote ")
+
+  # The apps run end to end (no timing is asserted: that is ./lab bench's job).
+  # rasterlab_bench exits 3 unless the fragment count is llvmpipe's 1,742,576.
+  add_test(NAME apps.bench.smoke COMMAND rasterlab_bench --frames 1 --warmup 0)
+  add_test(NAME apps.render.benchmark
+           COMMAND rasterlab_render --scene benchmark --width 320 --height 180 -o "${CMAKE_CURRENT_BINARY_DIR}/bench.png")
+  add_test(NAME apps.render.bad_option
+           COMMAND sh -c "\"$0\" --scene benchmark --width -3 -o x.png; [ $? -eq 2 ]" $<TARGET_FILE:rasterlab_render>)
+  add_test(NAME apps.render.missing_file
+           COMMAND sh -c "\"$0\" /nonexistent/scene.glb -o x.png 2>&1 | grep -q '/nonexistent/scene.glb'; [ $? -eq 0 ] && ! \"$0\" /nonexistent/scene.glb -o x.png 2>/dev/null"
+                   $<TARGET_FILE:rasterlab_render>)
+  set_tests_properties(apps.bench.smoke apps.render.benchmark apps.render.bad_option apps.render.missing_file
+                       PROPERTIES LABELS apps)
 endif()

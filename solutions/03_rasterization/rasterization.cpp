@@ -149,38 +149,59 @@ int cover_tile(const TriangleSetup& t, const PixelRect& tile, CoverageMask& out)
     // BEGIN SOLUTION
     out.tile = tile;
     const int h = std::min(tile.height(), kTileSize);
-    for (int j = 0; j < h; ++j) out.rows[static_cast<std::size_t>(j)] = 0;
     const PixelRect box = bounding_box(t.v, tile);
-    if (box.empty()) return 0;
+    if (box.empty()) {
+        for (int j = 0; j < h; ++j) out.rows[static_cast<std::size_t>(j)] = 0;
+        return 0;
+    }
+    // Rows outside the box are empty; rows inside are all written below.
+    const int j0 = box.y0 - tile.y0, j1 = box.y1 - tile.y0;
+    for (int j = 0; j < j0; ++j) out.rows[static_cast<std::size_t>(j)] = 0;
+    for (int j = j1; j < h; ++j) out.rows[static_cast<std::size_t>(j)] = 0;
     const std::int64_t half = kSubpixelOne / 2;
     const std::int64_t cx = box.x0 * kSubpixelOne + half, cy = box.y0 * kSubpixelOne + half;
-    // Row start values at the first centre, with the fill rule folded in as a bias.
-    std::array<std::int64_t, 3> row{}, dx{}, dy{};
+    const int w = box.width();
+    // Row start values at the first centre, with the fill rule folded in as a bias
+    // (E + bias >= 0 <=> covered, for integers).
+    std::array<std::int64_t, 3> row{}, dx{}, dy{}, last{};
     for (std::size_t i = 0; i < 3; ++i) {
         const Edge& e = t.edge[i];
         row[i] = e.a * cx + e.b * cy + e.c + (e.top_left ? 0 : -1);
         dx[i] = e.a * kSubpixelOne;
         dy[i] = e.b * kSubpixelOne;
+        last[i] = dx[i] * (w - 1);  // E at the last pixel of a row minus E at the first
     }
+    // Per row, E_k(i) = row_k + i*dx_k is linear in the pixel index i, so the
+    // pixels with all three >= 0 form one run [lo, hi): each edge with dx > 0
+    // bounds it on the left, each with dx < 0 on the right. Solving for the
+    // bound is one exact integer division, and only for an edge that actually
+    // crosses the row inside the box; the run is then set with shifts. This is
+    // the same test as stepping pixel by pixel, just not done pixel by pixel.
     int covered = 0;
-    const int w = box.width();
     const int shift = box.x0 - tile.x0;
-    for (int y = box.y0; y < box.y1; ++y) {
-        std::int64_t e0 = row[0], e1 = row[1], e2 = row[2];
-        std::uint64_t bits = 0;
-        for (int i = 0; i < w; ++i) {
-            // All three ≥ 0 ⇔ the OR of them has no sign bit.
-            if ((e0 | e1 | e2) >= 0) bits |= std::uint64_t{1} << i;
-            e0 += dx[0];
-            e1 += dx[1];
-            e2 += dx[2];
+    for (int j = j0; j < j1; ++j) {
+        std::int64_t lo = 0, hi = w;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const std::int64_t e = row[k], d = dx[k];
+            if (d > 0) {
+                // First i with e + i*d >= 0: ceil(-e / d) when e < 0.
+                if (e < 0) lo = std::max(lo, (-e + d - 1) / d);
+            } else if (d < 0) {
+                // Last i with e + i*d >= 0: floor(e / -d); none when e < 0.
+                if (e < 0) hi = 0;
+                else if (e + last[k] < 0) hi = std::min(hi, e / -d + 1);
+            } else if (e < 0) {
+                hi = 0;  // a horizontal edge with the whole row outside it
+            }
+            row[k] += dy[k];
         }
-        bits <<= shift;
-        out.rows[static_cast<std::size_t>(y - tile.y0)] = bits;
-        covered += std::popcount(bits);
-        row[0] += dy[0];
-        row[1] += dy[1];
-        row[2] += dy[2];
+        std::uint64_t bits = 0;
+        if (lo < hi) {
+            const int n = static_cast<int>(hi - lo);
+            bits = (n == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1) << (lo + shift);
+            covered += n;
+        }
+        out.rows[static_cast<std::size_t>(j)] = bits;
     }
     return covered;
     // END SOLUTION

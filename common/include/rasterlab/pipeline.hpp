@@ -65,8 +65,15 @@ private:
 // worker), writing only pixels of tile_rect.
 template <class Fn>
 void for_each_tile(ThreadPool& pool, const TileGrid& grid, const Binner& bins, Fn&& fn) {
-    const ThreadPool::Body body = [&](int tile, int worker) {
-        fn(grid.rect(tile), bins.bin(tile), worker);
+    // The lambda captures one pointer, so std::function stores it in place:
+    // no heap allocation per frame.
+    struct Ctx {
+        const TileGrid& grid;
+        const Binner& bins;
+        Fn& fn;
+    } ctx{grid, bins, fn};
+    const ThreadPool::Body body = [c = &ctx](int tile, int worker) {
+        c->fn(c->grid.rect(tile), c->bins.bin(tile), worker);
     };
     pool.parallel_for(grid.count(), body);
 }

@@ -9,6 +9,10 @@
 // `worker` is in [0, size()) and indexes per-worker scratch memory; the calling
 // thread takes part as worker 0.
 //
+// Between loops a worker spins for a short while (kSpin) before it sleeps:
+// a frame runs several short loops back to back, and waking a sleeping thread
+// (on a VM: a halted virtual CPU) can cost more than a whole loop.
+//
 // The first exception thrown by fn is rethrown by parallel_for in the calling
 // thread after every worker has stopped (the remaining items are skipped).
 #include <atomic>
@@ -44,9 +48,11 @@ private:
     std::vector<std::thread> threads_;
     std::mutex mutex_;
     std::condition_variable start_cv_, done_cv_;
-    std::uint64_t generation_ = 0;  // bumped for every parallel_for
-    int active_ = 0;                // workers still inside the current loop
-    bool stop_ = false;
+    // Written under mutex_ (so the condition variables work); atomic so that
+    // a worker (or the caller) can first spin on them without the lock.
+    std::atomic<std::uint64_t> generation_{0};  // bumped for every parallel_for
+    std::atomic<int> active_{0};                // workers still inside the current loop
+    std::atomic<bool> stop_{false};
 
     // The current loop (valid while active_ > 0 or the caller runs items).
     const Body* body_ = nullptr;
