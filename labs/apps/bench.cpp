@@ -19,7 +19,6 @@
 // fragment count is not llvmpipe's 1,742,576 (the coverage is wrong, so the
 // time means nothing).
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -32,6 +31,7 @@
 
 #include "03_rasterization/scene_draws.hpp"
 #include "rasterlab/error.hpp"
+#include "rasterlab/options.hpp"
 #include "rasterlab/procedural.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/thread_pool.hpp"
@@ -47,18 +47,6 @@ struct Args {
     int threads = 0, frames = 20, warmup = 3;
 };
 
-struct OptionError {
-    std::string message;
-};
-
-int parse_int(std::string_view opt, std::string_view text, int lo, int hi) {
-    int v = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (ec != std::errc() || end != text.data() + text.size())
-        throw OptionError{fmt::format("{}: '{}' is not an integer", opt, text)};
-    if (v < lo || v > hi) throw OptionError{fmt::format("{}: {} is outside {}..{}", opt, v, lo, hi)};
-    return v;
-}
 
 Args parse(int argc, char** argv) {
     Args a;
@@ -68,9 +56,9 @@ Args parse(int argc, char** argv) {
             if (i + 1 >= argc) throw OptionError{fmt::format("{}: needs a value", arg)};
             return argv[++i];
         };
-        if (arg == "--threads") a.threads = parse_int(arg, value(), 1, 256);
-        else if (arg == "--frames") a.frames = parse_int(arg, value(), 1, 100000);
-        else if (arg == "--warmup") a.warmup = parse_int(arg, value(), 0, 100000);
+        if (arg == "--threads") a.threads = parse_int_option(arg, value(), 1, 256);
+        else if (arg == "--frames") a.frames = parse_int_option(arg, value(), 1, 100000);
+        else if (arg == "--warmup") a.warmup = parse_int_option(arg, value(), 0, 100000);
         else if (arg == "-h" || arg == "--help") throw OptionError{""};
         else throw OptionError{fmt::format("{}: unknown option", arg)};
     }

@@ -15,7 +15,6 @@
 //
 // Bad options: one line naming the option and the reason, exit 2.
 // Bad files (unreadable scene, unwritable output): one line naming the file, exit 1.
-#include <charconv>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -25,6 +24,7 @@
 
 #include "03_rasterization/scene_draws.hpp"
 #include "rasterlab/error.hpp"
+#include "rasterlab/options.hpp"
 #include "rasterlab/gltf.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/pipeline.hpp"
@@ -43,18 +43,6 @@ struct Args {
     bool explain = false, stats = false;
 };
 
-struct OptionError {
-    std::string message;
-};
-
-int parse_int(std::string_view opt, std::string_view text, int lo, int hi) {
-    int v = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (ec != std::errc() || end != text.data() + text.size())
-        throw OptionError{fmt::format("{}: '{}' is not an integer", opt, text)};
-    if (v < lo || v > hi) throw OptionError{fmt::format("{}: {} is outside {}..{}", opt, v, lo, hi)};
-    return v;
-}
 
 Args parse(int argc, char** argv) {
     Args a;
@@ -65,10 +53,10 @@ Args parse(int argc, char** argv) {
             return argv[++i];
         };
         if (arg == "-o" || arg == "--output") a.output = value();
-        else if (arg == "--width") a.options.width = parse_int(arg, value(), 1, 16384);
-        else if (arg == "--height") a.options.height = parse_int(arg, value(), 1, 16384);
-        else if (arg == "--camera") a.options.camera = parse_int(arg, value(), 0, 1 << 20);
-        else if (arg == "--threads") a.options.threads = parse_int(arg, value(), 1, 256);
+        else if (arg == "--width") a.options.width = parse_int_option(arg, value(), 1, 16384);
+        else if (arg == "--height") a.options.height = parse_int_option(arg, value(), 1, 16384);
+        else if (arg == "--camera") a.options.camera = parse_int_option(arg, value(), 0, 1 << 20);
+        else if (arg == "--threads") a.options.threads = parse_int_option(arg, value(), 1, 256);
         else if (arg == "--cull") {
             const std::string_view v = value();
             if (v == "back") a.options.cull = CullMode::back;
