@@ -29,7 +29,7 @@ function(rasterlab_lab_is_student NUM OUT)
 endfunction()
 
 function(rasterlab_add_lab NUM TOPIC)
-  cmake_parse_arguments(LAB "" "" "DEPENDS" ${ARGN})
+  cmake_parse_arguments(LAB "" "" "DEPENDS;LINK" ${ARGN})
   set(dir "${NUM}_${TOPIC}")
   rasterlab_lab_is_student(${NUM} student)
   # The body files: named by the reference when it exists.
@@ -65,6 +65,11 @@ function(rasterlab_add_lab NUM TOPIC)
   foreach(dep IN LISTS LAB_DEPENDS)
     target_link_libraries(lab${NUM} PUBLIC lab${dep})
   endforeach()
+  # Third-party libraries the lab's bodies use (e.g. OpenCV's DFT in lab 4).
+  # PUBLIC, so tests and figures of the lab may check against them too.
+  if(LAB_LINK)
+    target_link_libraries(lab${NUM} PUBLIC ${LAB_LINK})
+  endif()
   if(student)
     target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STUDENT_WARNINGS})
   else()
