@@ -66,6 +66,7 @@ rasterlab_add_lab(03 rasterization DEPENDS 02)
 rasterlab_add_lab(04 antialiasing DEPENDS 03 LINK ${OpenCV_LIBS})
 rasterlab_add_lab(05 visibility DEPENDS 04)
 rasterlab_add_lab(06 shading DEPENDS 05)
+rasterlab_add_lab(07 textures DEPENDS 06)
 
 if(EXISTS "${CMAKE_SOURCE_DIR}/labs/apps/CMakeLists.txt")
   add_subdirectory(labs/apps)
