@@ -1,13 +1,22 @@
 #pragma once
 // Lab 3's frame: how your functions are called (read it; you do not edit it).
 //
-// FlatRenderer draws triangle lists with one flat colour per draw, no depth
-// test (Lab 5 adds it): per triangle, in submission order,
+// Two parts, so later labs reuse the first:
+//
+// FrontEnd — per triangle, in submission order,
 //   clip_triangle (T1) → fan → to_screen (T2) → snap (T3) → setup_triangle (T5)
-//   → bounding_box on the screen (T4) for binning;
-// then, tiles in parallel (common's pipeline), per triangle of the tile's bin in
-// order: cover_tile (T6) → colour writes. A render is bit-identical at any
-// number of threads: every tile is drawn by one worker, in submission order.
+//   → bounding_box on the screen (T4) → binning into 64×64 tiles (common).
+// It keeps, per emitted (set-up) triangle: its TriangleSetup and screen box, the
+// draw it came from and its triangle index in that draw, and — only when asked
+// (FrontEndOptions::keep_vertices; flat colour does not need them) — its three
+// ScreenVertex and their barycentric weights w.r.t. the original triangle.
+//
+// FlatRenderer = FrontEnd + a flat tile stage: tiles in parallel (common's
+// pipeline), per triangle of the tile's bin in order: cover_tile (T6) → colour
+// writes. A render is bit-identical at any number of threads: every tile is
+// drawn by one worker, in submission order. (Lab 4's SampleRenderer,
+// labs/04_antialiasing/sample_draw.hpp, is the same FrontEnd + a tile stage
+// with several samples per pixel.)
 //
 // Clip and setup run in parallel too, over ranges of vertices and of
 // triangles; each range keeps its own list and the lists are joined in order,
@@ -18,6 +27,7 @@
 // Storage grows to the largest frame seen and is then reused: a steady stream
 // of frames allocates nothing.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -43,74 +53,95 @@ struct DrawCall {
     glm::vec4 color{1.0f};
 };
 
-class FlatRenderer {
-public:
-    explicit FlatRenderer(int threads = 0) : pool_(threads) {}
-    int threads() const noexcept { return pool_.size(); }
+// The vertices of one emitted triangle (after clipping and fanning): on screen
+// (x, y unsnapped pixels, z = NDC z, inv_w = 1/w) and, for each, its weights
+// w.r.t. the ORIGINAL triangle's vertices (identity when it was not clipped).
+// An attribute at emitted vertex k is bary[k].x·A(a) + bary[k].y·A(b) + bary[k].z·A(c).
+struct TriangleVertices {
+    std::array<ScreenVertex, 3> v{};
+    std::array<Vec3, 3> bary{Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+};
 
-    // Draws into fb (not cleared here). Adds times and counters to `report`.
-    void render(std::span<const DrawCall> draws, CullMode cull, Framebuffer& fb, RunReport& report) {
+struct FrontEndOptions {
+    CullMode cull = CullMode::back;
+    // Boxes (and so bins) are grown by this many fixed units on every side: a
+    // sample offset from the pixel centre of up to `box_margin` units in x and y
+    // can then still only fall in a pixel of the box. 0 = pixel centres only.
+    std::int64_t box_margin = 0;
+    // Keep TriangleVertices per emitted triangle (depth, interpolation).
+    bool keep_vertices = false;
+};
+
+class FrontEnd {
+public:
+    // Vertex stage, clip, fan, snap, setup, boxes (stage "clip + setup"), then
+    // binning (stage "binning") for a width × height target.
+    void run(ThreadPool& pool, std::span<const DrawCall> draws, int width, int height, const FrontEndOptions& options,
+             RunReport& report) {
         draws_ = draws;
-        cull_ = cull;
-        width_ = fb.width();
-        height_ = fb.height();
+        opt_ = options;
+        width_ = width;
+        height_ = height;
         guard_ = guard_band(width_, height_);
-        Counters total;
+        total_ = Counters{};
         {
             ScopedStage stage(report, "clip + setup");
             plan_jobs();
             // 1. Vertex stage, in parallel over vertex ranges: clip position,
             //    outcode and (for vertices inside every plane) the snapped
             //    screen position, once per vertex rather than once per use.
-            pool_.parallel_for(static_cast<int>(vjobs_.size()), [self = this](int job, int) { self->run_vertices(job); });
+            pool.parallel_for(static_cast<int>(vjobs_.size()), [self = this](int job, int) { self->run_vertices(job); });
             // 2. Triangles, in parallel over ranges; each range writes its own
             //    list, so the order is still the submission order.
-            pool_.parallel_for(static_cast<int>(tjobs_.size()), [self = this](int job, int) { self->run_triangles(job); });
+            pool.parallel_for(static_cast<int>(tjobs_.size()), [self = this](int job, int) { self->run_triangles(job); });
             // 3. Concatenate the lists in order (offsets first, then copies in parallel).
             std::size_t n = 0;
             for (TriangleJob& j : tjobs_) {
                 j.offset = n;
                 n += j.tris.size();
-                total += j.counters;
+                total_ += j.counters;
             }
             tris_.resize(n);
             boxes_.resize(n);
-            colors_.resize(n);
-            pool_.parallel_for(static_cast<int>(tjobs_.size()), [self = this](int job, int) { self->gather(job); });
+            draw_.resize(n);
+            prim_.resize(n);
+            verts_.resize(opt_.keep_vertices ? n : 0);
+            pool.parallel_for(static_cast<int>(tjobs_.size()), [self = this](int job, int) { self->gather(job); });
         }
         {
             ScopedStage stage(report, "binning");
             grid_ = TileGrid(width_, height_);
             bins_.build(grid_, boxes_);
         }
-        long long fragments = 0;
-        {
-            ScopedStage stage(report, "raster");
-            const std::size_t workers = static_cast<std::size_t>(pool_.size());
-            if (scratch_.size() < workers) scratch_.resize(workers);
-            for (Scratch& s : scratch_) s.fragments = 0;
-            Framebuffer* target = &fb;
-            for_each_tile(pool_, grid_, bins_, [self = this, target](const PixelRect& tile, std::span<const std::uint32_t> bin, int worker) {
-                Scratch& s = self->scratch_[static_cast<std::size_t>(worker)];
-                for (const std::uint32_t i : bin) {
-                    const int n = cover_tile(self->tris_[i], tile, s.mask);
-                    if (n == 0) continue;
-                    s.fragments += n;
-                    target->write(s.mask, self->colors_[i]);
-                }
-            });
-            for (std::size_t w = 0; w < workers; ++w) fragments += scratch_[w].fragments;
-        }
-        report.add_count("triangles in", total.in);
-        report.add_count("triangles clipped (partly visible)", total.clipped);
-        report.add_count("triangles outside the view volume", total.outside);
-        report.add_count("triangles culled (back faces)", total.culled);
-        report.add_count("triangles of zero area (after snapping)", total.degenerate);
-        report.add_count("triangles off screen", total.offscreen);
+    }
+
+    // The triangle counters of the last run, and the bin entries.
+    void add_counts(RunReport& report) const {
+        report.add_count("triangles in", total_.in);
+        report.add_count("triangles clipped (partly visible)", total_.clipped);
+        report.add_count("triangles outside the view volume", total_.outside);
+        report.add_count("triangles culled (back faces)", total_.culled);
+        report.add_count("triangles of zero area (after snapping)", total_.degenerate);
+        report.add_count("triangles off screen", total_.offscreen);
         report.add_count("triangles rasterized", static_cast<long long>(tris_.size()));
         report.add_count("bin entries", static_cast<long long>(bins_.entries()));
-        report.add_count("fragments", fragments);
     }
+
+    // Emitted triangles of the last run, in submission order.
+    std::size_t size() const noexcept { return tris_.size(); }
+    const TriangleSetup& setup(std::size_t i) const noexcept { return tris_[i]; }
+    const PixelRect& box(std::size_t i) const noexcept { return boxes_[i]; }
+    std::uint32_t draw_index(std::size_t i) const noexcept { return draw_[i]; }
+    std::uint32_t triangle_index(std::size_t i) const noexcept { return prim_[i]; }  // within its draw
+    // Only when run with keep_vertices (otherwise nullptr).
+    const TriangleVertices* vertices(std::size_t i) const noexcept {
+        return opt_.keep_vertices ? &verts_[i] : nullptr;
+    }
+    std::span<const DrawCall> draws() const noexcept { return draws_; }
+    const TileGrid& grid() const noexcept { return grid_; }
+    const Binner& bins() const noexcept { return bins_; }
+    int width() const noexcept { return width_; }
+    int height() const noexcept { return height_; }
 
 private:
     // Work is cut into ranges of this many vertices / triangles. The output
@@ -135,11 +166,9 @@ private:
         std::size_t draw = 0, begin = 0, end = 0, offset = 0;
         std::vector<TriangleSetup> tris;
         std::vector<PixelRect> boxes;
+        std::vector<std::uint32_t> prims;
+        std::vector<TriangleVertices> verts;
         Counters counters;
-    };
-    struct alignas(64) Scratch {  // one per worker; aligned so workers do not share cache lines
-        CoverageMask mask;
-        long long fragments = 0;
     };
 
     void plan_jobs() {
@@ -164,12 +193,14 @@ private:
         clip_.resize(vertices);
         snapped_.resize(vertices);
         outcode_.resize(vertices);
+        screen_.resize(opt_.keep_vertices ? vertices : 0);
     }
 
     void run_vertices(int job) {
         const VertexJob& j = vjobs_[static_cast<std::size_t>(job)];
         const DrawCall& d = draws_[j.draw];
         const double g = guard_;
+        const bool keep = opt_.keep_vertices;
         for (std::size_t i = j.begin; i < j.end; ++i) {
             const std::size_t o = base_[j.draw] + i;
             const Vec4 p = d.mvp * glm::dvec4(glm::dvec3(d.positions[i]), 1.0);
@@ -187,43 +218,64 @@ private:
             if (code == 0) {
                 const ScreenVertex sv = to_screen(p, width_, height_);
                 snapped_[o] = snap(Vec2(sv.x, sv.y));
+                if (keep) screen_[o] = sv;
             }
         }
     }
 
     // Setup and screen box of one snapped triangle; appended to the job's lists.
-    void emit(TriangleJob& j, const std::array<FixedVec2, 3>& v) {
+    // Returns whether it was kept.
+    bool emit(TriangleJob& j, const std::array<FixedVec2, 3>& v, std::uint32_t prim) {
         TriangleSetup ts;
-        if (!setup_triangle(v, cull_, ts)) {
+        if (!setup_triangle(v, opt_.cull, ts)) {
             // Only for the counters: a back face has non-zero area.
             const std::int64_t area2 = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[1].y - v[0].y) * (v[2].x - v[0].x);
-            ++(cull_ == CullMode::back && area2 != 0 ? j.counters.culled : j.counters.degenerate);
-            return;
+            ++(opt_.cull == CullMode::back && area2 != 0 ? j.counters.culled : j.counters.degenerate);
+            return false;
         }
-        const PixelRect box = bounding_box(v, PixelRect{0, 0, width_, height_});
+        PixelRect box;
+        if (opt_.box_margin == 0) {
+            box = bounding_box(v, PixelRect{0, 0, width_, height_});
+        } else {
+            // The pixels whose centre ± margin can fall in the triangle's box.
+            const std::int64_t m = opt_.box_margin;
+            const FixedVec2 lo{std::min({v[0].x, v[1].x, v[2].x}) - m, std::min({v[0].y, v[1].y, v[2].y}) - m};
+            const FixedVec2 hi{std::max({v[0].x, v[1].x, v[2].x}) + m, std::max({v[0].y, v[1].y, v[2].y}) + m};
+            box = bounding_box({lo, hi, lo}, PixelRect{0, 0, width_, height_});
+        }
         if (box.empty()) {
             ++j.counters.offscreen;
-            return;
+            return false;
         }
         j.tris.push_back(ts);
         j.boxes.push_back(box);
+        j.prims.push_back(prim);
+        return true;
     }
 
     void run_triangles(int job) {
         TriangleJob& j = tjobs_[static_cast<std::size_t>(job)];
         j.tris.clear();
         j.boxes.clear();
+        j.prims.clear();
+        j.verts.clear();
         j.counters = Counters{};
         j.counters.in = static_cast<long long>(j.end - j.begin);
         const DrawCall& d = draws_[j.draw];
         const std::size_t base = base_[j.draw];
+        const bool keep = opt_.keep_vertices;
         for (std::size_t t = j.begin; t < j.end; ++t) {
             const std::size_t ia = base + d.indices[3 * t], ib = base + d.indices[3 * t + 1],
                               ic = base + d.indices[3 * t + 2];
+            const std::uint32_t prim = static_cast<std::uint32_t>(t);
             if ((outcode_[ia] | outcode_[ib] | outcode_[ic]) == 0) {
                 // Inside every plane: clip_triangle (T1) would return it
                 // unchanged, so it is skipped (the common case by far).
-                emit(j, {snapped_[ia], snapped_[ib], snapped_[ic]});
+                if (emit(j, {snapped_[ia], snapped_[ib], snapped_[ic]}, prim) && keep) {
+                    TriangleVertices tv;
+                    tv.v = {screen_[ia], screen_[ib], screen_[ic]};
+                    j.verts.push_back(tv);
+                }
                 continue;
             }
             const ClipPolygon poly = clip_triangle(clip_[ia], clip_[ib], clip_[ic], guard_);
@@ -234,41 +286,102 @@ private:
             if (poly.count != 3 || poly.v[0].bary != Vec3(1, 0, 0) || poly.v[1].bary != Vec3(0, 1, 0))
                 ++j.counters.clipped;
             std::array<FixedVec2, kMaxClipVertices> s{};
+            std::array<ScreenVertex, kMaxClipVertices> sv{};
             for (int k = 0; k < poly.count; ++k) {
-                const ScreenVertex sv = to_screen(poly.v[static_cast<std::size_t>(k)].clip, width_, height_);
-                s[static_cast<std::size_t>(k)] = snap(Vec2(sv.x, sv.y));
+                const std::size_t uk = static_cast<std::size_t>(k);
+                sv[uk] = to_screen(poly.v[uk].clip, width_, height_);
+                s[uk] = snap(Vec2(sv[uk].x, sv[uk].y));
             }
             // A convex polygon: fan around vertex 0, keeping its winding.
-            for (int k = 1; k + 1 < poly.count; ++k)
-                emit(j, {s[0], s[static_cast<std::size_t>(k)], s[static_cast<std::size_t>(k + 1)]});
+            for (int k = 1; k + 1 < poly.count; ++k) {
+                const std::size_t k1 = static_cast<std::size_t>(k), k2 = static_cast<std::size_t>(k + 1);
+                if (emit(j, {s[0], s[k1], s[k2]}, prim) && keep) {
+                    TriangleVertices tv;
+                    tv.v = {sv[0], sv[k1], sv[k2]};
+                    tv.bary = {poly.v[0].bary, poly.v[k1].bary, poly.v[k2].bary};
+                    j.verts.push_back(tv);
+                }
+            }
         }
     }
 
     void gather(int job) {
         const TriangleJob& j = tjobs_[static_cast<std::size_t>(job)];
-        std::copy(j.tris.begin(), j.tris.end(), tris_.begin() + static_cast<std::ptrdiff_t>(j.offset));
-        std::copy(j.boxes.begin(), j.boxes.end(), boxes_.begin() + static_cast<std::ptrdiff_t>(j.offset));
-        std::fill_n(colors_.begin() + static_cast<std::ptrdiff_t>(j.offset), j.tris.size(), draws_[j.draw].color);
+        const auto at = static_cast<std::ptrdiff_t>(j.offset);
+        std::copy(j.tris.begin(), j.tris.end(), tris_.begin() + at);
+        std::copy(j.boxes.begin(), j.boxes.end(), boxes_.begin() + at);
+        std::copy(j.prims.begin(), j.prims.end(), prim_.begin() + at);
+        std::fill_n(draw_.begin() + at, j.tris.size(), static_cast<std::uint32_t>(j.draw));
+        if (opt_.keep_vertices) std::copy(j.verts.begin(), j.verts.end(), verts_.begin() + at);
     }
 
-    ThreadPool pool_;
-    // The frame being drawn (valid during render()).
+    // The frame being drawn (valid during run() and until the next one).
     std::span<const DrawCall> draws_;
-    CullMode cull_ = CullMode::back;
+    FrontEndOptions opt_;
     int width_ = 0, height_ = 0;
     double guard_ = 1.0;
+    Counters total_;
     // Storage kept between frames.
     std::vector<VertexJob> vjobs_;
     std::vector<TriangleJob> tjobs_;
     std::vector<std::size_t> base_;  // first vertex of each draw in the arrays below
     std::vector<Vec4> clip_;
     std::vector<FixedVec2> snapped_;
+    std::vector<ScreenVertex> screen_;  // only with keep_vertices
     std::vector<std::uint32_t> outcode_;
     TileGrid grid_;
     Binner bins_;
     std::vector<TriangleSetup> tris_;
     std::vector<PixelRect> boxes_;
-    std::vector<glm::vec4> colors_;
+    std::vector<std::uint32_t> draw_, prim_;
+    std::vector<TriangleVertices> verts_;
+};
+
+class FlatRenderer {
+public:
+    explicit FlatRenderer(int threads = 0) : pool_(threads) {}
+    int threads() const noexcept { return pool_.size(); }
+
+    // Draws into fb (not cleared here). Adds times and counters to `report`.
+    void render(std::span<const DrawCall> draws, CullMode cull, Framebuffer& fb, RunReport& report) {
+        FrontEndOptions options;
+        options.cull = cull;
+        front_.run(pool_, draws, fb.width(), fb.height(), options, report);
+        long long fragments = 0;
+        {
+            ScopedStage stage(report, "raster");
+            colors_.resize(draws.size());
+            for (std::size_t d = 0; d < draws.size(); ++d) colors_[d] = draws[d].color;
+            const std::size_t workers = static_cast<std::size_t>(pool_.size());
+            if (scratch_.size() < workers) scratch_.resize(workers);
+            for (Scratch& s : scratch_) s.fragments = 0;
+            Framebuffer* target = &fb;
+            for_each_tile(pool_, front_.grid(), front_.bins(),
+                          [self = this, target](const PixelRect& tile, std::span<const std::uint32_t> bin, int worker) {
+                              Scratch& s = self->scratch_[static_cast<std::size_t>(worker)];
+                              const FrontEnd& fe = self->front_;
+                              for (const std::uint32_t i : bin) {
+                                  const int n = cover_tile(fe.setup(i), tile, s.mask);
+                                  if (n == 0) continue;
+                                  s.fragments += n;
+                                  target->write(s.mask, self->colors_[fe.draw_index(i)]);
+                              }
+                          });
+            for (std::size_t w = 0; w < workers; ++w) fragments += scratch_[w].fragments;
+        }
+        front_.add_counts(report);
+        report.add_count("fragments", fragments);
+    }
+
+private:
+    struct alignas(64) Scratch {  // one per worker; aligned so workers do not share cache lines
+        CoverageMask mask;
+        long long fragments = 0;
+    };
+
+    ThreadPool pool_;
+    FrontEnd front_;
+    std::vector<glm::vec4> colors_;  // per draw
     std::vector<Scratch> scratch_;
 };
 
