@@ -1,0 +1,154 @@
+// Lab5.T3: the per-tile depth test, against a brute-force reference written
+// from the contract's formula, and the z-buffer's defining properties: the
+// nearest surface wins per pixel, whatever the submission order.
+#include <catch2/catch.hpp>
+
+#include <numeric>
+#include <random>
+
+#include "lab05_util.hpp"
+
+using namespace lab5test;
+
+namespace {
+
+// The contract, per pixel, with no loop tricks.
+float sample_depth(const DepthPlane& p, FixedVec2 off, const PixelRect& tile, int x, int y) {
+    const double sy = y + 0.5 + off.y / 256.0;
+    const double R = (p.d0 + p.b * (sy - p.y0)) + p.a * ((tile.x0 + 0.5 + off.x / 256.0) - p.x0);
+    const float dz = static_cast<float>(R) + static_cast<float>(p.a) * static_cast<float>(x - tile.x0);
+    return std::clamp(dz, 0.0f, 1.0f);
+}
+
+struct Case {
+    DepthPlane plane;
+    FixedVec2 off;
+    CoverageMask mask;
+    std::vector<float> depth;
+};
+
+Case random_case(std::mt19937& rng, int w, int h, const PixelRect& tile) {
+    std::uniform_real_distribution<double> u(0, 1), g(-0.02, 0.02);
+    std::uniform_int_distribution<int> o(-128, 127);
+    Case c;
+    c.plane = {g(rng), g(rng), tile.x0 + 30 * u(rng), tile.y0 + 30 * u(rng), u(rng)};
+    c.off = {o(rng), o(rng)};
+    c.mask.tile = tile;
+    for (int j = 0; j < tile.height(); ++j) {
+        std::uint64_t r = (std::uint64_t(rng()) << 32) ^ rng();
+        if (j % 7 == 3) r = ~std::uint64_t{0};   // full rows
+        if (j % 11 == 5) r = 0;                  // empty rows
+        if (tile.width() < 64) r &= (std::uint64_t{1} << tile.width()) - 1;
+        c.mask.rows[static_cast<std::size_t>(j)] = r;
+    }
+    c.depth.resize(static_cast<std::size_t>(w) * h);
+    for (float& d : c.depth) d = static_cast<float>(u(rng));
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("lab5.ztest.matches_per_pixel_reference", "[lab05][points:6]") {
+    std::mt19937 rng(55);
+    const int w = 150, h = 100;
+    for (const PixelRect tile : {PixelRect{0, 0, 64, 64}, PixelRect{64, 64, 128, 100}, PixelRect{128, 0, 150, 64}}) {
+        for (int rep = 0; rep < 20; ++rep) {
+            Case c = random_case(rng, w, h, tile);
+            std::vector<float> expected_depth = c.depth;
+            CoverageMask expected = c.mask;
+            int expected_left = 0;
+            for (int y = tile.y0; y < tile.y1; ++y)
+                for (int x = tile.x0; x < tile.x1; ++x) {
+                    if (!c.mask.covered(x, y)) continue;
+                    const float d = sample_depth(c.plane, c.off, tile, x, y);
+                    float& s = expected_depth[static_cast<std::size_t>(y) * w + x];
+                    if (d < s) {
+                        s = d;
+                        ++expected_left;
+                    } else {
+                        expected.rows[static_cast<std::size_t>(y - tile.y0)] &= ~(std::uint64_t{1} << (x - tile.x0));
+                    }
+                }
+            const int left = depth_test_tile(c.plane, c.off, c.mask, DepthTarget{c.depth.data(), w, h}, true);
+            CHECK(left == expected_left);
+            CHECK(c.mask.rows == expected.rows);
+            CHECK(c.depth == expected_depth);
+        }
+    }
+}
+
+TEST_CASE("lab5.ztest.write_false_and_equal_depth", "[lab05][points:3]") {
+    const int w = 64, h = 64;
+    std::vector<float> depth(static_cast<std::size_t>(w) * h, kDepthClear);
+    const DepthPlane flat{0, 0, 0, 0, 0.5};
+    CoverageMask m;
+    m.tile = {0, 0, 64, 64};
+    m.rows.fill(~std::uint64_t{0});
+    // write = false: everything passes against the clear value, nothing is stored.
+    CHECK(depth_test_tile(flat, FixedVec2{0, 0}, m, DepthTarget{depth.data(), w, h}, false) == 64 * 64);
+    CHECK(std::all_of(depth.begin(), depth.end(), [](float d) { return d == kDepthClear; }));
+    // Stored now; the same depth again fails (LESS), the bits are cleared.
+    m.rows.fill(~std::uint64_t{0});
+    CHECK(depth_test_tile(flat, FixedVec2{0, 0}, m, DepthTarget{depth.data(), w, h}, true) == 64 * 64);
+    CHECK(std::all_of(depth.begin(), depth.end(), [](float d) { return d == 0.5f; }));
+    m.rows.fill(~std::uint64_t{0});
+    CHECK(depth_test_tile(flat, FixedVec2{0, 0}, m, DepthTarget{depth.data(), w, h}, true) == 0);
+    CHECK(m.count() == 0);
+    // Depth beyond [0, 1] is clamped: a plane at −3 stores 0, one at 7 stores 1 (and fails against 1).
+    std::vector<float> d2(static_cast<std::size_t>(w) * h, kDepthClear);
+    m.rows.fill(1);
+    CHECK(depth_test_tile(DepthPlane{0, 0, 0, 0, 7.0}, FixedVec2{0, 0}, m, DepthTarget{d2.data(), w, h}, true) == 0);
+    m.rows.fill(1);
+    CHECK(depth_test_tile(DepthPlane{0, 0, 0, 0, -3.0}, FixedVec2{0, 0}, m, DepthTarget{d2.data(), w, h}, true) == 64);
+    CHECK(d2[0] == 0.0f);
+}
+
+TEST_CASE("lab5.ztest.touches_only_the_mask", "[lab05][points:2]") {
+    // A 200x130 target filled with a canary; a tile in the middle; only the
+    // mask's pixels may change.
+    const int w = 200, h = 130;
+    std::vector<float> depth(static_cast<std::size_t>(w) * h, 0.75f);
+    const PixelRect tile{64, 64, 128, 128};
+    CoverageMask m;
+    m.tile = tile;
+    for (int j = 0; j < 64; ++j) m.rows[static_cast<std::size_t>(j)] = j % 2 ? 0xF0F0F0F0F0F0F0F0ull : 0x8000000000000001ull;
+    const CoverageMask before = m;
+    const int left = depth_test_tile(DepthPlane{0, 0, 0, 0, 0.25}, FixedVec2{0, 0}, m, DepthTarget{depth.data(), w, h}, true);
+    CHECK(left == before.count());
+    CHECK(m.rows == before.rows);
+    long long changed = 0, wrong = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float d = depth[static_cast<std::size_t>(y) * w + x];
+            if (d != 0.75f) ++changed;
+            if ((d == 0.25f) != before.covered(x, y)) ++wrong;
+        }
+    CHECK(changed == before.count());
+    CHECK(wrong == 0);
+}
+
+TEST_CASE("lab5.zbuffer.nearest_wins_in_any_order", "[lab05][points:6]") {
+    // Random overlapping triangles at random tilts (they interpenetrate): the
+    // z-buffer's picture equals the per-pixel nearest surface (reference), and
+    // is the same for every one of 12 random submission orders.
+    const int w = 100, h = 80;
+    std::mt19937 rng(505);
+    std::uniform_real_distribution<double> x(-10, 110), y(-10, 90), z(-0.9, 0.9);
+    std::vector<STri> tris;
+    for (int i = 0; i < 14; ++i) tris.push_back({{glm::dvec3(x(rng), y(rng), z(rng)), glm::dvec3(x(rng), y(rng), z(rng)),
+                                                  glm::dvec3(x(rng), y(rng), z(rng))}});
+    const std::vector<int> ref = reference_owner(tris, w, h);
+    std::vector<int> order(tris.size());
+    std::iota(order.begin(), order.end(), 0);
+    const std::vector<int> first = zbuffer_owner(tris, order, w, h);
+    long long ties = 0, covered = 0;
+    for (int o : ref) ties += o == -2, covered += o >= 0;
+    CHECK(ties < 40);  // the scene has few near-ties: the comparison means something
+    CHECK(covered > 3000);
+    CHECK(differing(first, ref) == 0);
+    for (int rep = 0; rep < 12; ++rep) {
+        std::shuffle(order.begin(), order.end(), rng);
+        INFO("permutation " << rep);
+        CHECK(zbuffer_owner(tris, order, w, h) == first);
+    }
+}
