@@ -1,0 +1,56 @@
+#pragma once
+// Helpers shared by the lab 7 tests (public and hidden): small textures built
+// from formulas, so every expected value is computed from the formula, never
+// from the code under test.
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include <catch2/catch.hpp>
+#include <glm/glm.hpp>
+
+#include "07_textures/anisotropic.hpp"
+#include "07_textures/filters.hpp"
+
+namespace lab7test {
+
+using namespace rasterlab;
+using namespace rasterlab::lab7;
+
+// A W × H 4-channel texture with texel (i, j) = f(i, j) in every colour channel, alpha 1.
+inline ImageF texture(int w, int h, const std::function<double(int, int)>& f) {
+    ImageF t(w, h, 4, 1.0f);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            const float v = static_cast<float>(f(i, j));
+            float* p = t.pixel(i, j);
+            p[0] = p[1] = p[2] = v;
+        }
+    return t;
+}
+
+// Random texels in [0, 1), each channel independent (alpha too).
+inline ImageF random_texture(int w, int h, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    ImageF t(w, h, 4);
+    for (float& v : t.storage()) v = u(rng);
+    return t;
+}
+
+inline bool finite(const Texel& t) {
+    return std::isfinite(t.x) && std::isfinite(t.y) && std::isfinite(t.z) && std::isfinite(t.w);
+}
+
+// max over channels |a − b|
+inline double diff(const Texel& a, const glm::dvec4& b) {
+    double m = 0;
+    for (int c = 0; c < 4; ++c) m = std::max(m, std::abs(static_cast<double>(a[c]) - b[c]));
+    return m;
+}
+inline double diff(const Texel& a, const Texel& b) { return diff(a, glm::dvec4(b)); }
+
+// uv of the centre of texel (i, j) of a W × H texture.
+inline glm::dvec2 centre(int i, int j, int w, int h) { return {(i + 0.5) / w, (j + 0.5) / h}; }
+
+}  // namespace lab7test

@@ -1,0 +1,89 @@
+// Lab 7 through the renderer: every filter of the method table on a plane to
+// the horizon and a grazing plane (no NaN, defined colours), thread
+// independence, and a 0-point diagnostic with each filter's error against the
+// 16×16-supersampled reference (labs/07_textures/study.hpp).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "07_textures/study.hpp"
+#include "lab07_util.hpp"
+
+using namespace lab7test;
+namespace st = rasterlab::lab7::study;
+
+namespace {
+bool all_finite(const ImageF& img) {
+    for (float v : img.storage())
+        if (!std::isfinite(v)) return false;
+    return true;
+}
+}  // namespace
+
+TEST_CASE("lab7.render.grazing_all_filters_finite", "[lab07][points:2][extreme]") {
+    // Camera 0.03 units above a 100-unit plane (the near plane at 0.05 still
+    // lets the ground fill the lower half): near the horizon ρ reaches ~10⁴
+    // texels and the footprint is extremely anisotropic.
+    st::Scene7 s = st::checker_plane(96, 64);
+    s.mvp = st::camera({0.0f, 0.03f, 0.0f}, {0.0f, 0.03f, -4.0f}, 60.0f, 96, 64, 200.0f);
+    st::FilterRenderer r(1);
+    for (const FilterMethod& f : filters()) {
+        INFO(f.name);
+        const FilteredTexture t(s.texture, f);
+        RunReport report;
+        const ImageF& img = r.render(s, t, report);
+        CHECK(all_finite(img));
+        CHECK(report.count("fragments") > 1000);
+        // Every texel colour is in [0, 1]; bicubic may ring by up to 0.28 of the range.
+        for (float v : img.storage()) {
+            CHECK(v >= -0.29f);
+            CHECK(v <= 1.29f);
+            if (v < -0.29f || v > 1.29f) break;
+        }
+    }
+}
+
+TEST_CASE("lab7.render.threads_bit_identical", "[lab07][points:1]") {
+    const st::Scene7 s = st::checker_plane(130, 70);
+    const FilteredTexture t(s.texture, find_filter("trilinear"));
+    st::FilterRenderer one(1), two(2);
+    RunReport r1, r2;
+    const ImageF a = one.render(s, t, r1);
+    const ImageF b = two.render(s, t, r2);
+    CHECK(a == b);
+}
+
+TEST_CASE("lab7.render.screen_space_is_wrong", "[lab07][points:2]") {
+    // The same plane with screen-space uv: the checker lines bend along the
+    // triangle diagonals; many pixels change (perspective interpolation matters).
+    const st::Scene7 s = st::checker_plane(96, 64);
+    const FilteredTexture t(s.texture, find_filter("ewa"));  // a filter that does not alias
+    st::FilterRenderer r(1);
+    RunReport rep;
+    const ImageF persp = r.render(s, t, rep, Interpolation::perspective);
+    const ImageF screen = r.render(s, t, rep, Interpolation::screen);
+    const st::Reference ref = st::reference(s, 1);
+    long long n = 0;
+    const double e_persp = st::texture_rmse(persp, ref, &n), e_screen = st::texture_rmse(screen, ref);
+    INFO("RMSE vs reference over " << n << " pixels: perspective " << e_persp << ", screen-space " << e_screen);
+    CHECK(e_screen > 2 * e_persp);
+}
+
+TEST_CASE("lab7.render.filter_errors", "[lab07][points:0][diagnostic]") {
+    // Small version of the study: RMSE of each filter vs the 256-sample reference.
+    const st::Scene7 s = st::checker_plane(80, 60);
+    const st::Reference ref = st::reference(s, 1);
+    st::FilterRenderer r(1);
+    double nearest = 0, trilinear = 0, ewa = 0;
+    for (const FilterMethod& f : filters()) {
+        const FilteredTexture t(s.texture, f);
+        RunReport rep;
+        const double e = st::texture_rmse(r.render(s, t, rep), ref);
+        WARN(f.name << ": RMSE " << e);
+        if (f.name == "nearest") nearest = e;
+        if (f.name == "trilinear") trilinear = e;
+        if (f.name == "ewa") ewa = e;
+    }
+    CHECK(trilinear < nearest);
+    CHECK(ewa < trilinear);
+}
