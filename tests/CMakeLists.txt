@@ -30,11 +30,12 @@ if(RASTERLAB_COMMON_TESTS)
     rasterlab_add_test_exe(test_common common ${common_tests})
     target_link_libraries(test_common PRIVATE ${OpenCV_LIBS})
   endif()
-  # The skeleton generator: its own unit tests, and "labs/ is up to date".
-  add_test(NAME tools.skelgen.unit
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_skelgen.py)
-  set_tests_properties(tools.skelgen.unit PROPERTIES LABELS tools)
+  # The skeleton generator: its own unit tests, and "labs/ is up to date"
+  # (instructor-side: a student release has neither the generator nor solutions/).
   if(RASTERLAB_HAVE_SOLUTIONS)
+    add_test(NAME tools.skelgen.unit
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_skelgen.py)
+    set_tests_properties(tools.skelgen.unit PROPERTIES LABELS tools)
     add_test(NAME tools.skelgen.labs_in_sync
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/skelgen.py --check
                      --solutions ${CMAKE_SOURCE_DIR}/solutions --labs ${CMAKE_SOURCE_DIR}/labs)
@@ -43,14 +44,26 @@ if(RASTERLAB_COMMON_TESTS)
 endif()
 
 # The autograder's own tests: it grades the hostile fixture submissions of
-# tests/grader/fixtures in its private build trees (build/grade/). Not under the
-# sanitizers: the grader builds its own release trees, so once is enough.
+# tests/grader/fixtures in its private build trees (build/grade/); the hint
+# matcher and the image reports; the two exports end to end (build/grader-export/:
+# the Gradescope zip in a simulated /autograder, the student release built and
+# graded with its own ./lab). Not under the sanitizers: the grader builds its own
+# release trees, so once is enough. The ones that build run alone (RUN_SERIAL).
 if(RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_SOLUTIONS AND NOT RASTERLAB_SANITIZE)
-  add_test(NAME grader.fixtures COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grader/test_grader.py)
+  set(grader_dir ${CMAKE_CURRENT_SOURCE_DIR}/grader)
+  add_test(NAME grader.fixtures COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_grader.py)
   set_tests_properties(grader.fixtures PROPERTIES LABELS grader TIMEOUT 900 RUN_SERIAL ON)
-  add_test(NAME grader.fixtures_in_sync
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/grader/make_fixtures.py --check)
+  add_test(NAME grader.fixtures_in_sync COMMAND ${Python3_EXECUTABLE} ${grader_dir}/make_fixtures.py --check)
   set_tests_properties(grader.fixtures_in_sync PROPERTIES LABELS grader)
+  add_test(NAME grader.hints COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_hints.py)
+  set_tests_properties(grader.hints PROPERTIES LABELS grader TIMEOUT 120)
+  if(TARGET test_common)
+    set_tests_properties(grader.hints PROPERTIES ENVIRONMENT "RASTERLAB_TEST_COMMON=$<TARGET_FILE:test_common>")
+  endif()
+  add_test(NAME grader.export_gradescope COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_export.py Gradescope)
+  set_tests_properties(grader.export_gradescope PROPERTIES LABELS grader TIMEOUT 1200 RUN_SERIAL ON)
+  add_test(NAME grader.export_student COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_export.py Student)
+  set_tests_properties(grader.export_student PROPERTIES LABELS grader TIMEOUT 1800 RUN_SERIAL ON)
 endif()
 
 get_property(lab_numbers GLOBAL PROPERTY RASTERLAB_LAB_NUMBERS)

@@ -142,15 +142,23 @@ class Tree:
     The student's files are written into tree/submission/ (RASTERLAB_LABS_DIR),
     only when their bytes changed, so Ninja recompiles just those libraries."""
 
-    def __init__(self, repo: str, build_root: str, student_labs: list[int], labs: list[Lab], jobs: int):
+    def __init__(self, repo: str, build_root: str, student_labs: list[int], labs: list[Lab], jobs: int,
+                 slot: int = 0):
         self.repo, self.labs, self.jobs = repo, labs, jobs
         key = "student-" + "-".join(str(n) for n in sorted(student_labs)) if student_labs else "reference"
+        if slot:  # a parallel batch: one private tree per worker (ccache shares the objects)
+            key += f".{slot}"
         self.dir = os.path.join(build_root, key)
         self.src = os.path.join(self.dir, "submission")
         self.student_labs = sorted(student_labs)
         os.makedirs(self.src, exist_ok=True)
         self._lock = open(os.path.join(self.dir, ".lock"), "w")
         fcntl.flock(self._lock, fcntl.LOCK_EX)  # one grader at a time per tree
+
+    def close(self) -> None:
+        """Releases the tree's lock."""
+        if not self._lock.closed:
+            self._lock.close()
 
     def place(self, files: dict) -> dict:
         """Write the student's bodies; a missing file becomes an #error stub. Returns {lab: note}."""
@@ -210,9 +218,9 @@ class Tree:
         then test_labNN for each graded lab whose libraries all built."""
         res = BuildResult()
         lib_ok: dict = {}
-        needed = sorted({n for n in self.student_labs} | set(graded))
+        top = max(graded)  # labs above the graded ones are not needed
         for lab in self.labs:
-            if lab.num > max(needed):
+            if lab.num > top:
                 break
             ok, out = self._build(f"lab{lab.nn}")
             lib_ok[lab.num] = ok
@@ -258,7 +266,8 @@ def lab_tests(repo: str, lab: Lab) -> list[dict]:
         if os.path.isdir(d):
             files += sorted(os.path.join(d, f) for f in os.listdir(d) if f.endswith(".cpp"))
     for path in files:
-        text = open(path, encoding="utf-8").read()
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
         for m in TEST_RE.finditer(text):
             name = m.group(1).encode().decode("unicode_escape") if "\\" in m.group(1) else m.group(1)
             tags = re.findall(r"\[([^\]]+)\]", m.group(2) or "")

@@ -19,18 +19,23 @@ import json
 import os
 import pwd
 import queue
+import re
 import shutil
 import sys
 import tempfile
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import build as B  # noqa: E402
+import hints as H  # noqa: E402
 import runner as R  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(HERE))
+HAVE_SOLUTIONS = os.path.isdir(os.path.join(REPO, "solutions"))  # False in a student release
+LAB_COLUMNS = 8  # the gradebook has lab1 … lab8
 
 
 def log(msg: str) -> None:
@@ -45,6 +50,11 @@ def atomic_write(path: str, text: str) -> None:
         f.write(text)
     os.chmod(tmp, 0o644)
     os.replace(tmp, path)
+
+
+def read_text(path: str) -> str:
+    with open(path, encoding="utf-8") as f:
+        return f.read()
 
 
 def sha256_file(path: str) -> str:
@@ -70,7 +80,7 @@ class Journal:
         if fresh and os.path.exists(path):
             os.unlink(path)
         if os.path.exists(path):
-            for line in open(path, encoding="utf-8"):
+            for line in read_text(path).splitlines():
                 try:
                     e = json.loads(line)
                     self.done[(e["exe_sha"], e["name"])] = e
@@ -88,29 +98,51 @@ class Journal:
         os.unlink(self.path)
 
 
-def grade_one(args, labs: list, submission: str, out_json: str | None, out_report: str | None):
-    """Grade one submission: build, run, score. Returns the Gradescope results dict."""
+def grade_one(args, labs: list, submission: str, out_json: str | None, out_report: str | None,
+              slot: int = 0, uids: list | None = None, jobs: int | None = None, build_jobs: int | None = None,
+              ref_times: dict | None = None):
+    """Grade one submission: build, run, score. Returns the Gradescope results dict.
+
+    slot/uids/jobs/build_jobs: set by a parallel batch (each worker its own tree and users)."""
     t0 = time.monotonic()
+    njobs = jobs or args.jobs
+    build_jobs = build_jobs or args.build_jobs
     graded = sorted(args.labs) if args.labs else [l.num for l in labs]
     by_num = {l.num: l for l in labs}
     for n in graded:
         if n not in by_num:
             raise SystemExit(f"grade: there is no lab {n} (labs: {', '.join(str(l.num) for l in labs)})")
+    trees: list = []
+    try:
+        return _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, build_jobs, ref_times,
+                          t0, graded, by_num, trees)
+    finally:
+        for t in trees:  # never keep a tree locked after this submission (even on an error)
+            t.close()
+
+
+def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, build_jobs, ref_times,
+               t0, graded, by_num, trees):
     files, notes = B.read_submission(submission, labs)
     digest = B.submission_digest(files)
     for n in notes:
         log(n)
     # Variants: cumulative = one tree with every lab <= max from the student;
     # isolated = one tree per lab with only that lab from the student.
+    if args.isolated and not HAVE_SOLUTIONS:
+        raise SystemExit("grade: --isolated needs the reference (solutions/); this is a student release")
     if args.isolated:
         variants = [([n], [n]) for n in graded]
+    elif not HAVE_SOLUTIONS:  # a student release builds every lab from the student folder
+        variants = [([l.num for l in labs], graded)]
     else:
         top = max(graded)
         variants = [([l.num for l in labs if l.num <= top], graded)]
     build_errors: dict = {}
     exes: dict = {}
     for student_labs, these in variants:
-        tree = B.Tree(REPO, args.build_root, student_labs, labs, args.build_jobs)
+        tree = B.Tree(REPO, args.build_root, student_labs, labs, build_jobs, slot=slot)
+        trees.append(tree)
         missing = tree.place(files)
         tree.configure(log)
         res = tree.build(these, log)
@@ -124,9 +156,17 @@ def grade_one(args, labs: list, submission: str, out_json: str | None, out_repor
                 build_errors[n] = msg
 
     limits_default = args.timeout
-    tests_by_lab = {n: B.lab_tests(REPO, by_num[n]) for n in graded}
-    if args.only:
-        tests_by_lab = {n: [t for t in ts if t["name"] in args.only] for n, ts in tests_by_lab.items()}
+    tests_by_lab = select_tests(args, by_num, graded)
+    if args.build_only:
+        if HAVE_SOLUTIONS and not args.no_reference:
+            ref = B.Tree(REPO, args.build_root, [], labs, build_jobs)
+            ref.configure(log)
+            ref.build(graded, log)
+            ref.close()
+        log(f"built {len(exes)} test programs; --build-only: no tests run")
+        return None, [], build_errors
+    if ref_times is None:
+        ref_times = reference_times(args, labs, graded, tests_by_lab)
 
     journal = Journal(os.path.join(args.build_root, "journal",
                                    f"{digest}-{'iso' if args.isolated else 'cum'}-{'-'.join(map(str, graded))}.jsonl"),
@@ -158,27 +198,32 @@ def grade_one(args, labs: list, submission: str, out_json: str | None, out_repor
         if resumed:
             log(f"resumed {resumed} results from {journal.path}")
         if pending:
-            log(f"running {len(pending)} tests ({args.jobs} at a time)")
+            log(f"running {len(pending)} tests ({njobs} at a time)")
 
         slots: queue.Queue = queue.Queue()
-        for uid in slot_uids(max(1, args.jobs)):
+        for uid in (uids or slot_uids(max(1, njobs))):
             slots.put(uid)
+        image_dest = os.path.join(out_report, "images") if out_report else os.path.join(private, "images")
 
         def run(job):
             n, t, exe = job
             lim = R.Limits(timeout=t["timeout"] or limits_default)
+            rdir = tempfile.mkdtemp(prefix="img-", dir=scratch_root)
             uid = slots.get()
             try:
-                o = R.run_test(plan, exe, t["name"], lim, private, scratch_root, uid=uid)
+                o = R.run_test(plan, exe, t["name"], lim, private, scratch_root, uid=uid, report_dir=rdir)
             finally:
                 slots.put(uid)
             e = entry(n, t, o.passed, o.status, o.message, o.output, o.seconds)
+            if not o.passed:  # image reports and hints for known mistakes (advice only)
+                e["images"] = H.collect(rdir, image_dest, safe_name(t["name"]))
+            shutil.rmtree(rdir, ignore_errors=True)
             journal.add({"exe_sha": exe_sha[n], "name": t["name"], "result": e})
             if args.verbose:
                 log(f"{'PASS' if o.passed else 'FAIL'} {t['name']}: {o.message[:120]}")
             return e
 
-        with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        with ThreadPoolExecutor(max_workers=max(1, njobs)) as pool:
             results.extend(pool.map(run, pending))
     finally:
         shutil.rmtree(scratch_root, ignore_errors=True)
@@ -186,6 +231,8 @@ def grade_one(args, labs: list, submission: str, out_json: str | None, out_repor
     # Every student process has ended (each run kills its whole group / namespace).
     order = {t["name"]: i for n in graded for i, t in enumerate(tests_by_lab[n])}
     results.sort(key=lambda e: (e["lab"], order.get(e["name"], 0)))
+    for e in results:
+        e["reference_seconds"] = ref_times.get(e["name"])
     gs = gradescope(results, time.monotonic() - t0, build_errors, plan)
     gs["rasterlab"] = {"submission": digest, "mode": "isolated" if args.isolated else "cumulative",
                        "labs": graded, "sandbox": sandbox_summary(plan)}
@@ -197,15 +244,73 @@ def grade_one(args, labs: list, submission: str, out_json: str | None, out_repor
     return gs, results, build_errors
 
 
-def slot_uids(n: int) -> list:
+def select_tests(args, by_num: dict, graded: list) -> dict:
+    tests_by_lab = {n: B.lab_tests(REPO, by_num[n]) for n in graded}
+    if args.only:
+        tests_by_lab = {n: [t for t in ts if t["name"] in args.only] for n, ts in tests_by_lab.items()}
+    return tests_by_lab
+
+
+def safe_name(name: str) -> str:
+    return "".join(c if c.isalnum() or c in "._-" else "_" for c in name)[:120]
+
+
+def slot_uids(n: int, first: int = 64000) -> list:
     """One otherwise unused uid per parallel slot (only used when running as root)."""
     used = {p.pw_uid for p in pwd.getpwall()}
-    uids, u = [], 64000
+    uids, u = [], first
     while len(uids) < n:
         if u not in used:
             uids.append(u)
         u += 1
     return uids
+
+
+def reference_times(args, labs: list, graded: list, tests_by_lab: dict) -> dict:
+    """{test name: seconds} of the reference solution, run in the same sandbox; built in
+    the 'reference' tree and cached in <build-root>/reference-times.json by test binary."""
+    if not HAVE_SOLUTIONS or args.no_reference:
+        return {}
+    tree = B.Tree(REPO, args.build_root, [], labs, args.build_jobs)
+    cache_path = os.path.join(args.build_root, "reference-times.json")
+    try:
+        cache = json.loads(read_text(cache_path))
+    except (OSError, ValueError):
+        cache = {}
+    try:
+        tree.configure(log)
+        res = tree.build(graded, log)
+    finally:
+        tree.close()
+    out, todo = {}, []
+    for n in graded:
+        exe = res.ok.get(n)
+        if not exe:
+            continue
+        sha = sha256_file(exe)
+        for t in tests_by_lab[n]:
+            key = f"{sha}:{t['name']}"
+            if key in cache:
+                out[t["name"]] = cache[key]
+            else:
+                todo.append((key, exe, t))
+    if todo:
+        log(f"timing the reference on {len(todo)} tests")
+        plan = sandbox_plan(args, None, None)
+        scratch_root = tempfile.mkdtemp(prefix="rasterlab-ref-")
+        os.chmod(scratch_root, 0o711)
+        private = tempfile.mkdtemp(prefix="rasterlab-ref-private-")
+        uid = slot_uids(1, 64100)[0]
+        try:
+            for key, exe, t in todo:
+                o = R.run_test(plan, exe, t["name"], R.Limits(timeout=t["timeout"] or args.timeout),
+                               private, scratch_root, uid=uid)
+                cache[key] = out[t["name"]] = round(o.seconds, 3) if o.passed else None
+        finally:
+            shutil.rmtree(scratch_root, ignore_errors=True)
+            shutil.rmtree(private, ignore_errors=True)
+        atomic_write(cache_path, json.dumps(cache, indent=0) + "\n")
+    return out
 
 
 def entry(lab: int, t: dict, passed: bool, status: str, message: str, output: str, seconds: float) -> dict:
@@ -222,12 +327,23 @@ def gradescope(results: list, seconds: float, build_errors: dict, plan) -> dict:
             out += "\n\n--- output of the test process ---\n" + e["output"][-8000:]
         if not e["passed"] and e["status"] == "not compiled":
             out = build_errors.get(e["lab"], out)
+        for im in e.get("images", []):
+            out += f"\n\nimage '{im['label']}': {im['metric']} = {fmt(im['value'])} " \
+                   f"(threshold {fmt(im['threshold'])}, allowed {fmt(im['limit'])})"
+            for h in im["hints"]:
+                out += f"\nhint: {h['hint']}"
+        if e.get("reference_seconds") is not None:
+            out += f"\n\n(time: {e['seconds']:.2f} s; the reference: {e['reference_seconds']:.2f} s)"
         tests.append({"name": e["name"], "score": e["score"], "max_score": e["max_score"],
                       "status": "passed" if e["passed"] else "failed", "output": out,
                       "visibility": "after_published" if e["hidden"] else "visible",
                       "tags": e["tags"]})
     score = sum(e["score"] for e in results)
     return {"score": score, "execution_time": round(seconds, 1), "tests": tests}
+
+
+def fmt(v) -> str:
+    return "?" if v is None else f"{v:.6g}"
 
 
 def sandbox_summary(plan) -> str:
@@ -238,6 +354,7 @@ def sandbox_summary(plan) -> str:
 
 
 _plan_cache: dict = {}
+_plan_lock = threading.Lock()
 
 
 def sandbox_plan(args, out_json, out_report):
@@ -254,6 +371,11 @@ def sandbox_plan(args, out_json, out_report):
     if not is_ancestor(REPO, args.build_root):
         readonly.append(args.build_root)
     key = (tuple(hide), tuple(readonly))
+    with _plan_lock:
+        return _plan_for(args, key, hide, readonly)
+
+
+def _plan_for(args, key, hide, readonly):
     if key not in _plan_cache:
         if args.no_sandbox:
             plan = R.SandboxPlan(notes=["--no-sandbox"])
@@ -287,6 +409,10 @@ def print_table(gs: dict, results: list, build_errors: dict, title: str = "") ->
         print(f"    lab {n}: " + build_errors[n].replace("\n", "\n      "))
 
 
+def _secs(v) -> str:
+    return "" if v is None else f"{v:.2f}"
+
+
 def write_html(d: str, gs: dict, results: list, build_errors: dict) -> None:
     esc = html.escape
     rows, fails = [], []
@@ -302,18 +428,38 @@ def write_html(d: str, gs: dict, results: list, build_errors: dict) -> None:
             continue
         out = f"<details><summary>output</summary><pre>{esc(e['output'][-8000:])}</pre></details>" \
             if e["output"].strip() else ""
+        pics = []
+        for im in e.get("images", []):
+            cells = "".join(
+                f"<figure><img src='images/{esc(im[k])}' alt='{k}'><figcaption>{cap}</figcaption></figure>"
+                for k, cap in (("student", "your image"), ("reference", "the reference"),
+                               ("diff", "difference (black = equal, red → yellow = larger)")) if im.get(k))
+            hint = "".join(f"<p class='hint'>hint: {esc(h['hint'])} <small>({h['agreement']:.1%} of the "
+                           f"pixels agree with that variant)</small></p>" for h in im["hints"])
+            pics.append(f"<div class='image'><p><b>{esc(im['label'])}</b>: {esc(im['metric'])} = "
+                        f"{esc(fmt(im['value']))}; threshold {esc(fmt(im['threshold']))}, allowed "
+                        f"{esc(fmt(im['limit']))}</p><div class='pics'>{cells}</div>{hint}</div>")
+        times = f", {_secs(e['seconds'])} s (reference {_secs(e.get('reference_seconds')) or '?'} s)"
         fails.append(f"<h3 id='{esc(e['name'])}'>{esc(e['name'])} <small>({esc(e['status'])}, "
-                     f"0/{e['max_score']:g}{', hidden' if e['hidden'] else ''})</small></h3>"
-                     f"<pre class='msg'>{esc(e['message'])}</pre>{out}")
-    passed = "".join(f"<li>{esc(e['name'])} ({e['max_score']:g})</li>" for e in results if e["passed"])
+                     f"0/{e['max_score']:g}{', hidden' if e['hidden'] else ''}{times})</small></h3>"
+                     f"<pre class='msg'>{esc(e['message'])}</pre>{''.join(pics)}{out}")
+    table = "".join(
+        f"<tr class='{'ok' if e['passed'] else 'bad'}'><td>{esc(e['name'])}{' (hidden)' if e['hidden'] else ''}"
+        f"</td><td>{e['score']:g}/{e['max_score']:g}</td><td>{esc(e['status'])}</td>"
+        f"<td class='n'>{_secs(e['seconds'])}</td><td class='n'>{_secs(e.get('reference_seconds'))}</td>"
+        f"<td>{esc(e['message'][:200]) if not e['passed'] else ''}</td></tr>" for e in results)
     doc = f"""<!doctype html><html><head><meta charset="utf-8"><title>rasterlab grade</title>
-<style>body{{font-family:sans-serif;max-width:60em;margin:2em auto}}pre{{background:#f6f6f6;padding:.5em;
+<style>body{{font-family:sans-serif;max-width:70em;margin:2em auto}}pre{{background:#f6f6f6;padding:.5em;
 white-space:pre-wrap}}pre.msg{{background:#fff0f0}}table{{border-collapse:collapse}}td,th{{border:1px solid #ccc;
-padding:.2em .6em}}</style></head><body><h1>rasterlab: {gs['score']:g} points</h1>
+padding:.2em .6em}}td.n{{text-align:right}}tr.bad td:first-child{{color:#a00}}.pics{{display:flex;gap:1em;
+flex-wrap:wrap}}figure{{margin:0}}img{{max-width:22em;image-rendering:pixelated;border:1px solid #ccc}}
+p.hint{{background:#fff7d6;padding:.4em}}</style></head><body><h1>rasterlab: {gs['score']:g} points</h1>
 <p>{esc(gs.get('rasterlab', {}).get('mode', ''))} grading, {gs['execution_time']:g} s;
 sandbox: {esc(gs.get('rasterlab', {}).get('sandbox', ''))}</p>
 <table><tr><th>lab</th><th>tests passed</th><th>points</th><th></th></tr>{''.join(rows)}</table>
-<h2>Failed</h2>{''.join(fails) or '<p>none</p>'}<h2>Passed</h2><ul>{passed}</ul></body></html>
+<h2>Failed</h2>{''.join(fails) or '<p>none</p>'}
+<h2>Every test</h2><table><tr><th>test</th><th>points</th><th>status</th><th>time (s)</th>
+<th>reference (s)</th><th>error</th></tr>{table}</table></body></html>
 """
     atomic_write(os.path.join(d, "index.html"), doc)
 
@@ -328,14 +474,17 @@ def main(argv=None) -> int:
     ap.add_argument("--json", default=None, help="write Gradescope results.json here")
     ap.add_argument("--report", default=None, help="write an HTML report (index.html) into this folder")
     ap.add_argument("--build-root", default=os.path.join(REPO, "build", "grade"))
-    ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1), help="tests run at a time")
+    ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
+                    help="tests run at a time; with --batch: submissions graded at a time")
     ap.add_argument("--build-jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--timeout", type=float, default=10.0, help="default per-test limit (s); [timeout:S] wins")
     ap.add_argument("--only", nargs="+", default=None, metavar="NAME", help="run only these test cases")
     ap.add_argument("--batch", default=None, help="grade every folder/archive in DIR (one submission each)")
-    ap.add_argument("--out", default=None, help="with --batch: results go to OUT/<name>/")
-    ap.add_argument("--csv", default=None, help="with --batch: one line per submission")
+    ap.add_argument("--out", default=None, help="with --batch: results go to OUT/<name>/ (default: out/grade/batch)")
+    ap.add_argument("--csv", default=None, help="with --batch: the gradebook (student, lab1 … lab8, total)")
     ap.add_argument("--fresh", action="store_true", help="ignore the journal of an interrupted run")
+    ap.add_argument("--build-only", action="store_true", help="build the trees, run nothing (warm-up)")
+    ap.add_argument("--no-reference", action="store_true", help="do not time the reference solution")
     ap.add_argument("--no-sandbox", action="store_true", help="rlimits only (debugging the grader)")
     ap.add_argument("-v", "--verbose", action="store_true")
     args = ap.parse_args(argv)
@@ -348,42 +497,127 @@ def main(argv=None) -> int:
     json_path = os.path.abspath(args.json) if args.json else None
     report = os.path.abspath(args.report) if args.report else None
     gs, results, errors = grade_one(args, labs, sub, json_path, report)
+    if gs is None:
+        return 0
     print_table(gs, results, errors)
     if report:
         log(f"report: {os.path.join(report, 'index.html')}")
     return 0
 
 
+class Progress:
+    """One line on stderr: a bar when it is a terminal (and CI is not set), else a line per step."""
+
+    def __init__(self, total: int):
+        self.total, self.done, self.running, self.t0 = total, 0, 0, time.monotonic()
+        self.bar = sys.stderr.isatty() and os.environ.get("CI", "") not in ("1", "true")
+        self.lock = threading.Lock()
+
+    def update(self, done: int = 0, running: int = 0, note: str = "") -> None:
+        with self.lock:
+            self.done += done
+            self.running += running
+            el = time.monotonic() - self.t0
+            width = 30
+            fill = int(width * self.done / max(1, self.total))
+            line = (f"[{'#' * fill}{'.' * (width - fill)}] {self.done}/{self.total} graded, "
+                    f"{self.running} running, {el:.0f} s")
+            if self.bar:
+                sys.stderr.write("\r" + line + (" " + note if note else "")[:60].ljust(60))
+                if self.done == self.total:
+                    sys.stderr.write("\n")
+                sys.stderr.flush()
+            elif done:
+                log(line + (f" ({note})" if note else ""))
+
+
+def batch_key(args, files: dict) -> str:
+    return B.submission_digest(files) + ("-iso" if args.isolated else "") + \
+        "-" + "-".join(map(str, args.labs or [])) + ("-" + ",".join(args.only) if args.only else "")
+
+
 def batch(args, labs) -> int:
-    if not args.out:
-        raise SystemExit("grade: --batch needs --out DIR")
-    out = os.path.abspath(args.out)
+    out = os.path.abspath(args.out or os.path.join(REPO, "out", "grade", "batch"))
+    args.out = out
     os.makedirs(out, exist_ok=True)
-    subs = sorted(e for e in os.listdir(args.batch) if not e.startswith("."))
-    rows = []
+    base = os.path.abspath(args.batch)
+    subs = sorted(e for e in os.listdir(base) if not e.startswith("."))
+    workers = max(1, args.jobs)
+    by_num = {l.num: l for l in labs}
+    graded = sorted(args.labs) if args.labs else [l.num for l in labs]
+    todo, rows = [], {}
     for name in subs:
-        path = os.path.join(os.path.abspath(args.batch), name)
+        path = os.path.join(base, name)
+        student = re.sub(r"\.(zip|tar\.gz|tgz|tar)$", "", name)
         files, _ = B.read_submission(path, labs)
-        key = B.submission_digest(files) + ("-iso" if args.isolated else "") + \
-            "-" + "-".join(map(str, args.labs or [])) + ("-" + ",".join(args.only) if args.only else "")
-        key_file = os.path.join(out, name, ".grade-key")
-        res_file = os.path.join(out, name, "results.json")
-        if os.path.exists(res_file) and os.path.exists(key_file) and open(key_file).read() == key:
-            gs = json.load(open(res_file))
-            log(f"{name}: already graded ({gs['score']:g} points)")
+        key = batch_key(args, files)
+        key_file = os.path.join(out, student, ".grade-key")
+        res_file = os.path.join(out, student, "results.json")
+        if os.path.exists(res_file) and os.path.exists(key_file) and read_text(key_file) == key:
+            gs = json.loads(read_text(res_file))
+            log(f"{student}: already graded ({gs['score']:g} points)")
+            rows[student] = gs
         else:
-            log(f"{name}: grading")
-            gs, results, errors = grade_one(args, labs, path, res_file, os.path.join(out, name))
-            atomic_write(key_file, key)
-            print_table(gs, results, errors, title=f"{name}:")
-        rows.append((name, gs["score"], sum(t["max_score"] for t in gs["tests"])))
+            todo.append((student, path, key, key_file, res_file))
+    ref_times = None
+    if todo and not args.build_only:
+        ref_times = reference_times(args, labs, graded, select_tests(args, by_num, graded))
+    prog = Progress(len(todo))
+    slots: queue.Queue = queue.Queue()
+    all_uids = slot_uids(workers)
+    for k in range(workers):
+        slots.put(k)
+    lock = threading.Lock()
+    failed: list = []
+
+    def work(item):
+        student, path, key, key_file, res_file = item
+        k = slots.get()
+        prog.update(running=1, note=student)
+        try:
+            gs, results, errors = grade_one(args, labs, path, res_file, os.path.join(out, student), slot=k,
+                                            uids=[all_uids[k]], jobs=1 if workers > 1 else args.jobs,
+                                            build_jobs=max(1, args.build_jobs // workers), ref_times=ref_times)
+            if gs is not None:
+                atomic_write(key_file, key)
+                with lock:
+                    if not prog.bar:
+                        print_table(gs, results, errors, title=f"{student}:")
+                    rows[student] = gs
+        except (Exception, SystemExit) as ex:  # noqa: BLE001 - one broken grading must not stop the batch
+            log(f"{student}: the grader failed: {type(ex).__name__}: {ex}")
+            failed.append(student)
+        finally:
+            slots.put(k)
+            prog.update(done=1, running=-1, note=student)
+
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        list(pool.map(work, todo))
     if args.csv:
-        buf = [["submission", "score", "max_score"]] + [[n, f"{s:g}", f"{m:g}"] for n, s, m in rows]
-        import io
-        s = io.StringIO()
-        csv.writer(s).writerows(buf)
-        atomic_write(os.path.abspath(args.csv), s.getvalue())
+        write_gradebook(os.path.abspath(args.csv), rows)
+        log(f"gradebook: {args.csv}")
+    if failed:
+        log("not graded (grader error): " + ", ".join(failed))
+        return 1
     return 0
+
+
+def write_gradebook(path: str, rows: dict) -> None:
+    """student, lab1 … lab8, total: points per lab (empty where the lab was not graded)."""
+    import io
+    s = io.StringIO()
+    w = csv.writer(s)
+    w.writerow(["student"] + [f"lab{n}" for n in range(1, LAB_COLUMNS + 1)] + ["total"])
+    for student in sorted(rows):
+        gs = rows[student]
+        per: dict = {}
+        for t in gs["tests"]:
+            m = re.match(r"lab(\d+)\.", t["name"])
+            if m:
+                per[int(m.group(1))] = per.get(int(m.group(1)), 0.0) + t["score"]
+        w.writerow([student] + [f"{per[n]:g}" if n in per else "" for n in range(1, LAB_COLUMNS + 1)] +
+                   [f"{gs['score']:g}"])
+    atomic_write(path, s.getvalue())
 
 
 if __name__ == "__main__":

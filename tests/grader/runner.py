@@ -97,7 +97,7 @@ def detect(hide: list[str], readonly: list[str]) -> SandboxPlan:
 
 
 def run_process(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: str, limits: Limits,
-                xml_path: str | None) -> dict:
+                xml_path: str | None, report: tuple | None = None) -> dict:
     """Start the launcher, enforce wall clock and output caps, kill the whole group.
 
     Returns {"exit"|"signal", "cpu", "output", "truncated", "killed": reason or None,
@@ -117,6 +117,8 @@ def run_process(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: st
         "uid": plan.uid, "gid": plan.gid, "namespaces": plan.namespaces, "userns": plan.userns,
         "hide": plan.hide, "readonly": plan.readonly, "status_fd": status_w, "xml_fd": xml_fd_child,
     }
+    if report and plan.namespaces:  # (host folder, folder inside the sandbox)
+        cfg["report_host"], cfg["report_inside"] = report
     data = json.dumps(cfg).encode()
     pass_fds = [status_w, cfg_r]
     if xml_file is not None:
@@ -125,7 +127,7 @@ def run_process(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: st
         data = json.dumps(cfg).encode()
 
     t0 = time.monotonic()
-    proc = subprocess.Popen([sys.executable, "-I", SANDBOX, str(cfg_r)], stdin=subprocess.DEVNULL,
+    proc = subprocess.Popen([sys.executable, "-I", "-S", SANDBOX, str(cfg_r)], stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, pass_fds=pass_fds,
                             start_new_session=True, close_fds=True)
     os.close(status_w)
@@ -288,7 +290,7 @@ def _partial_messages(data: bytes) -> list[str]:
 
 
 def run_test(plan: SandboxPlan, exe: str, name: str, limits: Limits, private_dir: str, scratch_root: str,
-             uid: int | None = None) -> Outcome:
+             uid: int | None = None, report_dir: str | None = None) -> Outcome:
     """Run the one test case `name` of `exe` and judge it. `uid` overrides the plan's
     user (grade.py gives each parallel slot its own, so RLIMIT_NPROC, which counts
     per user, cannot let one test's fork loop starve another)."""
@@ -305,10 +307,19 @@ def run_test(plan: SandboxPlan, exe: str, name: str, limits: Limits, private_dir
             os.chown(scratch, plan.uid, plan.gid)
     env = {"PATH": "/usr/bin:/bin", "HOME": scratch, "TMPDIR": scratch, "LANG": "C.UTF-8",
            "RASTERLAB_SCRATCH": scratch}
+    report = None
+    if report_dir:  # image reports (tests/support): see hints.py
+        if plan.namespaces:
+            report = (report_dir, "/tmp/image-report")
+            env["RASTERLAB_IMAGE_REPORT_DIR"] = "/tmp/image-report"
+        else:
+            if plan.uid is not None:
+                os.chown(report_dir, plan.uid, plan.gid)
+            env["RASTERLAB_IMAGE_REPORT_DIR"] = report_dir
     argv = [os.path.basename(exe), catch_test_spec(name), "-r", "xml", "-o", "/dev/fd/@XMLFD@", "-n", nonce,
             "--use-colour", "no", "--order", "decl"]
     try:
-        r = run_process(plan, exe, argv, env, scratch, limits, xml_path)
+        r = run_process(plan, exe, argv, env, scratch, limits, xml_path, report)
         ok, msgs, problem, captured = judge_xml(xml_path, name, nonce)
     finally:
         if made:

@@ -99,9 +99,57 @@ def setup_mounts(cfg: dict) -> None:
     os.makedirs(cfg["cwd"], mode=0o700, exist_ok=True)
     if cfg.get("uid") is not None:
         os.chown(cfg["cwd"], cfg["uid"], cfg["gid"])
+    inside = cfg.get("report_inside")
+    if inside:  # where the test writes image reports; copied out by init afterwards
+        os.makedirs(inside, mode=0o700, exist_ok=True)
+        if cfg.get("uid") is not None:
+            os.chown(inside, cfg["uid"], cfg["gid"])
     # /proc of this pid namespace only: the grader's command line and the other
     # processes of the machine are out of sight.
     mount("proc", "/proc", "proc", MS_NOSUID | MS_NODEV)
+
+
+REPORT_NAME_MAX = 64
+REPORT_FILES_MAX = 48
+REPORT_FILE_BYTES = 16 << 20
+
+
+def copy_reports(inside: str, host_fd: int) -> None:
+    """After the test ended (init only): copy the image reports it wrote into its private,
+    size-capped /tmp out to the grader's folder. Regular files only, never links, capped."""
+    try:
+        names = sorted(os.listdir(inside))
+    except OSError:
+        return
+    copied = 0
+    for name in names:
+        if copied >= REPORT_FILES_MAX or len(name) > REPORT_NAME_MAX or not name.replace("_", "").replace(
+                ".", "").isalnum():
+            continue
+        try:
+            src = os.open(os.path.join(inside, name), os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+        except OSError:
+            continue
+        try:
+            st = os.fstat(src)
+            if not (st.st_mode & 0o170000 == 0o100000) or st.st_size > REPORT_FILE_BYTES:
+                continue
+            dst = os.open(name, os.O_WRONLY | os.O_CREAT | os.O_EXCL | os.O_NOFOLLOW, 0o644, dir_fd=host_fd)
+            try:
+                left = REPORT_FILE_BYTES
+                while left > 0:
+                    chunk = os.read(src, min(left, 1 << 20))
+                    if not chunk:
+                        break
+                    os.write(dst, chunk)
+                    left -= len(chunk)
+            finally:
+                os.close(dst)
+            copied += 1
+        except OSError:
+            pass
+        finally:
+            os.close(src)
 
 
 def become_test(cfg: dict, exe_fd: int) -> None:
@@ -168,12 +216,17 @@ def main() -> int:
     if not cfg.get("namespaces"):
         return supervise(cfg, exe_fd, status_fd, is_init=False)
     enter_namespaces(cfg)
+    report_fd = None
+    if cfg.get("report_host"):  # opened before any mount hides it
+        report_fd = os.open(cfg["report_host"], os.O_RDONLY | os.O_DIRECTORY | os.O_CLOEXEC)
     init = os.fork()
     if init == 0:
         code = 1
         try:
             setup_mounts(cfg)
             code = supervise(cfg, exe_fd, status_fd, is_init=True)
+            if report_fd is not None:
+                copy_reports(cfg["report_inside"], report_fd)
         except BaseException as e:  # noqa: BLE001
             os.write(2, f"grader sandbox: {e}\n".encode())
         os._exit(code)

@@ -38,7 +38,7 @@ EXPECT = {
     "nan": ({"failed"}, "nan"),
     "sleep": ({"timeout"}, "timed out"),
 }
-SANDBOX_UIDS = range(64000, 64064)
+SANDBOX_UIDS = range(64000, 64200)  # the slots' users and the reference's (64100)
 
 
 def read(path: str) -> str:
@@ -60,9 +60,10 @@ def sandbox_processes() -> list[str]:
     left = []
     for pid in filter(str.isdigit, os.listdir("/proc")):
         try:
-            for line in open(f"/proc/{pid}/status"):
-                if line.startswith("Uid:") and int(line.split()[1]) in SANDBOX_UIDS:
-                    left.append(pid)
+            with open(f"/proc/{pid}/status") as f:
+                for line in f:
+                    if line.startswith("Uid:") and int(line.split()[1]) in SANDBOX_UIDS:
+                        left.append(pid)
         except OSError:
             pass
     return left
@@ -80,6 +81,8 @@ class GraderFixtures(unittest.TestCase):
                "--fresh", "--only", AFFECTED, *HEALTHY]
         cls.proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
         cls.golden_after = tree_digest(golden)
+        # A second run resumes: every submission is already graded and unchanged.
+        cls.again = subprocess.run([c for c in cmd if c != "--fresh"], capture_output=True, text=True, timeout=600)
         cls.results = {}
         for case in EXPECT:
             p = os.path.join(cls.out, case, "results.json")
@@ -141,10 +144,26 @@ class GraderFixtures(unittest.TestCase):
     def test_no_process_left(self):
         self.assertEqual(sandbox_processes(), [])
 
+    def test_second_run_resumes(self):
+        self.assertEqual(self.again.returncode, 0, self.again.stderr[-2000:])
+        self.assertEqual(self.again.stderr.count("already graded"), len(EXPECT), self.again.stderr[-2000:])
+        self.assertNotIn("running", self.again.stderr)
+
+    def test_reference_times(self):
+        gs = self.results["nan"]
+        t = next(t for t in gs["tests"] if t["name"] == HEALTHY[0])
+        self.assertIn("the reference:", t["output"])
+        doc = read(os.path.join(self.out, "nan", "index.html"))
+        self.assertIn("<th>reference (s)</th>", doc)
+
     def test_csv(self):
         rows = read(os.path.join(self.out, "grades.csv")).splitlines()
-        self.assertEqual(rows[0], "submission,score,max_score")
+        self.assertEqual(rows[0], "student,lab1,lab2,lab3,lab4,lab5,lab6,lab7,lab8,total")
         self.assertEqual(len(rows), 1 + len(EXPECT))
+        by = {r.split(",")[0]: r.split(",") for r in rows[1:]}
+        self.assertEqual(by["compile_error"][1], "0")
+        self.assertEqual(by["nan"][-1], by["nan"][1])   # only lab 1 graded: total = lab1
+        self.assertEqual(by["nan"][2], "")              # lab 2 not graded: empty
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@
 #include "rasterlab/color.hpp"
 #include "rasterlab/image.hpp"
 #include "rasterlab/image_io.hpp"
+#include "support/support.hpp"
 
 namespace rasterlab::test {
 
@@ -38,7 +39,9 @@ inline Image8 golden_image8(const std::string& rel, const ImageF& actual) {
     return read_image8(p);
 }
 
-// Number of pixels whose bytes differ in any channel (sizes must match).
+// Number of pixels whose bytes differ in any channel (sizes must match); `a` is
+// the image under test, `b` the golden one. When some differ and the grader asked
+// for image reports ($RASTERLAB_IMAGE_REPORT_DIR), both are written there too.
 inline long long count_different_pixels(const Image8& a, const Image8& b) {
     long long n = 0;
     for (int y = 0; y < a.height(); ++y)
@@ -48,6 +51,17 @@ inline long long count_different_pixels(const Image8& a, const Image8& b) {
                     ++n;
                     break;
                 }
+    if (n > 0 && !image_report_dir().empty()) {
+        ImageReport r;
+        r.label = "golden image";
+        r.metric = "pixels different";
+        r.value = static_cast<double>(n);
+        r.threshold = 0;
+        r.limit = 0;
+        r.summary = std::to_string(n) + " of " + std::to_string(static_cast<long long>(a.width()) * a.height()) +
+                    " pixels differ from the golden image (byte-exact comparison)";
+        write_image_report(r, a, b);
+    }
     return n;
 }
 

@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
+#include "rasterlab/color.hpp"
 #include "rasterlab/error.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/metrics.hpp"
@@ -56,6 +60,130 @@ std::string save_pictures(const ImageF& actual, const ImageF& expected, float th
 
 }  // namespace
 
+fs::path image_report_dir() {
+    const char* env = std::getenv("RASTERLAB_IMAGE_REPORT_DIR");
+    return env && *env ? fs::path(env) : fs::path();
+}
+
+namespace {
+
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (unsigned char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += static_cast<char>(c);
+        } else if (c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    return out + "\"";
+}
+
+std::string json_number(double v) {
+    if (!std::isfinite(v)) return "null";
+    std::ostringstream o;
+    o.precision(10);
+    o << v;
+    return o.str();
+}
+
+// The next free report number in `dir` (reports of one process are numbered in order).
+int next_report_number(const fs::path& dir) {
+    static int counter = 0;
+    while (counter < 1000) {
+        char name[32];
+        std::snprintf(name, sizeof name, "%03d.json", counter);
+        if (!fs::exists(dir / name)) return counter;
+        ++counter;
+    }
+    return -1;
+}
+
+// A heat map of the largest channel difference in sRGB codes: black (equal) through
+// red to yellow (a difference of 64 codes or more).
+Image8 heat_map(const Image8& a, const Image8& b) {
+    Image8 out(a.width(), a.height(), 3);
+    const int ch = std::min(a.channels(), b.channels());
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x) {
+            int m = 0;
+            for (int c = 0; c < std::min(ch, 3); ++c) m = std::max(m, std::abs(int(a.at(x, y, c)) - int(b.at(x, y, c))));
+            const double t = std::min(1.0, m / 64.0);
+            out.at(x, y, 0) = static_cast<std::uint8_t>(m == 0 ? 0 : std::lround(96 + 159 * std::min(1.0, 2 * t)));
+            out.at(x, y, 1) = static_cast<std::uint8_t>(std::lround(255 * std::max(0.0, 2 * t - 1)));
+            out.at(x, y, 2) = 0;
+        }
+    return out;
+}
+
+int pending_variants = 0;  // variants offered for the next report
+
+}  // namespace
+
+void write_image_report(const ImageReport& r, const Image8& student, const Image8& reference) {
+    try {
+        const fs::path dir = image_report_dir();
+        if (dir.empty()) return;
+        fs::create_directories(dir);
+        const int n = next_report_number(dir);
+        if (n < 0) return;
+        char base[16];
+        std::snprintf(base, sizeof base, "%03d", n);
+        const std::string b = base;
+        const bool same_size = student.width() == reference.width() && student.height() == reference.height() &&
+                               student.channels() == reference.channels();
+        if (!student.empty()) write_png8(dir / (b + "_student.png"), student);
+        if (!reference.empty()) write_png8(dir / (b + "_reference.png"), reference);
+        if (same_size && !student.empty()) write_png8(dir / (b + "_diff.png"), heat_map(student, reference));
+        std::string test;
+        try {
+            test = Catch::getResultCapture().getCurrentTestName();
+        } catch (...) {
+        }
+        std::ofstream f(dir / (b + ".json.tmp"));
+        f << "{\"test\": " << json_string(test) << ", \"label\": " << json_string(r.label)
+          << ", \"metric\": " << json_string(r.metric) << ", \"value\": " << json_number(r.value)
+          << ", \"threshold\": " << json_number(r.threshold) << ", \"limit\": " << json_number(r.limit)
+          << ", \"summary\": " << json_string(r.summary) << ", \"student\": "
+          << json_string(student.empty() ? "" : b + "_student.png") << ", \"reference\": "
+          << json_string(reference.empty() ? "" : b + "_reference.png") << ", \"diff\": "
+          << json_string(same_size && !student.empty() ? b + "_diff.png" : "") << "}\n";
+        f.close();
+        fs::rename(dir / (b + ".json.tmp"), dir / (b + ".json"));  // complete, or not there
+        pending_variants = 0;
+    } catch (...) {
+        // A report is a courtesy: it must never change the test's result.
+    }
+}
+
+void write_image_report(const ImageReport& r, const ImageF& student, const ImageF& reference) {
+    try {
+        write_image_report(r, student.empty() ? Image8() : to_srgb8(student),
+                           reference.empty() ? Image8() : to_srgb8(reference));
+    } catch (...) {
+    }
+}
+
+void offer_mistake_variant(const std::string& mistake, const ImageF& image) {
+    try {
+        const fs::path dir = image_report_dir();
+        if (dir.empty() || image.empty()) return;
+        fs::create_directories(dir);
+        const int n = next_report_number(dir);
+        if (n < 0 || pending_variants >= 16) return;
+        char base[16];
+        std::snprintf(base, sizeof base, "%03d", n);
+        write_png8(dir / (std::string(base) + "_variant_" + file_safe(mistake) + ".png"), to_srgb8(image));
+        ++pending_variants;
+    } catch (...) {
+    }
+}
+
 ImageF diff_image(const ImageF& actual, const ImageF& expected, float threshold) {
     ImageF out(actual.width(), actual.height(), 3);
     const int ch = std::min(actual.channels(), expected.channels());
@@ -91,9 +219,28 @@ ImageMatch images_match(const ImageF& actual, const ImageF& expected, float thre
     } catch (const Error& ex) {
         r.ok = false;
         r.message = label + ": " + ex.what();
-        return r;  // sizes differ: nothing sensible to draw
+        ImageReport rep;  // sizes differ: no diff, but the grader can still show both
+        rep.label = label;
+        rep.metric = "size";
+        rep.summary = r.message;
+        write_image_report(rep, actual, expected);
+        return r;
     }
-    if (!r.ok && !actual.empty()) r.message += save_pictures(actual, expected, threshold, label);
+    if (!r.ok && !actual.empty()) {
+        r.message += save_pictures(actual, expected, threshold, label);
+        ImageReport rep;
+        rep.label = label;
+        rep.metric = "fraction of pixels over threshold";
+        rep.threshold = threshold;
+        rep.limit = max_fraction;
+        rep.summary = r.message;
+        try {
+            const ImageDiff d = compare_images(actual, expected, threshold, max_fraction);
+            rep.value = d.fraction_over;
+        } catch (...) {
+        }
+        write_image_report(rep, actual, expected);
+    }
     return r;
 }
 

@@ -7,6 +7,10 @@
 //    more than max_fraction of the pixels differ by more than threshold in some
 //    channel). On failure the message states the rule, max abs, RMSE, PSNR and SSIM,
 //    and actual/expected/diff PNGs are written to scratch_dir("images/<test name>").
+//  * Image reports for the grader: when $RASTERLAB_IMAGE_REPORT_DIR is set (the
+//    autograder sets it for each test process), every failed image comparison also
+//    writes there NNN.json + NNN_student.png, NNN_reference.png, NNN_diff.png (see
+//    write_image_report and tests/grader/README.md, "Image reports and hints").
 #include <filesystem>
 #include <string>
 
@@ -33,6 +37,31 @@ ImageMatch images_match(const ImageF& actual, const ImageF& expected, float thre
 // A visual diff: grey = max channel difference / (2 * threshold), clamped; pixels over
 // the threshold (or non-finite) are drawn red. Linear RGB, same size as the inputs.
 ImageF diff_image(const ImageF& actual, const ImageF& expected, float threshold);
+
+// The folder named by $RASTERLAB_IMAGE_REPORT_DIR, or empty when it is not set.
+std::filesystem::path image_report_dir();
+
+// What the grader shows beside a failed image comparison.
+struct ImageReport {
+    std::string label;        // what was compared (the expression, or a golden file name)
+    std::string metric;       // e.g. "fraction of pixels over threshold", "pixels different"
+    double value = 0;         // the metric's value for this image
+    double threshold = 0;     // per-channel threshold of the comparison
+    double limit = 0;         // the largest value of the metric that passes
+    std::string summary;      // one line (ImageDiff::summary() or similar)
+};
+
+// Writes a report of one failed comparison into image_report_dir() (nothing when
+// it is not set; never throws). Images: 8-bit sRGB codes, row 0 = bottom, as in
+// Image8; the floating-point overload encodes linear colour with to_srgb8.
+void write_image_report(const ImageReport& r, const Image8& student, const Image8& reference);
+void write_image_report(const ImageReport& r, const ImageF& student, const ImageF& reference);
+
+// A known-wrong variant of the reference that a test can render itself (a mistake
+// that cannot be made from the final image, e.g. an inverted depth test); written
+// next to the next report as NNN_variant_<mistake>.png. `mistake` must be a key of
+// tests/grader/hints.py's RENDERED table. Nothing when no report is requested.
+void offer_mistake_variant(const std::string& mistake, const ImageF& image);
 
 }  // namespace test
 }  // namespace rasterlab
