@@ -1,32 +1,68 @@
-// rasterlab_render: renders a glTF scene with the labs of the current build.
+// rasterlab_render: renders a glTF scene with the labs of the current build
+// (Labs 3-7): Lab 3 coverage, Lab 4 antialiasing, Lab 5 depth, Lab 6
+// Blinn-Phong shading, Lab 7 textures. The scene -> shaders glue is
+// scene_shading.hpp; what runs and what is left out is the render plan
+// (--explain; common/src/pipeline.cpp).
 //
-//   rasterlab_render SCENE.gltf|SCENE.glb -o OUT.png [options]
+// Depth: the plan decides whether the scene needs a depth buffer
+// (scene_depth_need: not for a single triangle or a flat scene of
+// non-overlapping triangles in one plane). With one, every method depth-tests
+// with Lab 5's z-buffer (one depth per sample for SSAA/MSAA; MSAA shades once
+// per pixel); without one none is allocated ("depth buffer allocations" 0).
+//
+// Shading: Blinn-Phong from each glTF material (lab6::material_from_gltf), lit
+// by the KHR_lights_punctual lights the node tree places, or, when it places
+// none, a headlight (directional, 1 lux along the gaze); ambient 0.1 always.
+// KHR_materials_unlit materials are drawn with their base colour. Base-colour
+// textures are sRGB-decoded and multiply the base colour (also when lit).
+//
+//   rasterlab_render SCENE.gltf|SCENE.glb -o OUT.png|OUT.exr [options]
 //   rasterlab_render --scene benchmark -o OUT.png [options]
 //
 // Options:
-//   -o, --output FILE   the PNG to write (required)
+//   -o, --output FILE   the picture to write: .png (8-bit, sRGB-encoded) or .exr
+//                       (float, linear) (required)
+//   --linear            PNG: write linear values clamped to [0, 1], no sRGB curve
+//                       (alias --linear-output)
 //   --width W, --height H   image size (default 1920x1080, 1..16384)
 //   --camera N          the file's camera N (default: the first placed camera,
 //                       or a default view of the scene's bounds)
 //   --threads N         worker threads (default: one per hardware thread)
-//   --cull back|none    back-face culling (default back; counter-clockwise = front)
+//   --cull back|none    back-face culling (default: back, or none when a drawn
+//                       material is double-sided; counter-clockwise = front)
+//   --aa METHOD         antialiasing (Lab 4's method table): none (default), ssaa4,
+//                       ssaa16, ssaa-rgss4, msaa4, fxaa, taa8
+//   --shading MODE      phong (default), gouraud, flat (Lab 6's frequencies) or
+//                       unlit (base colour x texture, no lighting)
+//   --filter NAME       texture filter for every texture (Lab 7's table): nearest,
+//                       bilinear, bicubic, mip-nearest, trilinear, ripmap, sat, ewa
+//                       (default: from each glTF sampler's min filter)
+//   --tone-map clamp|reinhard   HDR to display (Lab 6's to_display; default clamp)
+//   --background R,G,B  the clear colour, linear, each in [0, 1] (default 0.05,0.06,0.08)
 //   --explain           print the render plan (what runs, what was left out, why)
 //   --stats             print the run report (stage times, counters)
 //
 // Bad options: one line naming the option and the reason, exit 2.
-// Bad files (unreadable scene, unwritable output): one line naming the file, exit 1.
+// Bad files (unreadable scene, bad light, unwritable output): one line naming
+// the file, exit 1. An unfinished lab function: exit 3.
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <optional>
 #include <string>
 #include <string_view>
 
 #include "03_rasterization/scene_draws.hpp"
+#include "04_antialiasing/methods.hpp"
+#include "05_visibility/render_scene.hpp"
+#include "apps/scene_shading.hpp"
 #include "rasterlab/error.hpp"
-#include "rasterlab/options.hpp"
 #include "rasterlab/gltf.hpp"
 #include "rasterlab/image_io.hpp"
+#include "rasterlab/options.hpp"
 #include "rasterlab/pipeline.hpp"
 #include "rasterlab/procedural.hpp"
 #include "rasterlab/report.hpp"
@@ -39,10 +75,37 @@ struct Args {
     std::string scene;  // a path, or "benchmark" with --scene
     bool procedural = false;
     std::string output;
+    bool exr = false, linear = false, cull_given = false;
     RenderOptions options;
+    lab4::Method method = lab4::find_method("none");
+    apps::ShadingOptions shading;
+    glm::vec4 background{0.05f, 0.06f, 0.08f, 1.0f};  // linear
     bool explain = false, stats = false;
 };
 
+// --background R,G,B: three finite numbers in [0, 1] (linear).
+glm::vec4 parse_background(std::string_view text) {
+    glm::vec4 c(1.0f);
+    std::size_t start = 0;
+    for (int k = 0; k < 3; ++k) {
+        const std::size_t comma = k < 2 ? text.find(',', start) : text.size();
+        if (comma == std::string_view::npos) break;
+        const std::string part(text.substr(start, comma - start));
+        char* end = nullptr;
+        const double v = std::strtod(part.c_str(), &end);
+        if (part.empty() || end != part.c_str() + part.size() || !(v >= 0.0 && v <= 1.0)) break;
+        c[k] = static_cast<float>(v);
+        start = comma + 1;
+        if (k == 2) return c;
+    }
+    throw OptionError{fmt::format("--background: '{}' is not R,G,B with each in [0, 1] (linear)", text)};
+}
+
+std::string lower(std::string_view s) {
+    std::string r(s);
+    for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return r;
+}
 
 Args parse(int argc, char** argv) {
     Args a;
@@ -51,6 +114,14 @@ Args parse(int argc, char** argv) {
         auto value = [&]() -> std::string_view {
             if (i + 1 >= argc) throw OptionError{fmt::format("{}: needs a value", arg)};
             return argv[++i];
+        };
+        // A lab's table lookup (InputError naming the option) as a bad option.
+        auto lookup = [](auto&& find) {
+            try {
+                return find();
+            } catch (const InputError& e) {
+                throw OptionError{e.what()};
+            }
         };
         if (arg == "-o" || arg == "--output") a.output = value();
         else if (arg == "--width") a.options.width = parse_int_option(arg, value(), 1, 16384);
@@ -62,7 +133,28 @@ Args parse(int argc, char** argv) {
             if (v == "back") a.options.cull = CullMode::back;
             else if (v == "none") a.options.cull = CullMode::none;
             else throw OptionError{fmt::format("--cull: '{}' is not one of back, none", v)};
-        } else if (arg == "--scene") {
+            a.cull_given = true;
+        } else if (arg == "--aa") {
+            const std::string_view v = value();
+            a.method = lookup([&] { return lab4::find_method(v, "--aa"); });
+        } else if (arg == "--filter") {
+            const std::string_view v = value();
+            a.shading.filter = lookup([&] { return &lab7::find_filter(v, "--filter"); });
+        } else if (arg == "--shading") {
+            const std::string_view v = value();
+            if (v == "phong") a.shading.lighting = apps::Lighting::phong;
+            else if (v == "gouraud") a.shading.lighting = apps::Lighting::gouraud;
+            else if (v == "flat") a.shading.lighting = apps::Lighting::flat;
+            else if (v == "unlit") a.shading.lighting = apps::Lighting::unlit;
+            else throw OptionError{fmt::format("--shading: '{}' is not one of phong, gouraud, flat, unlit", v)};
+        } else if (arg == "--tone-map" || arg == "--tonemap") {
+            const std::string_view v = value();
+            if (v == "clamp") a.shading.tone = lab6::ToneMap::clamp;
+            else if (v == "reinhard") a.shading.tone = lab6::ToneMap::reinhard;
+            else throw OptionError{fmt::format("{}: '{}' is not one of clamp, reinhard", arg, v)};
+        } else if (arg == "--linear" || arg == "--linear-output") a.linear = true;
+        else if (arg == "--background") a.background = parse_background(value());
+        else if (arg == "--scene") {
             const std::string_view v = value();
             if (v != "benchmark") throw OptionError{fmt::format("--scene: '{}' is not a procedural scene (known: benchmark)", v)};
             if (!a.scene.empty()) throw OptionError{"--scene: a scene file was given too"};
@@ -79,12 +171,82 @@ Args parse(int argc, char** argv) {
     }
     if (a.scene.empty()) throw OptionError{"SCENE: no scene given (a .gltf/.glb file or --scene benchmark)"};
     if (a.output.empty()) throw OptionError{"-o: no output file given"};
+    const std::string ext = lower(std::filesystem::path(a.output).extension().string());
+    if (ext != ".png" && ext != ".exr")
+        throw OptionError{fmt::format("-o: '{}' must end in .png or .exr", a.output)};
+    a.exr = ext == ".exr";
+    // What the render plan needs to know of the method.
+    a.options.aa.method = std::string(a.method.name);
+    a.options.aa.samples = lab4::samples_of(a.method);
+    a.options.aa.per_sample_shading = a.method.kind == lab4::MethodKind::ssaa;
+    a.options.aa.post_process = a.method.kind == lab4::MethodKind::fxaa;
+    a.options.aa.frames = a.method.kind == lab4::MethodKind::taa ? a.method.frames : 1;
     return a;
 }
 
 constexpr const char* kUsage =
-    "usage: rasterlab_render SCENE.gltf|--scene benchmark -o OUT.png [--width W --height H --camera N\n"
-    "                        --threads N --cull back|none --explain --stats]\n";
+    "usage: rasterlab_render SCENE.gltf|--scene benchmark -o OUT.png|OUT.exr [--width W --height H --camera N\n"
+    "                        --threads N --cull back|none --aa METHOD --shading MODE --filter NAME\n"
+    "                        --tone-map clamp|reinhard --linear --background R,G,B --explain --stats]\n"
+    "  --aa: none, ssaa4, ssaa16, ssaa-rgss4, msaa4, fxaa, taa8 (Lab 4's methods)\n"
+    "  --shading: phong (default), gouraud, flat, unlit (Lab 6)\n"
+    "  --filter: nearest, bilinear, bicubic, mip-nearest, trilinear, ripmap, sat, ewa (Lab 7;\n"
+    "            default: each glTF sampler's min filter)\n";
+
+// One frame with `shader`: Lab 5's z-buffer when the plan has one (every
+// method; MSAA shades per pixel with depth per sample), else without depth.
+template <class Shader>
+ImageF render_frame(const RenderPlan& plan, const lab4::Method& m, std::span<const lab3::DrawCall> draws,
+                    const glm::vec4& background, RunReport& report, const Shader& shader, int threads) {
+    if (plan.depth) {
+        lab5::MethodRenderer<lab5::ZBuffer, Shader> r(threads);
+        ImageF image = r.render(m, draws, plan.width, plan.height, background, plan.cull, report, {}, shader);
+        report.add_count("depth buffer allocations", r.renderer().depth().allocations());
+        return image;
+    }
+    lab4::MethodRenderer<Shader> r(threads);
+    ImageF image = r.render(m, draws, plan.width, plan.height, background, plan.cull, report, {}, shader);
+    report.add_count("depth buffer allocations", 0);
+    return image;
+}
+
+template <lab6::ShadingFrequency F>
+ImageF render_lab6(const RenderPlan& plan, const lab4::Method& m, std::span<const lab3::DrawCall> draws,
+                   const glm::vec4& bg, RunReport& report, const apps::SceneShading& sh, lab6::ToneMap tone, int threads) {
+    lab6::BlinnPhongShader<F> shader;
+    shader.draws = &sh.lit;
+    shader.tone = tone;
+    return render_frame(plan, m, draws, bg, report, shader, threads);
+}
+
+// The shader the scene needs: Lab 4's FlatShader when nothing is lit or
+// textured, Lab 6's BlinnPhongShader when nothing is textured, else SceneShader.
+ImageF render_scene(const RenderPlan& plan, const Args& args, std::span<const lab3::DrawCall> draws,
+                    const glm::vec4& bg, RunReport& report, const apps::SceneShading& sh) {
+    const int threads = args.options.threads;
+    const lab6::ToneMap tone = args.shading.tone;
+    if (sh.any_textured) {
+        apps::SceneShader shader;
+        shader.draws = &sh.draws;
+        shader.tone = tone;
+        shader.frequency = args.shading.lighting == apps::Lighting::flat      ? lab6::ShadingFrequency::flat
+                           : args.shading.lighting == apps::Lighting::gouraud ? lab6::ShadingFrequency::gouraud
+                                                                              : lab6::ShadingFrequency::phong;
+        return render_frame(plan, args.method, draws, bg, report, shader, threads);
+    }
+    if (sh.any_lit) {
+        switch (args.shading.lighting) {
+            case apps::Lighting::flat:
+                return render_lab6<lab6::ShadingFrequency::flat>(plan, args.method, draws, bg, report, sh, tone, threads);
+            case apps::Lighting::gouraud:
+                return render_lab6<lab6::ShadingFrequency::gouraud>(plan, args.method, draws, bg, report, sh, tone, threads);
+            default:
+                return render_lab6<lab6::ShadingFrequency::phong>(plan, args.method, draws, bg, report, sh, tone, threads);
+        }
+    }
+    lab5::PlannedRenderer renderer(threads);  // Lab 3's renderer when no depth and --aa none
+    return renderer.render(plan, args.method, draws, bg, report);
+}
 
 }  // namespace
 
@@ -117,20 +279,39 @@ int main(int argc, char** argv) {
             }
             throw;
         }
+        for (lab3::DrawCall& d : view.draws) d.color.a = 1.0f;  // drawn opaque (no blending)
+        apps::SceneShading shading;
+        {
+            ScopedStage stage(report, "vertex processing + textures");
+            try {
+                shading = apps::build_scene_shading(scene, view, args.options.camera, args.shading);
+            } catch (const InputError& e) {  // e.g. a bad light: name the file too
+                throw InputError(args.procedural ? "--scene benchmark" : args.scene, e.what());
+            }
+        }
+        // glTF: a double-sided material is not back-face culled; the renderer
+        // has one cull mode per frame, so any such draw turns culling off.
+        if (!args.cull_given && shading.any_double_sided) {
+            args.options.cull = CullMode::none;
+            args.options.cull_reason = "a drawn material is double-sided; --cull back overrides";
+        }
+        args.options.shading = shading.plan;
+        args.options.shading.passes.push_back(
+            args.exr ? "write: OpenEXR float32, linear"
+                     : (args.linear ? "write: PNG 8-bit, linear (clamped to [0, 1], no sRGB curve; --linear)"
+                                    : "write: PNG 8-bit, sRGB-encoded"));
         const RenderPlan plan = make_render_plan(scene, args.options, view.camera);
         record_left_out(plan, report);
         if (args.explain) std::fputs(plan.format().c_str(), stdout);
 
-        Framebuffer fb(args.options.width, args.options.height);
-        lab3::FlatRenderer renderer(args.options.threads);
+        const ImageF image = render_scene(plan, args, view.draws, args.background, report, shading);
+        long long bad = 0;
+        for (std::size_t i = 0; i < image.size(); ++i) bad += !std::isfinite(image.data()[i]);
+        report.add_count("non-finite values in the picture", bad);
         {
-            ScopedStage stage(report, "clear");
-            fb.clear({0.05f, 0.06f, 0.08f, 1.0f});
-        }
-        renderer.render(view.draws, args.options.cull, fb, report);
-        {
-            ScopedStage stage(report, "write png");
-            write_png(args.output, fb.color());
+            ScopedStage stage(report, args.exr ? "write exr" : "write png");
+            if (args.exr) write_exr(args.output, image);
+            else write_png(args.output, image, PngOptions{8, args.linear ? Encoding::linear : Encoding::srgb});
         }
         if (args.stats) std::fputs(report.format().c_str(), stdout);
         return 0;

@@ -1,0 +1,512 @@
+#pragma once
+// rasterlab_render's glue from a Scene to the shaders of Lab 6 (Blinn-Phong)
+// and Lab 7 (textures). Not a lab file: it only calls the labs' functions.
+//
+//   build_scene_shading()  once per scene: lights from the node tree
+//                          (lab6::make_light), normals repaired
+//                          (lab6::repair_normals) for lit primitives only,
+//                          one lab6::LitDraw per draw (Vertex Processing),
+//                          textures decoded (lab7::texture_from_srgb8) and
+//                          prepared for their filter (lab7::FilteredTexture)
+//                          only when a drawn material samples them; and the
+//                          plan items (what is interpolated, built, left out).
+//   SceneShader            Fragment Processing for scenes with a texture
+//                          drawn: Lab 7 samples the base-colour texture, Lab 6
+//                          lights it. Scenes without one use Lab 6's
+//                          BlinnPhongShader, all-unlit untextured scenes Lab 4's
+//                          FlatShader (rasterlab_render picks).
+//
+// Textured AND lit: glTF's base colour is factor × texel, and Lab 6 maps the
+// base colour to Blinn-Phong coefficients (material_from_gltf). That mapping
+// is affine in the base colour per channel (k_d = base·(1−m), k_a = k_d,
+// k_s = 0.04·(1−m) + base·m), so with m0 = the material of base 0 and m1 =
+// the material of base = factor, the material of base = factor × t is exactly
+//     m(t) = m0 + t ⊙ (m1 − m0)          (per channel; p and emissive unchanged)
+// and, as L is affine in (k_a, k_d, k_s), Gouraud's vertex colours combine the
+// same way: L(t) = L0 + t ⊙ (L1 − L0). No lab formula is repeated here.
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <set>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <glm/glm.hpp>
+#include <glm/gtc/matrix_access.hpp>
+
+#include "02_viewing/viewing.hpp"
+#include "03_rasterization/scene_draws.hpp"
+#include "04_antialiasing/sample_draw.hpp"
+#include "06_shading/shade_draw.hpp"
+#include "07_textures/filters.hpp"
+#include "07_textures/texture_shader.hpp"
+#include "rasterlab/error.hpp"
+#include "rasterlab/pipeline.hpp"
+#include "rasterlab/scene.hpp"
+
+namespace rasterlab::apps {
+
+// --shading: unlit = base colour (× texture) without lighting; the others are
+// Lab 6's shading frequencies.
+enum class Lighting { unlit, flat, gouraud, phong };
+
+struct ShadingOptions {
+    Lighting lighting = Lighting::phong;
+    lab6::ToneMap tone = lab6::ToneMap::clamp;
+    const lab7::FilterMethod* filter = nullptr;  // --filter; nullptr: from each texture's glTF sampler
+};
+
+// What the renderer uses when a scene places no light: a headlight (a
+// directional light travelling along the camera's gaze) of kHeadlightLux, and
+// always an ambient light I_a = kAmbient (glTF has none; the notes' ambient term
+// "fills in black shadows").
+inline constexpr float kHeadlightLux = 1.0f;
+inline constexpr float kAmbient = 0.1f;
+
+// The filter a glTF sampler asks for (its min filter; the mag filter is the
+// chosen filter's own magnification): LINEAR_MIPMAP_LINEAR, NEAREST_MIPMAP_LINEAR
+// or unset → trilinear; *_MIPMAP_NEAREST → mip-nearest; LINEAR → bilinear;
+// NEAREST → nearest.
+inline const lab7::FilterMethod& filter_of_sampler(const Sampler& s) {
+    switch (s.min) {
+        case Filter::nearest: return lab7::find_filter("nearest");
+        case Filter::linear: return lab7::find_filter("bilinear");
+        case Filter::nearest_mipmap_nearest:
+        case Filter::linear_mipmap_nearest: return lab7::find_filter("mip-nearest");
+        default: return lab7::find_filter("trilinear");
+    }
+}
+
+// One draw for SceneShader (index = the DrawCall's index).
+struct SceneDraw {
+    lab6::LitDraw lit;              // Lab 6: vertex outputs + uniforms (material of base = factor), or unlit
+    lab6::LitDraw lit0;             // textured + Gouraud only: the vertex colours of base colour 0
+    lab6::BlinnPhongMaterial m0;    // textured + lit: the material of base colour 0
+    lab7::TexturedDraw tex;         // Lab 7: uvs, texture (nullptr: none), factor
+    bool derivatives = false;       // the texture's filter needs d(uv)/dx, d(uv)/dy
+};
+
+// Lab 6's fragment input for fragment f of a lit draw (perspective-correct
+// weights; counter-clockwise on screen = front, as Lab 3 decides it).
+inline lab6::FragmentIn lab6_fragment(const lab6::LitDraw& d, const lab4::FragmentIn& f) {
+    lab6::FragmentIn in;
+    const std::size_t t = 3 * static_cast<std::size_t>(f.primitive);
+    for (int k = 0; k < 3; ++k) in.v[k] = &d.vertices[d.indices[t + static_cast<std::size_t>(k)]];
+    const lab4::TriangleVertices& tv = *f.vertices;
+    in.bary = glm::vec3(lab4::interpolation_weights(tv, f.position));
+    const double area =
+        (tv.v[1].x - tv.v[0].x) * (tv.v[2].y - tv.v[0].y) - (tv.v[1].y - tv.v[0].y) * (tv.v[2].x - tv.v[0].x);
+    in.front_facing = area >= 0.0;
+    return in;
+}
+
+// Fragment Processing with textures: base colour = factor × texel (Lab 7),
+// lit by Lab 6 (see the header comment), unlit draws get the base colour.
+struct SceneShader {
+    static constexpr bool uses_vertices = true;
+    const std::vector<SceneDraw>* draws = nullptr;
+    lab6::ShadingFrequency frequency = lab6::ShadingFrequency::phong;
+    lab6::ToneMap tone = lab6::ToneMap::clamp;
+
+    glm::vec4 shade(const lab4::FragmentIn& f) const {
+        const SceneDraw& d = (*draws)[f.draw];
+        glm::vec3 t(1.0f);
+        if (d.tex.texture) {
+            const std::size_t b = 3 * static_cast<std::size_t>(f.primitive);
+            const std::span<const std::uint32_t> idx = f.call->indices;
+            const std::array<glm::dvec2, 3> uv{glm::dvec2(d.tex.uvs[idx[b]]), glm::dvec2(d.tex.uvs[idx[b + 1]]),
+                                               glm::dvec2(d.tex.uvs[idx[b + 2]])};
+            const lab7::UvSample s =
+                lab7::uv_at(*f.vertices, uv, f.position, lab7::Interpolation::perspective, d.derivatives);
+            t = glm::vec3(d.tex.texture->sample(s.uv, s.d));
+        }
+        if (!d.lit.lit) return glm::vec4(glm::vec3(d.tex.factor) * t, 1.0f);
+        const lab6::FragmentIn in = lab6_fragment(d.lit, f);
+        const lab6::Uniforms& u = d.lit.uniforms;
+        if (!d.tex.texture) return glm::vec4(lab6::to_display(lab6::fragment_shader(in, u), tone), 1.0f);
+        lab6::Color L(0.0f);
+        if (frequency == lab6::ShadingFrequency::gouraud) {
+            const lab6::FragmentIn in0 = lab6_fragment(d.lit0, f);
+            const lab6::Color L0 = lab6::fragment_shader(in0, d.lit0.uniforms), L1 = lab6::fragment_shader(in, u);
+            L = L0 + t * (L1 - L0);
+        } else {
+            const lab6::BlinnPhongMaterial& m1 = u.material;
+            lab6::BlinnPhongMaterial m = m1;
+            m.k_a = d.m0.k_a + t * (m1.k_a - d.m0.k_a);
+            m.k_d = d.m0.k_d + t * (m1.k_d - d.m0.k_d);
+            m.k_s = d.m0.k_s + t * (m1.k_s - d.m0.k_s);
+            lab6::Surface s;
+            if (frequency == lab6::ShadingFrequency::flat) {
+                // As fragment_shader's flat: the face normal, at the centroid.
+                s.position = (in.v[0]->world + in.v[1]->world + in.v[2]->world) / 3.0f;
+                s.normal = lab6::face_normal(in.v[0]->world, in.v[1]->world, in.v[2]->world);
+            } else {
+                s.position = in.bary.x * in.v[0]->world + in.bary.y * in.v[1]->world + in.bary.z * in.v[2]->world;
+                s.normal = lab6::interpolate_normal(in.v[0]->normal, in.v[1]->normal, in.v[2]->normal, in.bary);
+            }
+            s.normal = lab6::shading_normal(s.normal, in.front_facing, u.double_sided);
+            L = lab6::blinn_phong(s, u.eye, m, u.lights, u.ambient);
+        }
+        return glm::vec4(lab6::to_display(L, tone), 1.0f);
+    }
+};
+
+namespace detail {
+// "lab 6: repair_normals is not implemented" from a NotImplemented.
+inline std::string unfinished(const NotImplemented& e) {
+    std::string w = e.what();
+    const std::string prefix = "rasterlab::NotImplemented: ";
+    if (w.rfind(prefix, 0) == 0) w = w.substr(prefix.size());
+    return w + " is not implemented";
+}
+}  // namespace detail
+
+// A student build part-way through the course: which lab function the
+// lighting (Lab 6) or the texturing (Lab 7, with filter m) would need that still
+// throws NotImplemented ("" when all are there). The renderer then draws
+// without that lab and says so in the plan, instead of failing mid-frame.
+inline std::string missing_lab6(lab6::ShadingFrequency f, lab6::ToneMap tone) {
+    try {
+        const std::vector<glm::vec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+        const std::vector<std::uint32_t> idx{0, 1, 2};
+        lab6::Uniforms u;
+        u.frequency = f;
+        u.normal = lab6::normal_matrix(glm::mat4(1.0f));
+        u.lights = {lab6::make_light(Light{}, glm::mat4(1.0f))};
+        const lab6::LitDraw d = lab6::vertex_stage(p, lab6::repair_normals(p, idx, {}), idx, u);
+        lab6::FragmentIn in;
+        for (int k = 0; k < 3; ++k) in.v[k] = &d.vertices[static_cast<std::size_t>(k)];
+        (void)lab6::to_display(lab6::fragment_shader(in, u), tone);
+        lab6::Surface s{glm::vec3(0.2f), glm::vec3(0, 0, 1)};
+        s.normal = lab6::shading_normal(lab6::interpolate_normal(s.normal, s.normal, s.normal, glm::vec3(1.0f / 3)), true, false);
+        (void)lab6::face_normal(p[0], p[1], p[2]);
+        (void)lab6::blinn_phong(s, glm::vec3(0, 0, 1), u.material, u.lights, glm::vec3(0.1f));
+    } catch (const NotImplemented& e) {
+        return detail::unfinished(e);
+    }
+    return "";
+}
+
+inline std::string missing_lab7(const lab7::FilterMethod& m) {
+    try {
+        (void)lab7::perspective_weights(glm::dvec3(1.0 / 3), glm::dvec3(1.0));
+        ImageF img(2, 2, 4);
+        img.fill(0.5f);
+        const lab7::FilteredTexture t(img, m);
+        (void)t.sample({0.3, 0.6}, lab7::UvDerivatives{{0.7, 0.1}, {0.05, 0.6}});
+    } catch (const NotImplemented& e) {
+        return detail::unfinished(e);
+    }
+    return "";
+}
+
+// Where the viewer is (for v in Blinn-Phong) and where it looks (the headlight).
+struct CameraPose {
+    glm::vec3 eye{0.0f};
+    glm::vec3 gaze{0.0f, 0.0f, -1.0f};
+};
+
+// Everything the shaders need for one scene. Keep the Scene alive (spans).
+struct SceneShading {
+    std::vector<SceneDraw> draws;            // one per DrawCall, when a texture is drawn (SceneShader)
+    std::vector<lab6::LitDraw> lit;          // one per DrawCall otherwise (lab6::BlinnPhongShader)
+    std::vector<std::unique_ptr<lab7::FilteredTexture>> textures;  // per Scene::textures; null = not drawn
+    std::vector<lab6::PunctualLight> lights;
+    bool any_lit = false, any_textured = false, any_double_sided = false;
+    ShadingPlan plan;                        // for make_render_plan (RenderOptions::shading)
+};
+
+namespace detail {
+
+struct Placed {
+    int index;  // mesh, camera or light
+    glm::mat4 world;
+};
+
+// The node tree as lab3::flatten_scene walks it (same order: draws match).
+inline void walk(const Scene& s, int node, const glm::mat4& parent, std::vector<Placed>& meshes,
+                 std::vector<Placed>& cameras, std::vector<Placed>& lights) {
+    const Node& n = s.nodes[static_cast<std::size_t>(node)];
+    const glm::mat4 world = parent * lab2::model_matrix(n);
+    if (n.mesh >= 0) meshes.push_back({n.mesh, world});
+    if (n.camera >= 0) cameras.push_back({n.camera, world});
+    if (n.light >= 0) lights.push_back({n.light, world});
+    for (int c : n.children) walk(s, c, world, meshes, cameras, lights);
+}
+
+inline std::string count_of(std::size_t n, const char* one, const char* many) {
+    return fmt::format("{} {}", n, n == 1 ? one : many);
+}
+
+inline const char* wrap_name(Wrap w) {
+    return w == Wrap::repeat ? "REPEAT" : w == Wrap::clamp_to_edge ? "CLAMP_TO_EDGE" : "MIRRORED_REPEAT";
+}
+
+inline std::string mib(std::size_t bytes) { return fmt::format("{:.2f} MiB", static_cast<double>(bytes) / 1048576.0); }
+
+}  // namespace detail
+
+// The eye and gaze of the camera lab3::flatten_scene chose: a file camera's
+// node (glTF: it looks down −Z), or else the default framing, recovered from
+// the projection: the eye is the point that perspective maps to x = y = w = 0.
+inline CameraPose camera_pose(const std::vector<detail::Placed>& cams, int camera,
+                              const std::vector<lab3::DrawCall>& draws, const glm::mat4& world0) {
+    CameraPose pose;
+    for (const detail::Placed& c : cams)
+        if (camera < 0 || c.index == camera) {
+            pose.eye = glm::vec3(c.world[3]);
+            const glm::vec3 g = -glm::vec3(c.world[2]);
+            pose.gaze = glm::length(g) > 0.0f ? glm::normalize(g) : glm::vec3(0, 0, -1);
+            return pose;
+        }
+    if (draws.empty()) return pose;
+    const glm::dmat4 M = draws[0].mvp * glm::inverse(glm::dmat4(world0));  // projection · view
+    const glm::dvec4 r0 = glm::row(M, 0), r1 = glm::row(M, 1), r3 = glm::row(M, 3);
+    const glm::dmat3 A = glm::transpose(glm::dmat3(glm::dvec3(r0), glm::dvec3(r1), glm::dvec3(r3)));
+    const glm::dvec3 eye = glm::inverse(A) * -glm::dvec3(r0.w, r1.w, r3.w);
+    glm::dvec4 centre = glm::inverse(M) * glm::dvec4(0, 0, 0, 1);
+    centre /= centre.w;
+    pose.eye = glm::vec3(eye);
+    pose.gaze = glm::vec3(glm::normalize(glm::dvec3(centre) - eye));
+    return pose;
+}
+
+// Builds the shading of every draw of `view` (lab3::flatten_scene of the same
+// scene and camera option). Bad lights are InputErrors naming the light.
+inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneView& view, int camera,
+                                        const ShadingOptions& opt) {
+    using detail::count_of;
+    SceneShading out;
+    std::vector<detail::Placed> meshes, cams, placed_lights;
+    for (int r : scene.roots) detail::walk(scene, r, glm::mat4(1.0f), meshes, cams, placed_lights);
+    const CameraPose pose = camera_pose(cams, camera, view.draws, meshes.empty() ? glm::mat4(1.0f) : meshes[0].world);
+    ShadingPlan& plan = out.plan;
+    plan.declared = true;
+
+    // Lights: every light a node places, or the headlight.
+    const lab6::ShadingFrequency freq = opt.lighting == Lighting::flat      ? lab6::ShadingFrequency::flat
+                                        : opt.lighting == Lighting::gouraud ? lab6::ShadingFrequency::gouraud
+                                                                            : lab6::ShadingFrequency::phong;
+    bool lighting = opt.lighting != Lighting::unlit;
+    std::string lab6_missing;
+    if (lighting && !(lab6_missing = missing_lab6(freq, opt.tone)).empty()) {
+        lighting = false;
+        plan.left_out.emplace_back("lighting", fmt::format("{}: Lab 6 is not finished, every draw is unlit", lab6_missing));
+    }
+    std::string light_text;
+    std::vector<bool> light_used(scene.lights.size(), false);
+    for (const detail::Placed& l : lighting ? placed_lights : std::vector<detail::Placed>{}) {
+        out.lights.push_back(lab6::make_light(scene.lights[static_cast<std::size_t>(l.index)], l.world));
+        light_used[static_cast<std::size_t>(l.index)] = true;
+    }
+    if (!lighting) {
+        out.lights.clear();
+    } else if (!out.lights.empty()) {
+        light_text = fmt::format("{} of the scene (KHR_lights_punctual) + ambient {}", count_of(out.lights.size(), "light", "lights"),
+                                 kAmbient);
+    } else {
+        lab6::PunctualLight head;
+        head.type = Light::Type::directional;
+        head.direction = pose.gaze;
+        head.intensity = kHeadlightLux;
+        out.lights.push_back(head);
+        light_text = fmt::format("default (the scene places no light): a headlight, directional {} lux along the "
+                                 "camera's gaze ({:.3f}, {:.3f}, {:.3f}), + ambient {}",
+                                 kHeadlightLux, pose.gaze.x, pose.gaze.y, pose.gaze.z, kAmbient);
+    }
+    for (std::size_t i = 0; i < scene.lights.size(); ++i)
+        if (lighting && !light_used[i])
+            plan.left_out.emplace_back(fmt::format("light {} '{}'", i, scene.lights[i].name), "no node of the scene places it");
+
+    // Per draw, in flatten_scene's order.
+    const Material default_material;  // glTF's default: base 1, metallic 1, roughness 1
+    std::vector<std::vector<std::vector<glm::vec3>>> normals(scene.meshes.size());
+    std::size_t n_lit = 0, n_textured = 0, n_vertices = 0, n_mask = 0, n_normal_maps = 0;
+    std::size_t n_no_texture = 0, n_no_uv = 0, n_bad_image = 0, n_gouraud0 = 0;
+    out.textures.resize(scene.textures.size());
+    std::vector<std::string> lab7_missing(lab7::filters().size());
+    std::set<std::string> no_lab7;
+    std::set<int> lab7_skipped;
+    std::size_t k = 0;
+    for (const detail::Placed& inst : meshes) {
+        const Mesh& mesh = scene.meshes[static_cast<std::size_t>(inst.index)];
+        normals[static_cast<std::size_t>(inst.index)].resize(mesh.primitives.size());
+        for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi, ++k) {
+            if (k >= view.draws.size()) throw InputError("rasterlab_render", "the scene's draws do not match its node tree");
+            const Primitive& prim = mesh.primitives[pi];
+            const Material& mat = prim.material >= 0 ? scene.materials[static_cast<std::size_t>(prim.material)] : default_material;
+            n_mask += mat.alpha_mode != AlphaMode::opaque;
+            out.any_double_sided = out.any_double_sided || mat.double_sided;
+            n_normal_maps += mat.normal_texture >= 0;
+            SceneDraw d;
+            const glm::vec4 factor(glm::vec3(mat.base_color_factor), 1.0f);
+            d.tex.factor = factor;
+            // The base-colour texture, when it can be sampled.
+            if (mat.base_color_texture < 0) ++n_no_texture;
+            else if (prim.uvs.empty()) ++n_no_uv;
+            else {
+                const Texture& tx = scene.textures[static_cast<std::size_t>(mat.base_color_texture)];
+                const lab7::FilterMethod& m = opt.filter ? *opt.filter : filter_of_sampler(tx.sampler);
+                std::string& missing = lab7_missing[static_cast<std::size_t>(&m - lab7::filters().data())];
+                if (missing.empty()) missing = missing_lab7(m) + "-";  // "-": probed
+                if (tx.image < 0) ++n_bad_image;
+                else if (missing != "-") {
+                    no_lab7.insert(missing.substr(0, missing.size() - 1));
+                    lab7_skipped.insert(mat.base_color_texture);
+                }
+                else {
+                    auto& ft = out.textures[static_cast<std::size_t>(mat.base_color_texture)];
+                    if (!ft) {
+                        ft = std::make_unique<lab7::FilteredTexture>(
+                            lab7::texture_from_srgb8(scene.images[static_cast<std::size_t>(tx.image)].pixels), m,
+                            lab7::WrapMode{tx.sampler.wrap_s, tx.sampler.wrap_t});
+                    }
+                    d.tex.uvs = prim.uvs;
+                    d.tex.texture = ft.get();
+                    d.derivatives = ft->method().uses_derivatives;
+                    ++n_textured;
+                }
+            }
+            // Lighting: unlit materials (and --shading unlit) get the base colour.
+            if (!lighting || mat.unlit) {
+                d.lit = lab6::unlit_draw(factor);
+            } else {
+                auto& nrm = normals[static_cast<std::size_t>(inst.index)][pi];
+                if (nrm.empty()) nrm = lab6::repair_normals(prim.positions, prim.indices, prim.normals);
+                lab6::Uniforms u;
+                u.model = inst.world;
+                u.mvp = glm::mat4(view.draws[k].mvp);
+                u.normal = lab6::normal_matrix(inst.world);
+                u.eye = pose.eye;
+                u.ambient = glm::vec3(kAmbient);
+                u.lights = out.lights;
+                u.material = lab6::material_from_gltf(mat);
+                u.frequency = freq;
+                u.double_sided = mat.double_sided;
+                d.lit = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
+                n_vertices += d.lit.vertices.size();
+                if (d.tex.texture) {
+                    Material black = mat;
+                    black.base_color_factor = glm::vec4(0.0f, 0.0f, 0.0f, mat.base_color_factor.a);
+                    d.m0 = lab6::material_from_gltf(black);
+                    if (freq == lab6::ShadingFrequency::gouraud) {
+                        u.material = d.m0;
+                        d.lit0 = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
+                        n_gouraud0 += d.lit0.vertices.size();
+                    }
+                }
+                ++n_lit;
+            }
+            out.draws.push_back(std::move(d));
+        }
+    }
+    if (k != view.draws.size()) throw InputError("rasterlab_render", "the scene's draws do not match its node tree");
+    const std::size_t n = out.draws.size(), n_unlit = n - n_lit;
+    out.any_lit = n_lit > 0;
+    out.any_textured = n_textured > 0;
+    if (!out.any_textured) {  // lab6::BlinnPhongShader draws it: hand it the LitDraws
+        for (SceneDraw& d : out.draws) out.lit.push_back(std::move(d.lit));
+        out.draws.clear();
+    }
+
+    // The plan: the main pass.
+    static const char* const kFreq[] = {"flat", "Gouraud", "Phong"};
+    const char* fq = kFreq[static_cast<int>(freq)];
+    if (n_lit > 0) {
+        plan.main = fmt::format("Blinn-Phong (Lab 6, {} shading) for {} of {}", fq, n_lit, count_of(n, "draw", "draws"));
+        if (n_unlit > 0) plan.main += fmt::format(", base colour unlit for {}", n_unlit);
+    } else {
+        plan.main = fmt::format("base colour unlit for {}", count_of(n, "draw", "draws"));
+    }
+    if (n_textured > 0) plan.main += fmt::format("; base colour x texture (Lab 7) for {}", count_of(n_textured, "draw", "draws"));
+    if (n_lit > 0)
+        plan.main += fmt::format("; eye ({:.4g}, {:.4g}, {:.4g}); lights: {}; HDR to display: {} (Lab 6 to_display)",
+                                 pose.eye.x, pose.eye.y, pose.eye.z, light_text,
+                                 opt.tone == lab6::ToneMap::clamp ? "clamp" : "reinhard");
+    const std::string why_unlit = opt.lighting == Lighting::unlit ? "--shading unlit" : "Lab 6 is not finished";
+    if (n_lit == 0 && n > 0)
+        plan.left_out.emplace_back("lights", lighting ? "every drawn material is unlit (KHR_materials_unlit)" : why_unlit);
+    if (n_lit > 0) plan.left_out.emplace_back("shadow pass", "Lab 8 is not built: lights cast no shadows");
+
+    // Attributes: only what the draws' shading reads.
+    if (n_lit > 0) {
+        if (freq == lab6::ShadingFrequency::phong)
+            plan.attributes.push_back(fmt::format("world position + normal (Phong), perspective-correct, for {}",
+                                                  count_of(n_lit, "draw", "draws")));
+        else if (freq == lab6::ShadingFrequency::gouraud)
+            plan.attributes.push_back(fmt::format("vertex colour (Gouraud), perspective-correct, for {}",
+                                                  count_of(n_lit, "draw", "draws")));
+        plan.buffers.push_back(fmt::format("Vertex Processing outputs: {} vertices x {} B", n_vertices + n_gouraud0,
+                                           sizeof(lab6::VertexOut)));
+    }
+    if (freq == lab6::ShadingFrequency::flat && n_lit > 0)
+        plan.left_out.emplace_back("normals", "not interpolated: flat shading uses one face normal per triangle");
+    else if (freq == lab6::ShadingFrequency::gouraud && n_lit > 0)
+        plan.left_out.emplace_back("normals", "not interpolated: Gouraud interpolates the vertex colours");
+    if (n_unlit > 0)
+        plan.left_out.emplace_back(fmt::format("normals for {}", count_of(n_unlit, "draw", "draws")),
+                                   lighting ? "unlit material (KHR_materials_unlit): not lit, no normals"
+                                            : why_unlit + ": not lit, no normals");
+    if (n_textured > 0)
+        plan.attributes.push_back(fmt::format("uv (TEXCOORD_0), perspective-correct, for {}", count_of(n_textured, "draw", "draws")));
+    if (n_no_texture > 0)
+        plan.left_out.emplace_back(fmt::format("uv for {}", count_of(n_no_texture, "draw", "draws")), "no base-colour texture");
+    if (n_no_uv > 0)
+        plan.left_out.emplace_back(fmt::format("base-colour texture for {}", count_of(n_no_uv, "draw", "draws")),
+                                   "the primitive has no TEXCOORD_0: base colour factor only");
+    if (n_bad_image > 0)
+        plan.left_out.emplace_back(fmt::format("base-colour texture for {}", count_of(n_bad_image, "draw", "draws")),
+                                   "its image could not be loaded: base colour factor only");
+
+    // Textures: only those a draw samples, with only what their filter uses.
+    for (std::size_t t = 0; t < out.textures.size(); ++t) {
+        const lab7::FilteredTexture* ft = out.textures[t].get();
+        const std::string name = fmt::format("texture {}", t);
+        if (!ft) {
+            if (!lab7_skipped.count(static_cast<int>(t)))
+                plan.left_out.emplace_back(name, "no drawn material samples it: not decoded");
+            continue;
+        }
+        const lab7::FilterMethod& m = ft->method();
+        const ImageF& l0 = ft->level0();
+        const std::string how = fmt::format("{}x{} RGBA32F sRGB-decoded, filter {}{}, wrap {}/{}", l0.width(), l0.height(),
+                                            m.name, opt.filter ? " (--filter)" : " (from the glTF sampler)",
+                                            detail::wrap_name(ft->wrap().s), detail::wrap_name(ft->wrap().t));
+        switch (m.prepared) {
+            case lab7::Prepared::mipmap:
+                plan.buffers.push_back(fmt::format("mip chain of {} ({} levels, {}): {} B ({})", name, ft->chain().count(), how,
+                                                   ft->bytes(), detail::mib(ft->bytes())));
+                break;
+            case lab7::Prepared::ripmap:
+                plan.buffers.push_back(fmt::format("ripmap of {} ({}x{} levels, {}): {} B ({})", name, ft->ripmap().nx,
+                                                   ft->ripmap().ny, how, ft->bytes(), detail::mib(ft->bytes())));
+                break;
+            case lab7::Prepared::sat:
+                plan.buffers.push_back(fmt::format("summed-area table of {} (+ level 0, {}): {} B ({})", name, how,
+                                                   ft->bytes(), detail::mib(ft->bytes())));
+                break;
+            case lab7::Prepared::none:
+                plan.buffers.push_back(fmt::format("{} level 0 ({}): {} B ({})", name, how, ft->bytes(), detail::mib(ft->bytes())));
+                plan.left_out.emplace_back(fmt::format("mip chain of {}", name),
+                                           fmt::format("filter {} samples level 0 only", m.name));
+                break;
+        }
+        if (!m.uses_derivatives)
+            plan.left_out.emplace_back(fmt::format("d(uv)/dx, d(uv)/dy for {}", name), fmt::format("filter {} does not use them", m.name));
+    }
+    for (const std::string& what : no_lab7)
+        plan.left_out.emplace_back("base-colour textures", fmt::format("{}: Lab 7 is not finished, base colour factor only", what));
+    if (n_mask > 0)
+        plan.left_out.emplace_back(fmt::format("alpha mode MASK/BLEND of {}", count_of(n_mask, "draw", "draws")),
+                                   "drawn opaque (no alpha test or blending)");
+    if (n_normal_maps > 0)
+        plan.left_out.emplace_back(fmt::format("normal maps of {}", count_of(n_normal_maps, "draw", "draws")),
+                                   "not applied: shading uses the interpolated vertex normals");
+    return out;
+}
+
+}  // namespace rasterlab::apps
