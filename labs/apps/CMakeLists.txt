@@ -7,12 +7,12 @@ target_compile_options(rasterlab_inspect PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
 # rasterlab_render SCENE -o OUT.png : renders any glTF with the labs of the current build.
 add_executable(rasterlab_render render.cpp)
-target_link_libraries(rasterlab_render PRIVATE lab03 rasterlab_common)
+target_link_libraries(rasterlab_render PRIVATE lab07 lab06 lab05 lab04 lab03 rasterlab_common)  # --aa, depth, shading, textures
 target_compile_options(rasterlab_render PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
-# rasterlab_bench [--threads N --frames N --warmup N] : times Lab 3 on the standard benchmark scene.
+# rasterlab_bench [--threads N --frames N --warmup N] : times the standard benchmark scene (variant a: Lab 5 depth test).
 add_executable(rasterlab_bench bench.cpp)
-target_link_libraries(rasterlab_bench PRIVATE lab03 rasterlab_common)
+target_link_libraries(rasterlab_bench PRIVATE lab05 rasterlab_common)
 target_compile_options(rasterlab_bench PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
 # (rasterlab_figures is defined in the top CMakeLists.txt: it links every lab.)
@@ -35,6 +35,12 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   # The apps run end to end (no timing is asserted: that is ./lab bench's job).
   # rasterlab_bench exits 3 unless the fragment count is llvmpipe's 1,742,576.
   add_test(NAME apps.bench.smoke COMMAND rasterlab_bench --frames 1 --warmup 0)
+  # Variants (b) Blinn-Phong, (c) trilinear checker, (e) = (c) with 4x MSAA: one frame each;
+  # exit 3 on a fragment count other than llvmpipe's (the picture checks are tools/bench.py's).
+  foreach(v b c e)
+    add_test(NAME apps.bench.smoke_${v} COMMAND rasterlab_bench --variant ${v} --frames 1 --warmup 0)
+    set_tests_properties(apps.bench.smoke_${v} PROPERTIES LABELS apps)
+  endforeach()
   add_test(NAME apps.render.benchmark
            COMMAND rasterlab_render --scene benchmark --width 320 --height 180 -o "${CMAKE_CURRENT_BINARY_DIR}/bench.png")
   add_test(NAME apps.render.bad_option
@@ -42,6 +48,134 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   add_test(NAME apps.render.missing_file
            COMMAND sh -c "\"$0\" /nonexistent/scene.glb -o x.png 2>&1 | grep -q '/nonexistent/scene.glb'; [ $? -eq 0 ] && ! \"$0\" /nonexistent/scene.glb -o x.png 2>/dev/null"
                    $<TARGET_FILE:rasterlab_render>)
+  # --aa: every method of Lab 4's table renders; --explain lists a sample buffer only when samples > 1;
+  # an unknown method is a bad option (exit 2, one line naming --aa).
+  foreach(aa none ssaa4 ssaa16 ssaa-rgss4 msaa4 fxaa taa8)
+    add_test(NAME apps.render.aa_${aa}
+             COMMAND rasterlab_render --scene benchmark --width 160 --height 90 --aa ${aa}
+                     -o "${CMAKE_CURRENT_BINARY_DIR}/bench_${aa}.png")
+    set_tests_properties(apps.render.aa_${aa} PROPERTIES LABELS apps)
+  endforeach()
+  add_test(NAME apps.render.aa_explain_msaa
+           COMMAND rasterlab_render --scene benchmark --width 64 --height 36 --aa msaa4 --explain -o "${CMAKE_CURRENT_BINARY_DIR}/explain_msaa.png")
+  set_tests_properties(apps.render.aa_explain_msaa PROPERTIES PASS_REGULAR_EXPRESSION "sample colour RGBA32F 64x64x4 per worker")
+  add_test(NAME apps.render.aa_explain_none
+           COMMAND sh -c "out=$(\"$0\" --scene benchmark --width 64 --height 36 --explain -o \"$1\"); printf '%s\\n' \"$out\"; ! printf '%s' \"$out\" | grep -q 'sample colour' && printf '%s' \"$out\" | grep -q 'sample buffer: one sample per pixel'"
+                   $<TARGET_FILE:rasterlab_render> "${CMAKE_CURRENT_BINARY_DIR}/explain_none.png")
+  add_test(NAME apps.render.aa_bad_method
+           COMMAND sh -c "out=$(\"$0\" --scene benchmark --aa msaa64 -o x.png 2>&1); code=$?; printf '%s\\n' \"$out\"; [ $code -eq 2 ] && printf '%s' \"$out\" | grep -q -- '--aa.*msaa64.*known: none'"
+                   $<TARGET_FILE:rasterlab_render>)
+  set_tests_properties(apps.render.aa_explain_msaa apps.render.aa_explain_none apps.render.aa_bad_method PROPERTIES LABELS apps)
   set_tests_properties(apps.bench.smoke apps.render.benchmark apps.render.bad_option apps.render.missing_file
                        PROPERTIES LABELS apps)
+
+  # rasterlab_render_check(NAME [CODE c] ARGS ... [EXPECT regex...] [REJECT regex...]):
+  # runs rasterlab_render ARGS; passes when the exit status is c (default 0), every
+  # EXPECT matches a line of stdout+stderr and no REJECT does (grep -E; no single
+  # quotes in a regex: write . instead).
+  function(rasterlab_render_check name)
+    cmake_parse_arguments(C "" "CODE" "ARGS;EXPECT;REJECT" ${ARGN})
+    if(NOT DEFINED C_CODE)
+      set(C_CODE 0)
+    endif()
+    set(s "out=$(\"$0\" \"$@\" 2>&1); code=$?; printf '%s\\n' \"$out\"; [ $code -eq ${C_CODE} ] || { echo \"exit $code, expected ${C_CODE}\"; exit 1; }")
+    foreach(e IN LISTS C_EXPECT)
+      string(APPEND s "; printf '%s\\n' \"$out\" | grep -qE -- '${e}' || { echo 'missing: ${e}'; exit 1; }")
+    endforeach()
+    foreach(e IN LISTS C_REJECT)
+      string(APPEND s "; ! printf '%s\\n' \"$out\" | grep -qE -- '${e}' || { echo 'unexpected: ${e}'; exit 1; }")
+    endforeach()
+    add_test(NAME apps.render.${name} COMMAND sh -c "${s}" $<TARGET_FILE:rasterlab_render> ${C_ARGS})
+    set_tests_properties(apps.render.${name} PROPERTIES LABELS apps)
+  endfunction()
+  set(out "${CMAKE_CURRENT_BINARY_DIR}")
+  set(finite "non-finite values in the picture +0$")
+  set(small --width 96 --height 54 --explain --stats)
+
+  # Lab 7: every filter of the table renders the benchmark (its 1024x1024 checker),
+  # builds only the structure it uses, and no NaN reaches the picture.
+  foreach(f nearest bilinear bicubic)
+    rasterlab_render_check(filter_${f} ARGS --scene benchmark ${small} --filter ${f} -o "${out}/filter_${f}.png"
+      EXPECT "filter ${f} \\(--filter\\)" "mip chain of texture 0: filter ${f} samples level 0 only" "${finite}"
+      REJECT "mip chain of texture 0 \\(" "ripmap of" "summed-area table of")
+  endforeach()
+  foreach(f mip-nearest trilinear ewa)
+    rasterlab_render_check(filter_${f} ARGS --scene benchmark ${small} --filter ${f} -o "${out}/filter_${f}.png"
+      EXPECT "mip chain of texture 0 \\(11 levels, 1024x1024 RGBA32F sRGB-decoded, filter ${f} \\(--filter\\), wrap REPEAT/REPEAT\\): 22369616 B" "${finite}"
+      REJECT "mip chain of texture 0:" "ripmap of" "summed-area table of")
+  endforeach()
+  rasterlab_render_check(filter_ripmap ARGS --scene benchmark ${small} --filter ripmap -o "${out}/filter_ripmap.png"
+    EXPECT "ripmap of texture 0 \\(11x11 levels" "${finite}" REJECT "mip chain of texture 0 \\(" "summed-area table of")
+  rasterlab_render_check(filter_sat ARGS --scene benchmark ${small} --filter sat -o "${out}/filter_sat.png"
+    EXPECT "summed-area table of texture 0 \\(\\+ level 0" "${finite}" REJECT "mip chain of texture 0 \\(" "ripmap of")
+  # Without --filter: the glTF sampler's min filter (the benchmark's LINEAR_MIPMAP_LINEAR = trilinear).
+  rasterlab_render_check(filter_from_sampler ARGS --scene benchmark ${small} -o "${out}/filter_default.png"
+    EXPECT "filter trilinear \\(from the glTF sampler\\)" "${finite}")
+  rasterlab_render_check(filter_bad CODE 2 ARGS --scene benchmark --filter box -o "${out}/x.png"
+    EXPECT "^rasterlab_render: --filter: .box. is not a texture filter \\(known: nearest.bilinear.bicubic.mip-nearest.trilinear.ripmap.sat.ewa\\)")
+
+  # Lab 6: each shading frequency; normals are interpolated only for Phong, never
+  # for unlit draws; lights from the scene; the shadow pass is named as left out, never run.
+  set(phong_attr "world position \\+ normal \\(Phong\\), perspective-correct, for 2 draws")
+  rasterlab_render_check(shading_phong ARGS --scene benchmark ${small} -o "${out}/shading_phong.png"
+    EXPECT "Blinn-Phong \\(Lab 6, Phong shading\\) for 2 of 2 draws" "1 light of the scene" "${phong_attr}"
+           "uv \\(TEXCOORD_0\\), perspective-correct, for 2 draws" "shadow pass: Lab 8 is not built" "${finite}"
+    REJECT "shadow pass[^:]" "shadow map")
+  rasterlab_render_check(shading_gouraud ARGS --scene benchmark ${small} --shading gouraud -o "${out}/shading_gouraud.png"
+    EXPECT "vertex colour \\(Gouraud\\), perspective-correct, for 2 draws" "normals: not interpolated: Gouraud" "${finite}"
+    REJECT "normal \\(Phong\\)")
+  rasterlab_render_check(shading_flat ARGS --scene benchmark ${small} --shading flat -o "${out}/shading_flat.png"
+    EXPECT "normals: not interpolated: flat shading" "${finite}" REJECT "normal \\(Phong\\)" "vertex colour \\(Gouraud\\)")
+  rasterlab_render_check(shading_unlit ARGS --scene benchmark ${small} --shading unlit -o "${out}/shading_unlit.png"
+    EXPECT "base colour unlit for 2 draws" "normals for 2 draws: --shading unlit" "lights: --shading unlit" "${finite}"
+    REJECT "normal \\(Phong\\)" "Vertex Processing outputs" "shadow pass" "Blinn-Phong")
+  # Flat shading of an untextured scene: nothing at all is interpolated.
+  rasterlab_render_check(untextured_flat ARGS "${fx}/strip_fan.gltf" ${small} --shading flat -o "${out}/strip_fan_flat.png"
+    EXPECT "uv for 3 draws: no base-colour texture" "vertex attributes: the shading interpolates none" "${finite}"
+    REJECT "uv \\(TEXCOORD_0\\)" "normal \\(Phong\\)" "mip chain" "texture 0")
+  # No light in the file: the stated headlight.
+  rasterlab_render_check(headlight ARGS "${fx}/strip_fan.gltf" ${small} -o "${out}/strip_fan.png"
+    EXPECT "a headlight, directional 1 lux along the camera.s gaze \\(0.000, -0.330, -0.944\\), \\+ ambient 0.1"
+           "world position \\+ normal \\(Phong\\), perspective-correct, for 3 draws" "uv for 3 draws: no base-colour texture" "${finite}"
+    REJECT "uv \\(TEXCOORD_0\\)")
+  # The textured fixture: lit by its spot and sun lights, its sampler's wrap modes
+  # and min filter, double-sided (so not culled), alpha MASK drawn opaque.
+  foreach(mode phong gouraud flat unlit)
+    rasterlab_render_check(fixture_${mode} ARGS "${fx}/quad_textured.gltf" --width 120 --height 80 --explain --stats --shading ${mode}
+                           -o "${out}/quad_${mode}.png"
+      EXPECT "wrap CLAMP_TO_EDGE/MIRRORED_REPEAT" "filter trilinear \\(from the glTF sampler\\)"
+             "culling +none \\(a drawn material is double-sided" "alpha mode MASK/BLEND of 1 draw: drawn opaque" "${finite}")
+  endforeach()
+  set_tests_properties(apps.render.fixture_phong PROPERTIES PASS_REGULAR_EXPRESSION "2 lights of the scene")
+  # An unlit material (KHR_materials_unlit): no normals, no lights, no vertex stage.
+  file(WRITE "${out}/unlit_triangle.gltf" [=[{"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_unlit"],
+"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+"bufferViews":[{"buffer":0,"byteLength":36}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+"materials":[{"name":"u","pbrMetallicRoughness":{"baseColorFactor":[1,0.5,0.25,1]},"extensions":{"KHR_materials_unlit":{}}}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0}
+]=])
+  rasterlab_render_check(unlit_material ARGS "${out}/unlit_triangle.gltf" ${small} -o "${out}/unlit_triangle.png"
+    EXPECT "base colour unlit for 1 draw" "normals for 1 draw: unlit material \\(KHR_materials_unlit\\)"
+           "lights: every drawn material is unlit" "vertex attributes: the shading interpolates none" "${finite}"
+    REJECT "Blinn-Phong" "shadow pass" "Vertex Processing outputs")
+
+  # Output: EXR by extension, --linear PNG, --tone-map, a bad extension.
+  rasterlab_render_check(output_exr ARGS --scene benchmark ${small} -o "${out}/bench.exr" EXPECT "write: OpenEXR float32, linear" "write exr" "${finite}")
+  rasterlab_render_check(output_linear ARGS --scene benchmark ${small} --linear -o "${out}/bench_linear.png"
+    EXPECT "write: PNG 8-bit, linear \\(clamped to \\[0, 1\\], no sRGB curve")
+  rasterlab_render_check(tone_map ARGS --scene benchmark ${small} --tone-map reinhard -o "${out}/bench_reinhard.png"
+    EXPECT "HDR to display: reinhard" "${finite}")
+  rasterlab_render_check(output_bad_extension CODE 2 ARGS --scene benchmark -o "${out}/x.jpg"
+    EXPECT "^rasterlab_render: -o: .*x.jpg. must end in .png or .exr")
+  # MSAA with lighting and textures: shaded once per pixel, depth per sample.
+  rasterlab_render_check(msaa_lit ARGS --scene benchmark ${small} --aa msaa4 -o "${out}/bench_msaa_lit.png"
+    EXPECT "shaded once per pixel \\(msaa4\\)" "depth float32 96x54x4 \\(one per sample\\)" "${phong_attr}" "${finite}")
+
+  # Optional: a textured box of Debian's assimp-testmodels (skipped when the package is absent).
+  set(box "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb")
+  add_test(NAME apps.render.assimp_box_textured
+           COMMAND sh -c "[ -f \"$1\" ] || exit 77; out=$(\"$0\" \"$1\" --width 96 --height 72 --explain --stats -o \"$2\" 2>&1); code=$?; printf '%s\\n' \"$out\"; [ $code -eq 0 ] && printf '%s\\n' \"$out\" | grep -qE 'uv \\(TEXCOORD_0\\)' && printf '%s\\n' \"$out\" | grep -qE '${finite}'"
+                   $<TARGET_FILE:rasterlab_render> "${box}" "${out}/assimp_box.png")
+  set_tests_properties(apps.render.assimp_box_textured PROPERTIES LABELS apps SKIP_RETURN_CODE 77)
 endif()
