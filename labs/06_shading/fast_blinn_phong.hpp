@@ -18,8 +18,9 @@
 // What the reference does differently, and the bound the tests state
 // (tests/lab06/fast_blinn_phong.cpp): the reference interpolates in double
 // barycentrics and normalizes with safe_normalize; here planes are float
-// relative to the tile origin. Agreement: within 2e-4 absolute per channel
-// (before the [0,1] clamp), on the benchmark scene's triangles and on random
+// relative to the tile origin, 1/x and 1/sqrt(x) are SSE estimates + one Newton
+// step. Agreement: within 2e-5 absolute per channel of the displayed value
+// (measured: 1.4e-6), on a UV sphere through the renderer and on random
 // triangles, lights and materials.
 //
 // Covered: lit draws with frequency phong and point or directional lights

@@ -14,7 +14,7 @@
 //          d0 and d0 + 1 (texel centres at half-integers, s = u·W − ½, repeat), lerp.
 //
 // Agreement with the reference (tests/lab07/fast_trilinear.cpp): on a chain
-// whose texels are exact bytes, within 1e-4 per channel of sample_trilinear at
+// whose texels are exact bytes, within 1e-5 per channel of sample_trilinear at
 // the same uv and λ; from a float chain (rounded to bytes) within 0.5/255 + 1e-4.
 #include <bit>
 #include <cmath>
