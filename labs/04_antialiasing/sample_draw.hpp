@@ -173,8 +173,12 @@ struct SampleOptions {
     SamplePattern pattern{};  // default: one sample at the centre
     ShadingRate rate = ShadingRate::per_sample;
     CullMode cull = CullMode::back;
-    // Depth test before shading (fragments that fail are never shaded). Only the
-    // early test exists so far; Lab 5 adds the late one.
+    // true: the EARLY depth test — coverage, then the depth test, then shading of
+    // what passed (fragments that fail are never shaded). false: the LATE test —
+    // every covered fragment is shaded, then tested, and only the colours that
+    // pass are written: the same picture at more shader invocations (Lab 5
+    // counts the difference). The late test exists for one sample per pixel; with
+    // a depth policy and more samples it is an InputError.
     bool early_depth_test = true;
 };
 
@@ -228,6 +232,8 @@ public:
             throw InputError("SampleOptions", "pattern.count must be 1.." + std::to_string(kMaxSamples));
         if (max_offset(pat) > kMaxSampleOffset)
             throw InputError("SampleOptions", "a sample offset is more than half a pixel from the centre");
+        if (kDepth && !options.early_depth_test && pat.count > 1)
+            throw InputError("SampleOptions", "the late depth test (early_depth_test = false) needs one sample per pixel");
         opt_ = options;
         shader_ = &shader;
         target_ = &fb;
@@ -255,6 +261,7 @@ public:
         for (Scratch& s : scratch_) {
             s.fragments = s.samples = s.invocations = 0;
             if (pat.count > 1) s.buffer.resize(static_cast<std::size_t>(kTileSize) * kTileSize * pat.count);
+            else if (kDepth && !opt_.early_depth_test) s.buffer.resize(static_cast<std::size_t>(kTileSize) * kTileSize);
         }
         {
             ScopedStage stage(report, pat.count > 1 ? "raster + resolve" : "raster");
@@ -322,6 +329,10 @@ private:
             int n = cover_sample(front_.setup(i), off, tile, m);
             if (n == 0) continue;
             if constexpr (kDepth) {
+                if (!opt_.early_depth_test) {
+                    shade_then_test(i, tile, off, n, s);
+                    continue;
+                }
                 n = depth_.test(dtris_[i], 0, off, m, true);
                 if (n == 0) continue;
             }
@@ -347,6 +358,31 @@ private:
                 });
             }
         }
+    }
+
+    // S = 1 with the LATE depth test: shade every covered fragment (the colours
+    // go to the worker's tile buffer), then depth-test, then write the colours
+    // of the fragments that passed. "shader invocations" counts every covered
+    // fragment; "fragments" only those that passed, as with the early test.
+    void shade_then_test(std::uint32_t i, const PixelRect& tile, FixedVec2 off, int covered, Scratch& s) {
+        CoverageMask& m = s.mask[0];
+        glm::vec4* tmp = s.buffer.data();
+        const int sample = opt_.rate == ShadingRate::per_sample ? 0 : -1;
+        for_bits(tile, m.rows.data(), [&](int x, int y) {
+            const glm::dvec2 p = sample == 0 ? at_sample(x, y, off) : centre(x, y);
+            tmp[static_cast<std::size_t>(y - tile.y0) * kTileSize + static_cast<std::size_t>(x - tile.x0)] =
+                shader_->shade(fragment(i, x, y, sample, p));
+        });
+        s.invocations += covered;
+        const int n = depth_.test(dtris_[i], 0, off, m, true);
+        s.fragments += n;
+        s.samples += n;
+        ImageF& color = target_->color();
+        for_bits(tile, m.rows.data(), [&](int x, int y) {
+            std::memcpy(color.pixel(x, y),
+                        &tmp[static_cast<std::size_t>(y - tile.y0) * kTileSize + static_cast<std::size_t>(x - tile.x0)],
+                        sizeof(glm::vec4));
+        });
     }
 
     // S > 1: per-tile sample buffer, resolved at the end of the tile.

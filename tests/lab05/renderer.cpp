@@ -257,3 +257,44 @@ TEST_CASE("lab5.renderer.early_depth_test_saving", "[lab05][points:3]") {
     CHECK(rejected[1] == 0);
     CHECK(images[0].color() == images[1].color());
 }
+
+TEST_CASE("lab5.renderer.late_depth_test_same_picture_more_shading", "[lab05][points:0]") {
+    // The option early_depth_test = false shades every covered fragment and
+    // tests afterwards: the picture must not change, and the shader runs
+    // exactly (rasterized) times instead of (passing) times.
+    const int w = 480, h = 270;
+    const Scene scene = make_benchmark_scene();
+    const std::vector<DrawCall> draws = benchmark_draws(scene, w, h);
+    Framebuffer images[2];
+    long long shaded[2], passed[2];
+    for (int late = 0; late < 2; ++late) {
+        lab4::SampleOptions o;
+        o.cull = CullMode::back;
+        o.early_depth_test = late == 0;
+        lab5::DepthRenderer<> r(2);
+        images[late] = Framebuffer(w, h);
+        images[late].clear({0.2f, 0.3f, 0.4f, 1.0f});
+        RunReport report;
+        r.render(draws, o, images[late], report);
+        shaded[late] = report.count("shader invocations");
+        passed[late] = report.count("fragments");
+    }
+    lab4::SampleRenderer<lab4::NoDepth> flat(1);
+    Framebuffer f0(w, h);
+    RunReport r0;
+    lab4::SampleOptions o0;
+    o0.cull = CullMode::back;
+    flat.render(draws, o0, f0, r0);
+    CHECK(images[0].color() == images[1].color());
+    CHECK(passed[0] == passed[1]);
+    CHECK(shaded[0] == passed[0]);
+    CHECK(shaded[1] == r0.count("fragments"));  // every rasterized fragment
+    CHECK(shaded[1] > shaded[0]);
+    // More than one sample with the late test is refused, with a clear error.
+    lab4::SampleOptions bad;
+    bad.pattern = lab4::msaa4_pattern();
+    bad.early_depth_test = false;
+    lab5::DepthRenderer<> r(1);
+    RunReport rep;
+    CHECK_THROWS_AS(r.render(draws, bad, images[0], rep), rasterlab::InputError);
+}
