@@ -4,9 +4,10 @@
 // which is what the exact-coverage reference (reference.hpp) assumes:
 //   * starburst — thin wedges around a centre, the classic jaggies/moiré test;
 //   * text      — thin strokes (0.6–1.2 px) at many angles, like small glyphs;
-//   * objects   — a cube and a pyramid in perspective, flat-shaded (one colour
-//                 per face from a fixed light), back faces culled; both convex
-//                 and side by side, so the visible faces never overlap.
+//   * objects   — a 3D glTF scene: a cube and a pyramid in perspective,
+//                 flat-shaded (one material colour per face from a fixed light),
+//                 back faces culled; both convex and side by side, so the
+//                 visible faces never overlap.
 // 2D scenes are given in pixels (an orthographic mvp maps the screen to NDC).
 #include <algorithm>
 #include <cmath>
@@ -19,7 +20,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "03_rasterization/draw.hpp"
+#include "03_rasterization/scene_draws.hpp"
 #include "rasterlab/error.hpp"
+#include "rasterlab/scene.hpp"
 
 namespace rasterlab::lab4 {
 
@@ -122,54 +125,108 @@ inline AaScene text_scene(int width = 192, int height = 96) {
     return s;
 }
 
-// A cube and a square pyramid in perspective, one flat colour per face
-// (Lambert with a fixed light direction), back faces culled. Each face is a
-// part; both solids are convex and do not overlap on screen.
-inline AaScene objects_scene(int width = 256, int height = 144) {
-    if (width < 1 || height < 1) throw InputError("objects_scene", "sizes must be positive");
+// A glTF scene as Lab 4's AaScene: Lab 3's flatten_scene (the node tree with
+// Lab 2's matrices, the file's first camera), one part per primitive with its
+// material's base colour factor as the flat colour. The spans of the draws are
+// copied, so the result does not point into `scene`.
+inline AaScene from_gltf(const Scene& scene, int width, int height, std::string name) {
+    if (width < 1 || height < 1) throw InputError("from_gltf", "sizes must be positive");
+    const lab3::SceneView view = lab3::flatten_scene(scene, width, height);
     AaScene s;
-    s.name = "objects";
+    s.name = std::move(name);
     s.width = width;
     s.height = height;
-    s.background = {0.2f, 0.3f, 0.4f, 1.0f};
-    s.cull = CullMode::back;
-    const glm::dmat4 view = glm::lookAt(glm::dvec3(0.3, 1.6, 5.0), glm::dvec3(0.0, 0.0, 0.0), glm::dvec3(0, 1, 0));
-    const glm::dmat4 proj = glm::perspective(glm::radians(40.0), double(width) / height, 0.5, 50.0);
-    const glm::dvec3 light = glm::normalize(glm::dvec3(0.4, 0.8, 0.5));
-    auto face = [&](const glm::dmat4& model, std::vector<glm::vec3> poly, glm::vec3 albedo) {
-        // A planar convex polygon (counter-clockwise seen from outside), fanned.
+    for (const lab3::DrawCall& d : view.draws) {
         AaScene::Part p;
-        p.mvp = proj * view * model;
-        const glm::dvec3 n = glm::normalize(glm::dmat3(model) * glm::cross(glm::dvec3(poly[1] - poly[0]), glm::dvec3(poly[2] - poly[0])));
-        const float lambert = static_cast<float>(0.25 + 0.75 * std::max(0.0, glm::dot(n, light)));
-        p.color = glm::vec4(albedo * lambert, 1.0f);
-        p.positions = poly;
-        for (std::uint32_t i = 1; i + 1 < poly.size(); ++i) p.indices.insert(p.indices.end(), {0u, i, i + 1});
+        p.positions.assign(d.positions.begin(), d.positions.end());
+        p.indices.assign(d.indices.begin(), d.indices.end());
+        p.mvp = d.mvp;
+        p.color = d.color;
         s.parts.push_back(std::move(p));
+    }
+    return s;
+}
+
+// The "objects" scene as a glTF scene (what write_glb writes and load_gltf
+// reads): a cube and a square pyramid, each a node with its model matrix and a
+// mesh of one primitive per face; each face has its own material whose base
+// colour is the face's flat colour (Lambert with a fixed light direction, baked
+// in: the lab draws flat colours); a perspective camera node. Both solids are
+// convex and side by side, so with back faces culled no two visible faces overlap.
+inline Scene objects_gltf_scene(int width = 256, int height = 144) {
+    if (width < 1 || height < 1) throw InputError("objects_scene", "sizes must be positive");
+    Scene sc;
+    sc.source = "procedural:lab4-objects";
+    const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.8f, 0.5f));
+    auto solid = [&](const std::string& name, const glm::mat4& model, const std::vector<std::vector<glm::vec3>>& faces,
+                     glm::vec3 albedo) {
+        Mesh mesh;
+        mesh.name = name;
+        for (const std::vector<glm::vec3>& poly : faces) {
+            // A planar convex polygon, counter-clockwise seen from outside, fanned.
+            Primitive prim;
+            prim.positions = poly;
+            for (std::uint32_t i = 1; i + 1 < poly.size(); ++i) prim.indices.insert(prim.indices.end(), {0u, i, i + 1});
+            const glm::vec3 n = glm::normalize(glm::mat3(model) * glm::cross(poly[1] - poly[0], poly[2] - poly[0]));
+            const float lambert = 0.25f + 0.75f * std::max(0.0f, glm::dot(n, light));
+            Material m;
+            m.name = name + " face " + std::to_string(mesh.primitives.size());
+            m.base_color_factor = glm::vec4(albedo * lambert, 1.0f);
+            m.unlit = true;
+            prim.material = static_cast<int>(sc.materials.size());
+            sc.materials.push_back(m);
+            mesh.primitives.push_back(std::move(prim));
+        }
+        Node node;
+        node.name = name;
+        node.matrix = model;
+        node.mesh = static_cast<int>(sc.meshes.size());
+        sc.meshes.push_back(std::move(mesh));
+        sc.roots.push_back(static_cast<int>(sc.nodes.size()));
+        sc.nodes.push_back(std::move(node));
     };
     // The cube: [−0.6, 0.6]³, turned 30° about y, on the left.
-    const glm::dmat4 cube = glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(-1.1, 0.0, 0.0)), glm::radians(30.0),
-                                        glm::dvec3(0, 1, 0));
+    const glm::mat4 cube = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(-1.1f, 0.0f, 0.0f)), glm::radians(30.0f),
+                                       glm::vec3(0, 1, 0));
     const float h = 0.6f;
     const glm::vec3 c[8] = {{-h, -h, -h}, {h, -h, -h}, {h, h, -h}, {-h, h, -h}, {-h, -h, h}, {h, -h, h}, {h, h, h}, {-h, h, h}};
-    const glm::vec3 orange(0.9f, 0.5f, 0.15f);
-    face(cube, {c[4], c[5], c[6], c[7]}, orange);  // +z
-    face(cube, {c[1], c[0], c[3], c[2]}, orange);  // −z
-    face(cube, {c[5], c[1], c[2], c[6]}, orange);  // +x
-    face(cube, {c[0], c[4], c[7], c[3]}, orange);  // −x
-    face(cube, {c[3], c[7], c[6], c[2]}, orange);  // +y
-    face(cube, {c[0], c[1], c[5], c[4]}, orange);  // −y
+    solid("cube", cube,
+          {{c[4], c[5], c[6], c[7]}, {c[1], c[0], c[3], c[2]}, {c[5], c[1], c[2], c[6]},
+           {c[0], c[4], c[7], c[3]}, {c[3], c[7], c[6], c[2]}, {c[0], c[1], c[5], c[4]}},
+          {0.9f, 0.5f, 0.15f});
     // The pyramid: base 1.3 wide at y = −0.6, apex at y = 0.8, turned 20°, on the right.
-    const glm::dmat4 pyr = glm::rotate(glm::translate(glm::dmat4(1.0), glm::dvec3(1.1, 0.0, 0.2)), glm::radians(20.0),
-                                       glm::dvec3(0, 1, 0));
+    const glm::mat4 pyr = glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(1.1f, 0.0f, 0.2f)), glm::radians(20.0f),
+                                      glm::vec3(0, 1, 0));
     const float b = 0.65f;
     const glm::vec3 q[4] = {{-b, -0.6f, -b}, {b, -0.6f, -b}, {b, -0.6f, b}, {-b, -0.6f, b}};
-    const glm::vec3 apex(0.0f, 0.8f, 0.0f), teal(0.2f, 0.7f, 0.6f);
-    face(pyr, {q[0], q[1], q[2], q[3]}, teal);  // base, facing down
-    face(pyr, {q[3], q[2], apex}, teal);
-    face(pyr, {q[2], q[1], apex}, teal);
-    face(pyr, {q[1], q[0], apex}, teal);
-    face(pyr, {q[0], q[3], apex}, teal);
+    const glm::vec3 apex(0.0f, 0.8f, 0.0f);
+    solid("pyramid", pyr,
+          {{q[0], q[1], q[2], q[3]}, {q[3], q[2], apex}, {q[2], q[1], apex}, {q[1], q[0], apex}, {q[0], q[3], apex}},
+          {0.2f, 0.7f, 0.6f});
+    // The camera: at (0.3, 1.6, 5) looking at the origin, y up, fovY 40°.
+    Camera cam;
+    cam.name = "camera";
+    cam.yfov = glm::radians(40.0f);
+    cam.aspect = static_cast<float>(width) / static_cast<float>(height);
+    cam.znear = 0.5f;
+    cam.zfar = 50.0f;
+    sc.cameras.push_back(cam);
+    Node cn;
+    cn.name = "camera";
+    cn.matrix = glm::inverse(glm::lookAt(glm::vec3(0.3f, 1.6f, 5.0f), glm::vec3(0.0f), glm::vec3(0, 1, 0)));
+    cn.camera = 0;
+    sc.roots.push_back(static_cast<int>(sc.nodes.size()));
+    sc.nodes.push_back(std::move(cn));
+    return sc;
+}
+
+// The "objects" scene as Lab 4 draws it: objects_gltf_scene through from_gltf,
+// back faces culled. (tests/lab04 check that writing it as .glb and loading it
+// back gives the same draws.)
+inline AaScene objects_scene(int width = 256, int height = 144) {
+    AaScene s = from_gltf(objects_gltf_scene(width, height), width, height, "objects");
+    s.background = {0.2f, 0.3f, 0.4f, 1.0f};
+    s.cull = CullMode::back;
     return s;
 }
 
