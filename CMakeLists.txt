@@ -99,3 +99,17 @@ foreach(num IN LISTS RASTERLAB_LAB_NUMBERS)
   target_link_libraries(rasterlab_figures PRIVATE lab${num})
 endforeach()
 target_link_libraries(rasterlab_figures PRIVATE rasterlab_common)
+
+# ---------------------------------------------------------------- checks
+# `checks` builds what ctest runs (the test programs and the apps its tests
+# call) and nothing else: ./lab test builds only this in the sanitizer preset,
+# where the figures program and the demos would cost minutes and run nowhere.
+if(RASTERLAB_BUILD_TESTS)
+  get_property(RASTERLAB_TEST_TARGETS GLOBAL PROPERTY RASTERLAB_TEST_TARGETS)
+  add_custom_target(checks)
+  foreach(t IN LISTS RASTERLAB_TEST_TARGETS ITEMS rasterlab_inspect rasterlab_render rasterlab_bench)
+    if(TARGET ${t})
+      add_dependencies(checks ${t})
+    endif()
+  endforeach()
+endif()

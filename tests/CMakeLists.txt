@@ -14,6 +14,7 @@ set(RASTERLAB_TEST_TIMEOUT 120)
 
 function(rasterlab_add_test_exe NAME LABEL)
   add_executable(${NAME} ${ARGN} $<TARGET_OBJECTS:rasterlab_catch_main>)
+  set_property(GLOBAL APPEND PROPERTY RASTERLAB_TEST_TARGETS ${NAME})
   target_link_libraries(${NAME} PRIVATE rasterlab_test_support Catch2::Catch2)
   target_compile_options(${NAME} PRIVATE ${RASTERLAB_STRICT_WARNINGS})
   target_compile_definitions(${NAME} PRIVATE
