@@ -102,14 +102,23 @@ target_link_libraries(rasterlab_figures PRIVATE rasterlab_common)
 
 # ---------------------------------------------------------------- checks
 # `checks` builds what ctest runs (the test programs and the apps its tests
-# call) and nothing else: ./lab test builds only this in the sanitizer preset,
-# where the figures program and the demos would cost minutes and run nowhere.
+# call) and nothing else. `sanitizer_checks` is what ./lab test builds in the
+# ASan preset: the test programs and rasterlab_inspect (the common.inspect.*
+# tests); the end-to-end `apps` tests run in the release build only, and the
+# figures program and the demos are not built there at all (minutes of
+# compile that no sanitized test runs).
 if(RASTERLAB_BUILD_TESTS)
   get_property(RASTERLAB_TEST_TARGETS GLOBAL PROPERTY RASTERLAB_TEST_TARGETS)
   add_custom_target(checks)
+  add_custom_target(sanitizer_checks)
   foreach(t IN LISTS RASTERLAB_TEST_TARGETS ITEMS rasterlab_inspect rasterlab_render rasterlab_bench)
     if(TARGET ${t})
       add_dependencies(checks ${t})
+    endif()
+  endforeach()
+  foreach(t IN LISTS RASTERLAB_TEST_TARGETS ITEMS rasterlab_inspect)
+    if(TARGET ${t})
+      add_dependencies(sanitizer_checks ${t})
     endif()
   endforeach()
 endif()
