@@ -30,7 +30,10 @@ EXPECT = {
     "infinite_loop": ({"timeout", "cpu_limit"}, ""),
     "alloc_bomb": ({"failed", "crashed"}, "bad_alloc"),
     "fork_loop": ({"timeout"}, "killed with all its processes"),
-    "output_flood": ({"output_limit", "timeout"}, ""),
+    # Catch2 captures std::cout in memory until the test ends, so a flood can
+    # use up its CPU seconds before the report file reaches the output cap
+    # (seen on a loaded CI machine): any of the three stops it with 0 points.
+    "output_flood": ({"output_limit", "timeout", "cpu_limit"}, "killed"),
     "fake_pass": ({"exited_early"}, "incomplete"),
     "exit_zero": ({"exited_early", "crashed"}, ""),
     "tamper": ({"failed"}, "2.5707963268"),
