@@ -89,13 +89,15 @@ inline int samples_of(const Method& m) {
 
 // Renders draws with one method into a width × height RGBA image. Keeps the
 // renderer, framebuffer and history between calls (a stream of frames
-// allocates nothing after the first).
-template <class Shader = FlatShader>
+// allocates nothing after the first). Depth is the sample renderer's depth
+// policy (Lab 5 passes its z-buffer; the renderer clears it every frame).
+template <class Shader = FlatShader, class Depth = NoDepth>
 class MethodRenderer {
 public:
     explicit MethodRenderer(int threads = 0) : renderer_(threads) {}
     int threads() const noexcept { return renderer_.threads(); }
-    const SampleRenderer<NoDepth, Shader>& renderer() const noexcept { return renderer_; }
+    SampleRenderer<Depth, Shader>& renderer() noexcept { return renderer_; }
+    const SampleRenderer<Depth, Shader>& renderer() const noexcept { return renderer_; }
 
     // The picture; stages and counters go to `report` (TAA: summed over its frames).
     const ImageF& render(const Method& m, std::span<const DrawCall> draws, int width, int height,
@@ -134,7 +136,7 @@ public:
     }
 
 private:
-    SampleRenderer<NoDepth, Shader> renderer_;
+    SampleRenderer<Depth, Shader> renderer_;
     Framebuffer fb_;
     ImageF out_;
 };

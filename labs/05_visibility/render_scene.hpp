@@ -24,49 +24,7 @@ namespace rasterlab::lab5 {
 // Lab 4's lab4::MethodRenderer with a depth policy (the same passes: clear,
 // render, then FXAA or TAA accumulation), so every method depth-tests.
 template <class Depth = ZBuffer, class Shader = lab4::FlatShader>
-class MethodRenderer {
-public:
-    explicit MethodRenderer(int threads = 0) : renderer_(threads) {}
-    lab4::SampleRenderer<Depth, Shader>& renderer() noexcept { return renderer_; }
-
-    const ImageF& render(const lab4::Method& m, std::span<const lab3::DrawCall> draws, int width, int height,
-                         const glm::vec4& background, CullMode cull, RunReport& report,
-                         const lab4::FxaaSettings& fxaa_settings = lab4::FxaaSettings{}, const Shader& shader = Shader{}) {
-        if (fb_.width() != width || fb_.height() != height) fb_ = Framebuffer(width, height);
-        lab4::SampleOptions o;
-        o.cull = cull;
-        o.pattern = lab4::pattern_of(m);
-        o.rate = m.kind == lab4::MethodKind::ssaa ? lab4::ShadingRate::per_sample : lab4::ShadingRate::per_pixel;
-        const int frames = m.kind == lab4::MethodKind::taa ? m.frames : 1;
-        for (int f = 0; f < frames; ++f) {
-            if (m.kind == lab4::MethodKind::taa) {
-                o.pattern = lab4::SamplePattern{};
-                o.pattern.offset[0] = lab4::taa_jitter(f);
-            }
-            {
-                ScopedStage stage(report, "clear");
-                fb_.clear(background);
-            }
-            renderer_.render(draws, o, fb_, report, shader);  // clears the depth buffer too
-            if (m.kind == lab4::MethodKind::taa) {
-                ScopedStage stage(report, "taa accumulate");
-                if (f == 0 && (out_.width() != width || out_.height() != height || out_.channels() != 4))
-                    out_ = ImageF(width, height, 4);
-                lab4::taa_accumulate(out_, fb_.color(), f);
-            }
-        }
-        if (m.kind == lab4::MethodKind::taa) return out_;
-        if (m.kind != lab4::MethodKind::fxaa) return fb_.color();
-        ScopedStage stage(report, "fxaa");
-        out_ = lab4::fxaa(fb_.color(), fxaa_settings);
-        return out_;
-    }
-
-private:
-    lab4::SampleRenderer<Depth, Shader> renderer_;
-    Framebuffer fb_;
-    ImageF out_;
-};
+using MethodRenderer = lab4::MethodRenderer<Shader, Depth>;
 
 // Draws one frame as the plan says and returns the picture (valid until the
 // next call on the same renderers).
