@@ -652,6 +652,20 @@ void Loader::load_lights(Scene& s) {
                                 static_cast<float>(tl.color[2]));
         else if (!tl.color.empty())
             fail(ll + ": color must have 3 numbers");
+        // KHR_lights_punctual's ranges: colour and intensity are non-negative,
+        // a given range is positive, and 0 <= innerConeAngle < outerConeAngle <= pi/2.
+        for (double c : tl.color)
+            if (!std::isfinite(c) || c < 0.0) fail(ll + ": color must be finite and non-negative");
+        if (!std::isfinite(tl.intensity) || tl.intensity < 0.0)
+            fail(ll + ": intensity must be finite and non-negative (it is " + std::to_string(tl.intensity) + ")");
+        if (!std::isfinite(tl.range) || tl.range < 0.0)
+            fail(ll + ": range must be positive (it is " + std::to_string(tl.range) + ")");
+        if (l.type == Light::Type::spot) {
+            const double in = tl.spot.innerConeAngle, out = tl.spot.outerConeAngle;
+            if (!std::isfinite(in) || !std::isfinite(out) || in < 0.0 || in >= out || out > 1.5707963267948966 + 1e-9)
+                fail(ll + ": spot cone angles must satisfy 0 <= innerConeAngle < outerConeAngle <= pi/2 (they are " +
+                     std::to_string(in) + " and " + std::to_string(out) + ")");
+        }
         l.intensity = static_cast<float>(tl.intensity);
         l.range = tl.range > 0.0 ? static_cast<float>(tl.range) : kUnset;
         l.inner_cone = static_cast<float>(tl.spot.innerConeAngle);

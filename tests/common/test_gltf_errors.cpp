@@ -328,3 +328,29 @@ TEST_CASE("common.gltf.assimp_testmodels.load_or_fail_cleanly", "[common][extrem
     const auto lines = root / "glTF-Asset-Generator" / "Mesh_PrimitiveMode" / "Mesh_PrimitiveMode_01.gltf";
     if (std::filesystem::exists(lines)) CHECK_THAT(load_error(lines), Contains("mode LINES is not supported"));
 }
+
+TEST_CASE("common.gltf.errors.light_values", "[common][extreme]") {
+    // KHR_lights_punctual values outside their ranges are refused by name, not drawn as
+    // negative or NaN light. (tinygltf parses the extension without checking ranges.)
+    auto with_light = [](const std::string& light_json, const std::string& name) {
+        MiniGltf g;
+        g.top_extra = R"(,"extensionsUsed":["KHR_lights_punctual"],"extensions":{"KHR_lights_punctual":{"lights":[)" +
+                      light_json + "]}}";
+        return g.write(name);
+    };
+    const Scene ok = load_gltf(with_light(R"({"type":"spot","intensity":2,"spot":{"innerConeAngle":0.1,"outerConeAngle":0.5}})",
+                                          "light_ok.gltf"));
+    REQUIRE(ok.lights.size() == 1);
+    CHECK(ok.lights[0].intensity == 2.0f);
+    CHECK(load_error(with_light(R"({"type":"point","intensity":-1})", "light_negative.gltf")) ==
+          "light 0: intensity must be finite and non-negative (it is -1.000000)");
+    CHECK(load_error(with_light(R"({"type":"point","color":[1,-0.5,1]})", "light_colour.gltf")) ==
+          "light 0: color must be finite and non-negative");
+    CHECK(load_error(with_light(R"({"type":"point","range":-3})", "light_range.gltf")) ==
+          "light 0: range must be positive (it is -3.000000)");
+    CHECK_THAT(load_error(with_light(R"({"type":"spot","spot":{"innerConeAngle":0.6,"outerConeAngle":0.5}})",
+                                     "light_cone_order.gltf")),
+               StartsWith("light 0: spot cone angles must satisfy"));
+    CHECK_THAT(load_error(with_light(R"({"type":"spot","spot":{"outerConeAngle":2.0}})", "light_cone_wide.gltf")),
+               StartsWith("light 0: spot cone angles must satisfy"));
+}
