@@ -356,16 +356,30 @@ public:
             if (scratch_.size() < workers) scratch_.resize(workers);
             for (Scratch& s : scratch_) s.fragments = 0;
             Framebuffer* target = &fb;
+            // A pending Framebuffer::clear is done here, tile by tile, by the
+            // worker that draws the tile, after drawing it and only on the
+            // pixels nothing was drawn on (every tile is visited, empty or not).
+            lazy_clear_ = fb.take_clear(clear_color_);
             for_each_tile(pool_, front_.grid(), front_.bins(),
                           [self = this, target](const PixelRect& tile, std::span<const std::uint32_t> bin, int worker) {
                               Scratch& s = self->scratch_[static_cast<std::size_t>(worker)];
                               const FrontEnd& fe = self->front_;
+                              const bool mark = self->lazy_clear_;
+                              if (mark) std::fill_n(s.drawn.begin(), tile.height(), std::uint64_t{0});
                               for (const std::uint32_t i : bin) {
                                   const int n = cover_tile(fe.setup(i), tile, s.mask);
                                   if (n == 0) continue;
                                   s.fragments += n;
                                   target->write(s.mask, self->colors_[fe.draw_index(i)]);
+                                  if (mark) {  // the rows of the box (cover_tile zeroes the others)
+                                      const PixelRect& box = fe.box(i);
+                                      const int j0 = std::max(box.y0, tile.y0) - tile.y0,
+                                                j1 = std::min(box.y1, tile.y1) - tile.y0;
+                                      for (int j = j0; j < j1; ++j)
+                                          s.drawn[static_cast<std::size_t>(j)] |= s.mask.rows[static_cast<std::size_t>(j)];
+                                  }
                               }
+                              if (mark) target->clear_except(tile, s.drawn.data(), self->clear_color_);
                           });
             for (std::size_t w = 0; w < workers; ++w) fragments += scratch_[w].fragments;
         }
@@ -376,6 +390,7 @@ public:
 private:
     struct alignas(64) Scratch {  // one per worker; aligned so workers do not share cache lines
         CoverageMask mask;
+        std::array<std::uint64_t, kTileSize> drawn{};  // pixels drawn in the tile (lazy clear)
         long long fragments = 0;
     };
 
@@ -383,6 +398,8 @@ private:
     FrontEnd front_;
     std::vector<glm::vec4> colors_;  // per draw
     std::vector<Scratch> scratch_;
+    bool lazy_clear_ = false;  // this frame clears each tile first (Framebuffer::take_clear)
+    glm::vec4 clear_color_{0.0f};
 };
 
 }  // namespace rasterlab::lab3

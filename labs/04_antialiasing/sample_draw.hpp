@@ -265,11 +265,17 @@ public:
         }
         {
             ScopedStage stage(report, pat.count > 1 ? "raster + resolve" : "raster");
+            // A pending Framebuffer::clear is done here, tile by tile, by the
+            // worker that draws the tile (in parallel), after drawing it and
+            // only on the pixels nothing was drawn on (s.touched), so each pixel
+            // is written once; every tile of the grid is visited, empty or not.
+            lazy_clear_ = fb.take_clear(clear_color_);
             for_each_tile(pool_, front_.grid(), front_.bins(),
                           [self = this](const PixelRect& tile, std::span<const std::uint32_t> bin, int worker) {
                               Scratch& s = self->scratch_[static_cast<std::size_t>(worker)];
                               if (self->opt_.pattern.count == 1) self->tile_plain(tile, bin, s);
                               else self->tile_samples(tile, bin, s);
+                              if (self->lazy_clear_) self->target_->clear_except(tile, s.touched.data(), self->clear_color_);
                           });
         }
         long long fragments = 0, samples = 0, invocations = 0;
@@ -321,16 +327,27 @@ private:
     }
 
     // S = 1: no sample buffer.
+    // Marks the pixels of mask m as drawn in `touched` (the rows of the
+    // triangle's box: cover_sample leaves the other rows 0).
+    void mark_drawn(std::uint32_t i, const PixelRect& tile, const CoverageMask& m, Scratch& s) const {
+        const PixelRect& box = front_.box(i);
+        const int j0 = std::max(box.y0, tile.y0) - tile.y0, j1 = std::min(box.y1, tile.y1) - tile.y0;
+        for (int j = j0; j < j1; ++j) s.touched[static_cast<std::size_t>(j)] |= m.rows[static_cast<std::size_t>(j)];
+    }
+
     void tile_plain(const PixelRect& tile, std::span<const std::uint32_t> bin, Scratch& s) {
         const FixedVec2 off = opt_.pattern.offset[0];
         CoverageMask& m = s.mask[0];
         ImageF& color = target_->color();
+        const bool mark = lazy_clear_;
+        if (mark) std::fill_n(s.touched.begin(), tile.height(), std::uint64_t{0});
         for (const std::uint32_t i : bin) {
             int n = cover_sample(front_.setup(i), off, tile, m);
             if (n == 0) continue;
             if constexpr (kDepth) {
                 if (!opt_.early_depth_test) {
                     shade_then_test(i, tile, off, n, s);
+                    if (mark) mark_drawn(i, tile, m, s);
                     continue;
                 }
                 n = depth_.test(dtris_[i], 0, off, m, true);
@@ -357,6 +374,7 @@ private:
                     std::memcpy(color.pixel(x, y), &c, sizeof c);
                 });
             }
+            if (mark) mark_drawn(i, tile, m, s);
         }
     }
 
@@ -417,8 +435,8 @@ private:
                 const std::uint64_t fresh = a & ~s.touched[static_cast<std::size_t>(j)];
                 for (std::uint64_t b = fresh; b; b &= b - 1) {
                     const int x = tile.x0 + std::countr_zero(b), y = tile.y0 + j;
-                    glm::vec4 c;
-                    std::memcpy(&c, color.pixel(x, y), sizeof c);
+                    glm::vec4 c = clear_color_;  // a lazily cleared frame: not written yet
+                    if (!lazy_clear_) std::memcpy(&c, color.pixel(x, y), sizeof c);
                     std::fill_n(sample_of(x, y), S, c);
                 }
                 s.touched[static_cast<std::size_t>(j)] |= a;
@@ -482,6 +500,8 @@ private:
     SampleOptions opt_;
     const Shader* shader_ = nullptr;
     Framebuffer* target_ = nullptr;
+    bool lazy_clear_ = false;  // this frame clears each tile first (Framebuffer::take_clear)
+    glm::vec4 clear_color_{0.0f};
 };
 
 }  // namespace rasterlab::lab4

@@ -2,18 +2,22 @@
 // The fast path of Lab 6's Phong-frequency Blinn-Phong (renderer glue, not a
 // student task): the same model as fragment_shader + blinn_phong +
 // to_display (shading.hpp, the lesson's reference), evaluated by a ROW shader
-// of lab4::SampleRenderer (sample_draw.hpp) four pixels at a time:
+// of lab4::SampleRenderer (sample_draw.hpp) eight pixels at a time with AVX2
+// (where the CPU has it) or four with SSE2 (fast_lanes.hpp; the kernel is
+// fast_blinn_phong_row.inc, compiled at both widths; the same bits either way,
+// tests/lab06/simd_widths.cpp):
 //
 //   per (triangle, tile)  begin_triangle: lab4::AttributePlanes — the planes of
 //                         1/w, P/w and N/w over the screen (attr/w and 1/w are
 //                         affine in screen space), in float about the tile origin;
 //   per tile row          each plane's value at the row start;
-//   per 4 pixels          P = (P/w)/(1/w); n = normalize(N/w) (the division by
+//   per 8 (or 4) pixels   P = (P/w)/(1/w); n = normalize(N/w) (the division by
 //                         1/w does not change a direction); v, l, h normalized
 //                         with one 1/sqrt each; one light at a time inlined
 //                         (point or directional); max(0, n·h)^p by squaring when
 //                         p is an integer (std::pow per lane otherwise); the
-//                         tone map; RGBA stored for the covered pixels only.
+//                         tone map; the lanes transposed to RGBA pixels and
+//                         stored for the covered pixels only.
 //
 // What the reference does differently, and the bound the tests state
 // (tests/lab06/fast_blinn_phong.cpp): the reference interpolates in double
@@ -34,6 +38,9 @@
 //     Triangle setup(const lab4::FragmentIn& f, const lab4::AttributePlanes& ap, const lab4::Plane& inv_w) const;
 //     void lookup(const Triangle& t, lanes::F4 fx, lanes::F4 fy, lanes::F4 D, lanes::F4 inv_D, lanes::V3& rgb) const;
 // (fx, fy: the 4 pixels' offsets from the triangle's origin; D = 1/w there.)
+// and, for the 8-lane path, `static constexpr bool wide = true` and the same
+// lookup8 with lanes8 types, declared __attribute__((target("avx2"))) (see
+// lab7::TrilinearAlbedo); without them the shader runs 4 lanes.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -48,8 +55,45 @@
 
 namespace rasterlab::lab6 {
 
+namespace fast_detail {
+struct Light1 {
+    bool directional = false;
+    Vec3 position{0.0f}, l{0.0f};
+    Color E{0.0f};
+    float range = kUnset;
+};
+struct Draw {
+    bool lit = true;
+    glm::vec4 unlit{1.0f};
+    const LitDraw* src = nullptr;
+    Color base{0.0f}, k_d{0.0f}, k_s{0.0f};
+    float p = 1.0f;
+    bool p_int = true, double_sided = false;
+    Vec3 eye{0.0f};
+    std::vector<Light1> lights;
+};
+namespace w4 {
+using namespace lanes;
+#define RASTERLAB_LANES 4
+#include "06_shading/fast_blinn_phong_row.inc"
+#undef RASTERLAB_LANES
+}  // namespace w4
+}  // namespace fast_detail
+#if RASTERLAB_HAVE_AVX2_LANES
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace fast_detail::w8 {
+using namespace lanes8;
+#define RASTERLAB_LANES 8
+#include "06_shading/fast_blinn_phong_row.inc"
+#undef RASTERLAB_LANES
+}  // namespace fast_detail::w8
+#pragma GCC pop_options
+#endif
+
 struct NoAlbedo {
     static constexpr bool enabled = false;
+    static constexpr bool wide = true;  // nothing to look up at 8 lanes either
     struct Triangle {};
 };
 
@@ -140,79 +184,30 @@ public:
         return t;
     }
 
-    // Shades the set bits of one tile row (see lab4::SampleRenderer's row shaders).
+    // Shades the set bits of one tile row (see lab4::SampleRenderer's row shaders):
+    // 8 lanes (AVX2) when use_avx2(), else 4 (SSE2); the same bits either way.
     void shade_row(const RowTriangle& t, int x0, int y, std::uint64_t bits, float* out) const {
-        using namespace lanes;
         const Draw& d = *static_cast<const Draw*>(t.draw);
         if (!d.lit) {
             for (std::uint64_t b = bits; b; b &= b - 1) std::memcpy(out + 4 * std::countr_zero(b), &d.unlit, 16);
             return;
         }
-        const float fy = static_cast<float>(y - t.y0);
-        auto row = [fy](const lab4::Plane& p) { return p.v + p.b * fy; };
-        const float D0 = row(t.D), P0[3] = {row(t.P[0]), row(t.P[1]), row(t.P[2])},
-                    N0[3] = {row(t.N[0]), row(t.N[1]), row(t.N[2])};
-        const F4 ramp{0.0f, 1.0f, 2.0f, 3.0f};
-        const int first = std::countr_zero(bits), last = 63 - std::countl_zero(bits);
-        for (int k = first; k <= last; k += 4) {
-            const unsigned m4 = static_cast<unsigned>(bits >> k) & 0xfu;
-            if (!m4) continue;
-            const F4 fx = splat(static_cast<float>(x0 + k - t.x0)) + ramp;
-            const F4 D = D0 + t.D.a * fx;
-            const F4 inv_D = vrcp(D);
-            const V3 P{(P0[0] + t.P[0].a * fx) * inv_D, (P0[1] + t.P[1].a * fx) * inv_D,
-                       (P0[2] + t.P[2].a * fx) * inv_D};
-            const V3 n = normalize_or_zero(
-                V3{N0[0] + t.N[0].a * fx, N0[1] + t.N[1].a * fx, N0[2] + t.N[2].a * fx} * splat(t.flip));
-            V3 kd{splat(d.k_d.x), splat(d.k_d.y), splat(d.k_d.z)};
-            if constexpr (Albedo::enabled) {
-                V3 a;
-                albedo_.lookup(t.tex, fx, splat(fy), D, inv_D, a);
-                kd = V3{kd.x * a.x, kd.y * a.y, kd.z * a.z};
+#if RASTERLAB_HAVE_AVX2_LANES
+        if constexpr (kWide) {
+            if (avx2_) {
+                fast_detail::w8::blinn_phong_row(d, t, tone_, albedo_, x0, y, bits, out);
+                return;
             }
-            const V3 v = normalize_or_zero(V3{splat(d.eye.x), splat(d.eye.y), splat(d.eye.z)} - P);
-            V3 L{splat(d.base.x), splat(d.base.y), splat(d.base.z)};
-            for (const Light1& li : d.lights) {
-                V3 l;
-                V3 E{splat(li.E.x), splat(li.E.y), splat(li.E.z)};
-                if (li.directional) {
-                    l = V3{splat(li.l.x), splat(li.l.y), splat(li.l.z)};
-                } else {
-                    const V3 dl = V3{splat(li.position.x), splat(li.position.y), splat(li.position.z)} - P;
-                    const F4 r2 = dot(dl, dl);
-                    const F4 rinv = vrsqrt(r2);
-                    const auto has = r2 > 0.0f;
-                    l = dl * (has ? rinv : splat(0.0f));
-                    const F4 r = r2 * rinv;
-                    // 1/max(r, kMinLightDistance)²
-                    F4 att = has ? (r < kMinLightDistance ? splat(1.0f / (kMinLightDistance * kMinLightDistance))
-                                                          : rinv * rinv)
-                                 : splat(0.0f);
-                    if (std::isfinite(li.range)) {
-                        const F4 q = r * (1.0f / li.range), q2 = q * q;
-                        att *= vmin(vmax(1.0f - q2 * q2, splat(0.0f)), splat(1.0f));
-                    }
-                    E = E * att;
-                }
-                const F4 diff = vmax(dot(n, l), splat(0.0f));
-                const V3 h = normalize_or_zero(v + l, 1e-12f);
-                const F4 c = dot(n, h);
-                const F4 spec = d.p_int ? clamped_power_int(c, static_cast<unsigned>(d.p)) : clamped_power(c, d.p);
-                L.x += E.x * (kd.x * diff + d.k_s.x * spec);
-                L.y += E.y * (kd.y * diff + d.k_s.y * spec);
-                L.z += E.z * (kd.z * diff + d.k_s.z * spec);
-            }
-            const F4 r = display(L.x), g = display(L.y), b = display(L.z);
-            for (int j = 0; j < 4; ++j)
-                if ((m4 >> j) & 1u) {
-                    float* o = out + 4 * (k + j);
-                    o[0] = r[j];
-                    o[1] = g[j];
-                    o[2] = b[j];
-                    o[3] = 1.0f;
-                }
         }
+#endif
+        fast_detail::w4::blinn_phong_row(d, t, tone_, albedo_, x0, y, bits, out);
     }
+
+    // Whether shade_row runs 8 lanes (AVX2). On by default where
+    // lanes8::available() and the Albedo has an 8-lane lookup (`wide`);
+    // use_avx2(false) forces the 4-lane SSE2 path (tests compare the two).
+    bool use_avx2() const noexcept { return avx2_; }
+    void use_avx2(bool on) noexcept { avx2_ = on && kWide && lanes8::available(); }
 
     // One fragment (the renderer calls it for per-sample shading with MSAA).
     glm::vec4 shade(const lab4::FragmentIn& f) const {
@@ -223,35 +218,18 @@ public:
     }
 
 private:
-    struct Light1 {
-        bool directional = false;
-        Vec3 position{0.0f}, l{0.0f};
-        Color E{0.0f};
-        float range = kUnset;
-    };
-    struct Draw {
-        bool lit = true;
-        glm::vec4 unlit{1.0f};
-        const LitDraw* src = nullptr;
-        Color base{0.0f}, k_d{0.0f}, k_s{0.0f};
-        float p = 1.0f;
-        bool p_int = true, double_sided = false;
-        Vec3 eye{0.0f};
-        std::vector<Light1> lights;
-    };
-
-    lanes::F4 display(lanes::F4 x) const {
-        using namespace lanes;
-        const F4 zero = splat(0.0f), one = splat(1.0f);
-        if (tone_ == ToneMap::clamp) return vmin(vmax(x, zero), one);  // NaN → 0
-        const F4 rh = x / (1.0f + x);
-        return x > zero ? (x == __builtin_huge_valf() ? one : rh) : zero;
-    }
+    using Light1 = fast_detail::Light1;
+    using Draw = fast_detail::Draw;
+    static constexpr bool kWide = [] {
+        if constexpr (requires { Albedo::wide; }) return Albedo::wide;
+        else return false;
+    }();
 
     ToneMap tone_ = ToneMap::clamp;
     Albedo albedo_{};
     const std::vector<LitDraw>* source_ = nullptr;
     std::vector<Draw> draws_;
+    bool avx2_ = kWide && lanes8::available();
 };
 
 }  // namespace rasterlab::lab6

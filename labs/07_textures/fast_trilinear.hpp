@@ -4,6 +4,8 @@
 // on a float MipChain; this is the same filter on an RGBA8 chain (what a GPU
 // texture holds: 4 bytes a texel, unorm code/255), repeat wrap, power-of-two
 // sides, for Lab 6's FastBlinnPhongShader as its albedo (fast_blinn_phong.hpp).
+// The lane code (fast_trilinear_lanes.inc) is compiled for 4 lanes (SSE2) and
+// 8 (AVX2, texels fetched with gathers); the same bits either way.
 //
 //   λ    = log2 ρ, ρ = max(|(du/dx·W, dv/dx·H)|, |(du/dy·W, dv/dy·H)|) (Lab7.T7b,
 //          OpenGL's isotropic rule), with the EXACT derivatives of the
@@ -136,23 +138,7 @@ public:
     // d = clamp(λ, 0, top), bilinear at ⌊d⌋ and ⌊d⌋ + 1, lerp by the fraction;
     // a NaN λ counts as the top level). Non-finite uv read as 0 (Lab7.T2), and
     // |uv| ≥ 2^24 wraps to 0, as the reference does for such a float.
-    void trilinear4(lab6::lanes::F4 u, lab6::lanes::F4 v, lab6::lanes::F4 lambda, lab6::lanes::V3& out) const {
-        using namespace lab6::lanes;
-        const int top = count() - 1;
-        const F4 topf = splat(static_cast<float>(top));
-        const F4 d = lambda == lambda ? vmin(vmax(lambda, splat(0.0f)), topf) : topf;
-        const I4 d0 = to_int(d);
-        const F4 f = d - to_float(d0);
-        // |u| ≥ 2^24: a float that large is an integer, its fraction 0 (also NaN, inf).
-        u = (u > -16777216.0f) & (u < 16777216.0f) ? u : splat(0.0f);
-        v = (v > -16777216.0f) & (v < 16777216.0f) ? v : splat(0.0f);
-        const F4 fu = u - vfloor(u), fv = v - vfloor(v);
-        out = bilinear4(d0, fu, fv);
-        if (f[0] > 0.0f || f[1] > 0.0f || f[2] > 0.0f || f[3] > 0.0f) {
-            const V3 c1 = bilinear4(vmin(d0 + 1, I4{top, top, top, top}), fu, fv);
-            out = V3{out.x + f * (c1.x - out.x), out.y + f * (c1.y - out.y), out.z + f * (c1.z - out.z)};
-        }
-    }
+    void trilinear4(lab6::lanes::F4 u, lab6::lanes::F4 v, lab6::lanes::F4 lambda, lab6::lanes::V3& out) const;
     // One lookup (the same code, lane 0), RGB.
     glm::vec3 trilinear(float u, float v, float lambda) const {
         using namespace lab6::lanes;
@@ -180,55 +166,6 @@ private:
                                                   std::to_string(w) + "x" + std::to_string(h) + "x" +
                                                   std::to_string(channels));
     }
-    // Bilinear RGB in level L[j] at wrapped (fu, fv) ∈ [0, 1), lane by lane.
-    lab6::lanes::V3 bilinear4(lab6::lanes::I4 L, lab6::lanes::F4 fu, lab6::lanes::F4 fv) const {
-        using namespace lab6::lanes;
-        // Vectors are built from scalars with initializers, not lane by lane
-        // (lane stores followed by a vector load stall store forwarding).
-        const Level* lv[4] = {&levels_[static_cast<std::size_t>(L[0])], &levels_[static_cast<std::size_t>(L[1])],
-                              &levels_[static_cast<std::size_t>(L[2])], &levels_[static_cast<std::size_t>(L[3])]};
-        const I4 wi{lv[0]->width, lv[1]->width, lv[2]->width, lv[3]->width};
-        const I4 hi{lv[0]->height, lv[1]->height, lv[2]->height, lv[3]->height};
-        const I4 mw = wi - 1, mh = hi - 1;
-        const F4 s = fu * to_float(wi) - 0.5f, t = fv * to_float(hi) - 0.5f;
-        const F4 fs = vfloor(s), ft = vfloor(t);
-        const F4 a = s - fs, b = t - ft;
-        const I4 i0 = to_int(fs), j0 = to_int(ft);
-        const I4 ia = i0 & mw, ib = (i0 + 1) & mw, ja = j0 & mh, jb = (j0 + 1) & mh;
-        std::int32_t q00[4], q10[4], q01[4], q11[4];
-        if (lv[0] == lv[1] && lv[0] == lv[2] && lv[0] == lv[3]) {  // one level (the usual case)
-            const std::uint32_t* p = lv[0]->texels.data();
-            const int sh = lv[0]->shift_w;
-            const I4 r0 = ja << sh, r1 = jb << sh;
-            const I4 o00 = r0 + ia, o10 = r0 + ib, o01 = r1 + ia, o11 = r1 + ib;
-            for (int j = 0; j < 4; ++j) {
-                q00[j] = static_cast<std::int32_t>(p[o00[j]]);
-                q10[j] = static_cast<std::int32_t>(p[o10[j]]);
-                q01[j] = static_cast<std::int32_t>(p[o01[j]]);
-                q11[j] = static_cast<std::int32_t>(p[o11[j]]);
-            }
-        } else {
-            for (int j = 0; j < 4; ++j) {
-                const std::uint32_t* p = lv[j]->texels.data();
-                const int sh = lv[j]->shift_w;
-                const std::uint32_t* r0 = p + (static_cast<std::size_t>(ja[j]) << sh);
-                const std::uint32_t* r1 = p + (static_cast<std::size_t>(jb[j]) << sh);
-                q00[j] = static_cast<std::int32_t>(r0[ia[j]]);
-                q10[j] = static_cast<std::int32_t>(r0[ib[j]]);
-                q01[j] = static_cast<std::int32_t>(r1[ia[j]]);
-                q11[j] = static_cast<std::int32_t>(r1[ib[j]]);
-            }
-        }
-        const I4 t00{q00[0], q00[1], q00[2], q00[3]}, t10{q10[0], q10[1], q10[2], q10[3]};
-        const I4 t01{q01[0], q01[1], q01[2], q01[3]}, t11{q11[0], q11[1], q11[2], q11[3]};
-        auto channel = [&](int shift) {
-            const F4 c00 = to_float((t00 >> shift) & 0xff), c10 = to_float((t10 >> shift) & 0xff);
-            const F4 c01 = to_float((t01 >> shift) & 0xff), c11 = to_float((t11 >> shift) & 0xff);
-            const F4 u0 = c00 + a * (c10 - c00), u1 = c01 + a * (c11 - c01);
-            return (u0 + b * (u1 - u0)) * (1.0f / 255.0f);
-        };
-        return V3{channel(0), channel(8), channel(16)};
-    }
     std::vector<Level> levels_;
 };
 
@@ -239,6 +176,31 @@ struct FastTexturedDraw {
     const Rgba8MipChain* texture = nullptr;  // nullptr: the factor alone
     glm::vec4 factor{1.0f};
 };
+
+namespace fast_detail {
+namespace w4 {
+using namespace lab6::lanes;
+#define RASTERLAB_LANES 4
+#include "07_textures/fast_trilinear_lanes.inc"
+#undef RASTERLAB_LANES
+}  // namespace w4
+#if RASTERLAB_HAVE_AVX2_LANES
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace w8 {
+using namespace lab6::lanes8;
+#define RASTERLAB_LANES 8
+#include "07_textures/fast_trilinear_lanes.inc"
+#undef RASTERLAB_LANES
+}  // namespace w8
+#pragma GCC pop_options
+#endif
+}  // namespace fast_detail
+
+inline void Rgba8MipChain::trilinear4(lab6::lanes::F4 u, lab6::lanes::F4 v, lab6::lanes::F4 lambda,
+                                      lab6::lanes::V3& out) const {
+    fast_detail::w4::trilinear(*this, u, v, lambda, out);
+}
 
 struct TrilinearAlbedo {
     static constexpr bool enabled = true;
@@ -262,30 +224,21 @@ struct TrilinearAlbedo {
         return t;
     }
 
-    void lookup(const Triangle& t, lab6::lanes::F4 fx, lab6::lanes::F4 fy, lab6::lanes::F4 D, lab6::lanes::F4 inv_D, lab6::lanes::V3& rgb) const {
-        using namespace lab6::lanes;
-        const glm::vec4 k = t.draw->factor;
-        if (!t.draw->texture) {
-            rgb = V3{splat(k.x), splat(k.y), splat(k.z)};
-            return;
-        }
+    void lookup(const Triangle& t, lab6::lanes::F4 fx, lab6::lanes::F4 fy, lab6::lanes::F4 D, lab6::lanes::F4 inv_D,
+                lab6::lanes::V3& rgb) const {
         (void)D;
-        const Rgba8MipChain& tex = *t.draw->texture;
-        const F4 Nu = t.U.v + t.U.a * fx + t.U.b * fy, Nv = t.V.v + t.V.a * fx + t.V.b * fy;
-        const F4 u = Nu * inv_D, v = Nv * inv_D;
-        const F4 dudx = (t.U.a - u * t.D.a) * inv_D, dvdx = (t.V.a - v * t.D.a) * inv_D;
-        const F4 dudy = (t.U.b - u * t.D.b) * inv_D, dvdy = (t.V.b - v * t.D.b) * inv_D;
-        const float W = static_cast<float>(tex.level(0).width), H = static_cast<float>(tex.level(0).height);
-        const F4 x = (dudx * W) * (dudx * W) + (dvdx * H) * (dvdx * H);
-        const F4 y = (dudy * W) * (dudy * W) + (dvdy * H) * (dvdy * H);
-        const F4 r2 = vmax(x, y);
-        // Non-finite → top level (kLodMax); zero → level 0 (kLodMin clamps there).
-        const auto finite = (x < 3e38f) & (y < 3e38f);
-        const F4 lam = 0.5f * fast_log2(vmin(vmax(r2, splat(1e-30f)), splat(1e30f)));
-        V3 c;
-        tex.trilinear4(u, v, finite ? lam : splat(static_cast<float>(kLodMax)), c);
-        rgb = V3{c.x * k.x, c.y * k.y, c.z * k.z};
+        fast_detail::w4::albedo_lookup(*t.draw, t.U, t.V, t.D, fx, fy, inv_D, rgb);
     }
+#if RASTERLAB_HAVE_AVX2_LANES
+    // The same at 8 lanes (AVX2; FastBlinnPhongShader calls it only where lanes8::available()).
+    static constexpr bool wide = true;
+    __attribute__((target("avx2"))) void lookup8(const Triangle& t, lab6::lanes8::F8 fx, lab6::lanes8::F8 fy,
+                                                 lab6::lanes8::F8 D, lab6::lanes8::F8 inv_D,
+                                                 lab6::lanes8::V3& rgb) const {
+        (void)D;
+        fast_detail::w8::albedo_lookup(*t.draw, t.U, t.V, t.D, fx, fy, inv_D, rgb);
+    }
+#endif
 };
 
 }  // namespace rasterlab::lab7

@@ -8,7 +8,9 @@
 // (row 0 = bottom), so no flip happens here.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
+#include <mutex>
 
 #include <glm/glm.hpp>
 
@@ -49,10 +51,24 @@ struct CoverageMask {
 };
 
 // RGBA linear float colour buffer (4 channels), row 0 = bottom.
+//
+// clear() is DEFERRED: it records the colour, and the pixels are written by the
+// first color() or write() after it (thread-safe: concurrent first callers wait
+// for one fill), or — so that a renderer can clear each tile in the worker that
+// draws it, in parallel and while the tile is in the cache — by the renderer
+// that takes the clear over with take_clear() before its parallel stage and
+// then writes clear_rect() on every tile, or clear_except() on every tile after
+// drawing it (the background only where nothing was drawn). Either way every pixel reads as
+// cleared; only the time and the thread of the writes change.
 class Framebuffer {
 public:
     Framebuffer() = default;
     Framebuffer(int width, int height) : color_(width, height, 4) {}
+    Framebuffer(const Framebuffer& o) : color_(o.color()) {}
+    Framebuffer(Framebuffer&& o) noexcept;
+    Framebuffer& operator=(const Framebuffer& o);
+    Framebuffer& operator=(Framebuffer&& o) noexcept;
+    ~Framebuffer() = default;
     int width() const noexcept { return color_.width(); }
     int height() const noexcept { return color_.height(); }
     PixelRect rect() const noexcept { return {0, 0, width(), height()}; }
@@ -61,11 +77,38 @@ public:
     // Writes `rgba` into every pixel the mask covers (pixels of the tile only).
     void write(const CoverageMask& mask, const glm::vec4& rgba);
 
-    ImageF& color() noexcept { return color_; }
-    const ImageF& color() const noexcept { return color_; }
+    // For renderers: when a clear is pending, hands it over (true, its colour
+    // in `rgba`) and the framebuffer no longer writes it; the caller must then
+    // clear_rect() every pixel before the frame is read. Not to be called
+    // concurrently with other calls on this framebuffer.
+    bool take_clear(glm::vec4& rgba) noexcept;
+    // Fills r ∩ rect() with rgba now (no pending clear is applied first).
+    void clear_rect(const PixelRect& r, const glm::vec4& rgba);
+    // Fills with rgba the pixels of tile (∩ rect()) whose bit in written[j] is 0
+    // (bit i of written[j] = pixel (tile.x0 + i, tile.y0 + j), as in
+    // CoverageMask): a renderer that took the clear over writes the background
+    // only where it drew nothing, so every pixel is written once.
+    void clear_except(const PixelRect& tile, const std::uint64_t* written, const glm::vec4& rgba);
+
+    ImageF& color() {
+        flush();
+        return color_;
+    }
+    const ImageF& color() const {
+        flush();
+        return color_;
+    }
 
 private:
-    ImageF color_;
+    void flush() const {
+        if (pending_.load(std::memory_order_acquire)) flush_slow();
+    }
+    void flush_slow() const;
+
+    mutable ImageF color_;
+    mutable std::atomic<bool> pending_{false};
+    mutable std::mutex mutex_;
+    glm::vec4 pending_color_{0.0f};
 };
 
 }  // namespace rasterlab

@@ -1,0 +1,112 @@
+// FastBlinnPhongShader's row kernel (fast_blinn_phong.hpp), written once and
+// included twice by it (NO include guard): in fast_detail::w4 with the 4-lane
+// library (lanes, SSE2) and in fast_detail::w8 with the 8-lane one (lanes8,
+// AVX2, inside `#pragma GCC target("avx2")`). A pixel's value does not depend
+// on the lane count or on which lane it is in: every lane computes the same
+// expressions from its own pixel offset fx.
+
+inline F display(F x, ToneMap tone) {
+    const F zero = splat(0.0f), one = splat(1.0f);
+    if (tone == ToneMap::clamp) return vmin(vmax(x, zero), one);  // NaN → 0
+    const F rh = x / (1.0f + x);
+    return x > zero ? (x == __builtin_huge_valf() ? one : rh) : zero;
+}
+
+// Stores RGBA (alpha 1) of the lanes whose bit is set in mk to out[4·j ...]:
+// the lanes transposed into pixels in registers, one 16-byte store a pixel.
+inline void store_rgba(F r, F g, F b, unsigned mk, float* out) {
+#if RASTERLAB_LANES == 8
+    const __m256 R = reinterpret_cast<__m256>(r), G = reinterpret_cast<__m256>(g), B = reinterpret_cast<__m256>(b);
+    const __m256 A = _mm256_set1_ps(1.0f);
+    const __m256 t0 = _mm256_unpacklo_ps(R, G), t1 = _mm256_unpackhi_ps(R, G);  // r0 g0 r1 g1 | r4 g4 r5 g5; 2, 3 | 6, 7
+    const __m256 t2 = _mm256_unpacklo_ps(B, A), t3 = _mm256_unpackhi_ps(B, A);
+    const __m256 p[4] = {_mm256_shuffle_ps(t0, t2, 0x44), _mm256_shuffle_ps(t0, t2, 0xee),
+                         _mm256_shuffle_ps(t1, t3, 0x44), _mm256_shuffle_ps(t1, t3, 0xee)};  // pixels j | j + 4
+    for (int j = 0; j < 4; ++j) {
+        if ((mk >> j) & 1u) _mm_storeu_ps(out + 4 * j, _mm256_castps256_ps128(p[j]));
+        if ((mk >> (j + 4)) & 1u) _mm_storeu_ps(out + 4 * (j + 4), _mm256_extractf128_ps(p[j], 1));
+    }
+#elif defined(__SSE2__)
+    __m128 R = reinterpret_cast<__m128>(r), G = reinterpret_cast<__m128>(g), B = reinterpret_cast<__m128>(b);
+    __m128 A = _mm_set1_ps(1.0f);
+    _MM_TRANSPOSE4_PS(R, G, B, A);  // now pixels 0, 1, 2, 3
+    const __m128 p[4] = {R, G, B, A};
+    for (int j = 0; j < 4; ++j)
+        if ((mk >> j) & 1u) _mm_storeu_ps(out + 4 * j, p[j]);
+#else
+    for (int j = 0; j < kLanes; ++j)
+        if ((mk >> j) & 1u) {
+            float* o = out + 4 * j;
+            o[0] = r[j];
+            o[1] = g[j];
+            o[2] = b[j];
+            o[3] = 1.0f;
+        }
+#endif
+}
+
+// Shades the set bits of one tile row (lab4::SampleRenderer's row shaders).
+template <class Albedo, class RowTriangle>
+void blinn_phong_row(const Draw& d, const RowTriangle& t, ToneMap tone, const Albedo& albedo, int x0, int y,
+                     std::uint64_t bits, float* out) {
+    const float fy = static_cast<float>(y - t.y0);
+    auto row = [fy](const lab4::Plane& p) { return p.v + p.b * fy; };
+    const float D0 = row(t.D), P0[3] = {row(t.P[0]), row(t.P[1]), row(t.P[2])},
+                N0[3] = {row(t.N[0]), row(t.N[1]), row(t.N[2])};
+    const F step = ramp();
+    const int first = std::countr_zero(bits), last = 63 - std::countl_zero(bits);
+    for (int k = first; k <= last; k += kLanes) {
+        const unsigned mk = static_cast<unsigned>(bits >> k) & ((1u << kLanes) - 1u);
+        if (!mk) continue;
+        const F fx = splat(static_cast<float>(x0 + k - t.x0)) + step;
+        const F D = D0 + t.D.a * fx;
+        const F inv_D = vrcp(D);
+        const V3 P{(P0[0] + t.P[0].a * fx) * inv_D, (P0[1] + t.P[1].a * fx) * inv_D,
+                   (P0[2] + t.P[2].a * fx) * inv_D};
+        const V3 n = normalize_or_zero(
+            V3{N0[0] + t.N[0].a * fx, N0[1] + t.N[1].a * fx, N0[2] + t.N[2].a * fx} * splat(t.flip));
+        V3 kd{splat(d.k_d.x), splat(d.k_d.y), splat(d.k_d.z)};
+        if constexpr (Albedo::enabled) {
+            V3 a;
+#if RASTERLAB_LANES == 8
+            albedo.lookup8(t.tex, fx, splat(fy), D, inv_D, a);
+#else
+            albedo.lookup(t.tex, fx, splat(fy), D, inv_D, a);
+#endif
+            kd = V3{kd.x * a.x, kd.y * a.y, kd.z * a.z};
+        }
+        const V3 v = normalize_or_zero(V3{splat(d.eye.x), splat(d.eye.y), splat(d.eye.z)} - P);
+        V3 L{splat(d.base.x), splat(d.base.y), splat(d.base.z)};
+        for (const Light1& li : d.lights) {
+            V3 l;
+            V3 E{splat(li.E.x), splat(li.E.y), splat(li.E.z)};
+            if (li.directional) {
+                l = V3{splat(li.l.x), splat(li.l.y), splat(li.l.z)};
+            } else {
+                const V3 dl = V3{splat(li.position.x), splat(li.position.y), splat(li.position.z)} - P;
+                const F r2 = dot(dl, dl);
+                const F rinv = vrsqrt(r2);
+                const auto has = r2 > 0.0f;
+                l = dl * (has ? rinv : splat(0.0f));
+                const F r = r2 * rinv;
+                // 1/max(r, kMinLightDistance)²
+                F att = has ? (r < kMinLightDistance ? splat(1.0f / (kMinLightDistance * kMinLightDistance))
+                                                     : rinv * rinv)
+                            : splat(0.0f);
+                if (std::isfinite(li.range)) {
+                    const F q = r * (1.0f / li.range), q2 = q * q;
+                    att *= vmin(vmax(1.0f - q2 * q2, splat(0.0f)), splat(1.0f));
+                }
+                E = E * att;
+            }
+            const F diff = vmax(dot(n, l), splat(0.0f));
+            const V3 h = normalize_or_zero(v + l, 1e-12f);
+            const F c = dot(n, h);
+            const F spec = d.p_int ? clamped_power_int(c, static_cast<unsigned>(d.p)) : clamped_power(c, d.p);
+            L.x += E.x * (kd.x * diff + d.k_s.x * spec);
+            L.y += E.y * (kd.y * diff + d.k_s.y * spec);
+            L.z += E.z * (kd.z * diff + d.k_s.z * spec);
+        }
+        store_rgba(display(L.x, tone), display(L.y, tone), display(L.z, tone), mk, out + 4 * k);
+    }
+}
