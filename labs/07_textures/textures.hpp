@@ -7,6 +7,15 @@
 //                   and trilinear lookups                                T6–T9
 //   anisotropic.hpp ripmaps, summed-area tables, EWA                     T10–T14
 //
+// Part 2, texture applications (Application of Texture), four more headers:
+//   envmap.hpp      lat-long and cube environment maps, seamless cube
+//                   filtering, reflection                                T15–T19
+//   bump.hpp        tangent frame from uv, robust basis, normal, bump and
+//                   displacement mapping                                 T20–T25
+//   perlin.hpp      improved Perlin noise, fBm, marble                   T26–T29
+//   ao.hpp          ambient occlusion: rays, AO at a point, the bake     T30–T33
+//   (surface_shader.hpp, given: applies them per pixel over Lab 6's shading)
+//
 // Every function below is yours to write in labs/07_textures/textures.cpp; each
 // opens with its contract, the notes' section 「chapter › heading」, a task tag
 // `Lab7.Tn` (the handout docs/labs/07-textures.md uses the same tags) and what

@@ -8,7 +8,7 @@
 
 using namespace lab7test;
 
-TEST_CASE("lab7.nearest.texels", "[lab07][points:2]") {
+TEST_CASE("lab7.nearest.texels", "[lab07][points:1]") {
     const ImageF tex = texture(4, 3, [](int i, int j) { return 10 * j + i; });
     for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 4; ++i) {
@@ -43,7 +43,7 @@ TEST_CASE("lab7.nearest.tiny_textures", "[lab07][points:1][extreme]") {
     }
 }
 
-TEST_CASE("lab7.bilinear.hand_values", "[lab07][points:3]") {
+TEST_CASE("lab7.bilinear.hand_values", "[lab07][points:2]") {
     // 2×2: 0 1 (bottom row) / 2 3 (top row). Clamp, so the centre region is exact.
     const ImageF tex = texture(2, 2, [](int i, int j) { return i + 2 * j; });
     const WrapMode clamp{Wrap::clamp_to_edge, Wrap::clamp_to_edge};
@@ -63,7 +63,7 @@ TEST_CASE("lab7.bilinear.hand_values", "[lab07][points:3]") {
         CHECK(sample_bilinear(ramp, {s / 8, 0.5}, clamp).x == Approx(0.1 * (s - 0.5)).margin(1e-6));
 }
 
-TEST_CASE("lab7.bilinear.edges_wrap", "[lab07][points:2]") {
+TEST_CASE("lab7.bilinear.edges_wrap", "[lab07][points:1]") {
     const ImageF tex = texture(4, 1, [](int i, int) { return i; });  // 0 1 2 3
     // u = 0: s = −0.5 → halfway between texel −1 and 0.
     CHECK(sample_bilinear(tex, {0.0, 0.5}, {Wrap::repeat, Wrap::repeat}).x == Approx(1.5));   // (3 + 0)/2
@@ -101,7 +101,7 @@ TEST_CASE("lab7.bicubic.kernel", "[lab07][points:1]") {
         CHECK(catmull_rom(a + 1) + catmull_rom(a) + catmull_rom(1 - a) + catmull_rom(2 - a) == Approx(1.0));
 }
 
-TEST_CASE("lab7.bicubic.interpolates_and_quadratic", "[lab07][points:3]") {
+TEST_CASE("lab7.bicubic.interpolates_and_quadratic", "[lab07][points:2]") {
     const ImageF r = random_texture(6, 5, 7);
     for (int j = 0; j < 5; ++j)
         for (int i = 0; i < 6; ++i) CHECK(diff(sample_bicubic(r, centre(i, j, 6, 5)), fetch(r, i, j)) < 1e-6);

@@ -9,7 +9,7 @@
 
 using namespace lab7test;
 
-TEST_CASE("lab7.mip.halve_hand_values", "[lab07][points:3]") {
+TEST_CASE("lab7.mip.halve_hand_values", "[lab07][points:2]") {
     // Even side: pairs averaged.
     const ImageF four = texture(4, 1, [](int i, int) { return i * i; });  // 0 1 4 9
     const ImageF h4 = halve_axis(four, 0);
@@ -38,7 +38,7 @@ TEST_CASE("lab7.mip.halve_hand_values", "[lab07][points:3]") {
     CHECK(hx.at(0, 1, 0) == Approx(1.0));
 }
 
-TEST_CASE("lab7.mip.chain_sizes_and_mean", "[lab07][points:2]") {
+TEST_CASE("lab7.mip.chain_sizes_and_mean", "[lab07][points:1]") {
     struct Case { int w, h; int levels; };
     for (const Case c : {Case{8, 8, 4}, Case{5, 3, 3}, Case{300, 200, 9}, Case{1, 7, 3}, Case{16, 1, 5}}) {
         INFO(c.w << "x" << c.h);
@@ -67,7 +67,7 @@ TEST_CASE("lab7.mip.chain_sizes_and_mean", "[lab07][points:2]") {
     CHECK_THROWS_AS(build_mipmap(ImageF(4, 4, 3)), rasterlab::InputError);
 }
 
-TEST_CASE("lab7.mip.memory_one_third", "[lab07][points:3]") {
+TEST_CASE("lab7.mip.memory_one_third", "[lab07][points:2]") {
     // 「mipmap」: "生成Mipmap要多1/3的存储量". For 2^k × 2^k: Σ_{l=1..k} 4^-l = (1 − 4^-k)/3.
     const MipChain chain = build_mipmap(ImageF(512, 512, 4));
     const double extra = static_cast<double>(chain.texels()) / (512.0 * 512.0) - 1.0;
@@ -92,7 +92,7 @@ TEST_CASE("lab7.mip.one_by_one", "[lab07][points:1][extreme]") {
         CHECK(sample_trilinear(chain, {0.3, 0.7}, lambda).x == Approx(0.25));
 }
 
-TEST_CASE("lab7.lod.hand_values", "[lab07][points:2]") {
+TEST_CASE("lab7.lod.hand_values", "[lab07][points:1]") {
     // One texel per pixel → 0; 4 texels per pixel → 2; ρ is the LONGER side.
     CHECK(mip_level({{1.0 / 256, 0}, {0, 1.0 / 256}}, 256, 256) == Approx(0.0).margin(1e-12));
     CHECK(mip_level({{4.0 / 256, 0}, {0, 4.0 / 256}}, 256, 256) == Approx(2.0));
@@ -148,7 +148,7 @@ TEST_CASE("lab7.mip_nearest.levels", "[lab07][points:1]") {
     CHECK(diff(sample_mip_nearest(chain, uv, 1.6), sample_bilinear(chain.levels[2], uv)) == 0.0);
 }
 
-TEST_CASE("lab7.trilinear.hand_values", "[lab07][points:3]") {
+TEST_CASE("lab7.trilinear.hand_values", "[lab07][points:2]") {
     // 4×4 texel (i, j) = i + 4j. Level 1 (2×2) = means of 2×2 blocks: 2.5, 4.5, 10.5, 12.5;
     // level 2 = 7.5. Clamp-to-edge, so the hand values need no wrap-around.
     const ImageF tex = texture(4, 4, [](int i, int j) { return i + 4 * j; });

@@ -20,7 +20,7 @@ bool all_finite(const ImageF& img) {
 }
 }  // namespace
 
-TEST_CASE("lab7.render.grazing_all_filters_finite", "[lab07][points:2][extreme]") {
+TEST_CASE("lab7.render.grazing_all_filters_finite", "[lab07][points:1][extreme]") {
     // Camera 0.03 units above a 100-unit plane (the near plane at 0.05 still
     // lets the ground fill the lower half): near the horizon ρ reaches ~10⁴
     // texels and the footprint is extremely anisotropic.
@@ -53,7 +53,7 @@ TEST_CASE("lab7.render.threads_bit_identical", "[lab07][points:1]") {
     CHECK(a == b);
 }
 
-TEST_CASE("lab7.render.screen_space_is_wrong", "[lab07][points:2]") {
+TEST_CASE("lab7.render.screen_space_is_wrong", "[lab07][points:1]") {
     // The same plane with screen-space uv: the checker lines bend along the
     // triangle diagonals; many pixels change (perspective interpolation matters).
     const st::Scene7 s = st::checker_plane(96, 64);

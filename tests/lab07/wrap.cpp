@@ -9,7 +9,7 @@
 
 using namespace lab7test;
 
-TEST_CASE("lab7.wrap.uv_hand_values", "[lab07][points:2]") {
+TEST_CASE("lab7.wrap.uv_hand_values", "[lab07][points:1]") {
     CHECK(wrap_uv(0.25, Wrap::repeat) == 0.25);
     CHECK(wrap_uv(1.25, Wrap::repeat) == 0.25);
     CHECK(wrap_uv(-0.25, Wrap::repeat) == 0.75);
@@ -24,7 +24,7 @@ TEST_CASE("lab7.wrap.uv_hand_values", "[lab07][points:2]") {
     CHECK(wrap_uv(0.6, Wrap::clamp_to_edge) == 0.6);
 }
 
-TEST_CASE("lab7.wrap.texel_tables", "[lab07][points:2]") {
+TEST_CASE("lab7.wrap.texel_tables", "[lab07][points:1]") {
     // n = 4, i = −6 .. 9
     const int rep[] = {2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1};
     const int mir[] = {2, 3, 3, 2, 1, 0, 0, 1, 2, 3, 3, 2, 1, 0, 0, 1};
@@ -55,7 +55,7 @@ TEST_CASE("lab7.wrap.int_extremes", "[lab07][points:1][extreme]") {
     CHECK(wrap_texel(INT_MIN, 4, Wrap::mirrored_repeat) == 0);
 }
 
-TEST_CASE("lab7.wrap.nonfinite_uv", "[lab07][points:2][extreme]") {
+TEST_CASE("lab7.wrap.nonfinite_uv", "[lab07][points:1][extreme]") {
     const double bad[] = {std::nan(""), INFINITY, -INFINITY};
     for (double u : bad)
         for (Wrap m : {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge}) CHECK(wrap_uv(u, m) == 0.0);
@@ -71,7 +71,7 @@ TEST_CASE("lab7.wrap.nonfinite_uv", "[lab07][points:2][extreme]") {
     }
 }
 
-TEST_CASE("lab7.wrap.large_uv_repeat_precision", "[lab07][points:2][extreme]") {
+TEST_CASE("lab7.wrap.large_uv_repeat_precision", "[lab07][points:1][extreme]") {
     // u = 10⁶ + f under repeat samples exactly like f: wrap_uv subtracts the
     // integer part in double before scaling (10⁶ + 0.3 carries 0.3 to ~1e-10).
     for (double f : {0.3, 0.0625, 0.99}) {

@@ -26,7 +26,7 @@ cv::Mat to_mat(const ImageF& t) {  // channels 0..2 as CV_32FC3, row j = our row
 }
 }  // namespace
 
-TEST_CASE("lab7.hidden.bilinear_vs_opencv", "[lab07][hidden][points:3]") {
+TEST_CASE("lab7.hidden.bilinear_vs_opencv", "[lab07][hidden][points:2]") {
     // cv::getRectSubPix (1×1 patch, replicated border = clamp-to-edge) is bilinear
     // with OpenCV's pixel centres at integers: our (u·W − ½, v·H − ½).
     const ImageF tex = random_texture(13, 9, 31);
@@ -49,7 +49,7 @@ TEST_CASE("lab7.hidden.bilinear_vs_opencv", "[lab07][hidden][points:3]") {
     CHECK(worst < 2e-5);  // OpenCV's float position
 }
 
-TEST_CASE("lab7.hidden.halve_vs_opencv_area", "[lab07][hidden][points:4][extreme]") {
+TEST_CASE("lab7.hidden.halve_vs_opencv_area", "[lab07][hidden][points:2][extreme]") {
     // cv::resize INTER_AREA to ⌊W/2⌋ is the exact area-weighted box, for odd W too.
     for (const int w : {2, 3, 5, 7, 9, 16, 31}) {
         const ImageF tex = random_texture(w, 3, static_cast<unsigned>(w));
@@ -67,7 +67,7 @@ TEST_CASE("lab7.hidden.halve_vs_opencv_area", "[lab07][hidden][points:4][extreme
     }
 }
 
-TEST_CASE("lab7.hidden.trilinear_continuity", "[lab07][hidden][points:2]") {
+TEST_CASE("lab7.hidden.trilinear_continuity", "[lab07][hidden][points:1]") {
     // Trilinear is continuous in λ across level boundaries; the nearest level jumps.
     const MipChain chain = build_mipmap(random_texture(64, 64, 7));
     const glm::dvec2 uv(0.3141, 0.2718);
@@ -81,7 +81,7 @@ TEST_CASE("lab7.hidden.trilinear_continuity", "[lab07][hidden][points:2]") {
     CHECK(worst_near > 10 * worst_tri);
 }
 
-TEST_CASE("lab7.hidden.sat_random_boxes", "[lab07][hidden][points:3]") {
+TEST_CASE("lab7.hidden.sat_random_boxes", "[lab07][hidden][points:2]") {
     const ImageF tex = random_texture(7, 4, 77);
     const SummedAreaTable sat = build_sat(tex);
     std::mt19937 rng(12);
@@ -106,7 +106,7 @@ TEST_CASE("lab7.hidden.sat_random_boxes", "[lab07][hidden][points:3]") {
     }
 }
 
-TEST_CASE("lab7.hidden.lod_on_a_plane", "[lab07][hidden][points:2]") {
+TEST_CASE("lab7.hidden.lod_on_a_plane", "[lab07][hidden][points:1]") {
     // A fronto-parallel square at view depth w: uv changes by 1/(f·k) per pixel
     // ∝ w, so λ grows by exactly 1 each time the distance doubles.
     auto lambda_at = [](double w) {
@@ -126,7 +126,7 @@ TEST_CASE("lab7.hidden.lod_on_a_plane", "[lab07][hidden][points:2]") {
     CHECK(lambda_at(1.0) == Approx(std::log2(256.0 / 200.0)).margin(1e-9));
 }
 
-TEST_CASE("lab7.hidden.ewa_vs_bruteforce", "[lab07][hidden][points:5]") {
+TEST_CASE("lab7.hidden.ewa_vs_bruteforce", "[lab07][hidden][points:2]") {
     // Footprints with minor semi-axis < 1 texel and anisotropy ≤ 8 stay on level 0
     // unclamped: EWA must equal Σ exp(−2Q)·T / Σ exp(−2Q) over all texels with
     // Q = xᵀ(JJᵀ + I)⁻¹x ≤ 1, computed here over the whole (repeated) texture.
@@ -159,7 +159,7 @@ TEST_CASE("lab7.hidden.ewa_vs_bruteforce", "[lab07][hidden][points:5]") {
     }
 }
 
-TEST_CASE("lab7.hidden.extreme_all_filters", "[lab07][hidden][points:4][extreme]") {
+TEST_CASE("lab7.hidden.extreme_all_filters", "[lab07][hidden][points:2][extreme]") {
     // Every filter, every wrap mode, on 1×1, 1×9 and 9×1 textures and a normal
     // one, with NaN / inf / 1e6 uv and zero / huge / NaN / grazing derivatives:
     // finite, and within the texels' range (bicubic: ± its worst-case ringing,
