@@ -67,6 +67,7 @@ rasterlab_add_lab(04 antialiasing DEPENDS 03 LINK ${OpenCV_LIBS})
 rasterlab_add_lab(05 visibility DEPENDS 04)
 rasterlab_add_lab(06 shading DEPENDS 05)
 rasterlab_add_lab(07 textures DEPENDS 06)
+rasterlab_add_lab(08 shadows DEPENDS 07)
 
 if(EXISTS "${CMAKE_SOURCE_DIR}/labs/apps/CMakeLists.txt")
   add_subdirectory(labs/apps)
