@@ -8,7 +8,7 @@ Installs nothing (./lab installs the Debian packages). Builds llvmpipe_bench
 from ../shared/bench/llvmpipe/bench.cpp into build/llvmpipe/ (the source tree
 is only read), runs `llvmpipe_bench --stats` once for the fragment counts, then
 PICTURES (unless --no-pictures): llvmpipe writes its frame of every lit
-variant (b, c, e) to out/bench/llvmpipe_<v>.png, rasterlab_bench writes its own
+variant (b, c, d, e) to out/bench/llvmpipe_<v>.png, rasterlab_bench writes its own
 to out/bench/rasterlab_<v>.png and compares (--compare): max / RMSE / share of
 pixels over 1, 2, 4, 8 codes, over all pixels and outside silhouette edges;
 (c) is also compared with the shared reference frame_c.png. Variant (b) must be
@@ -44,12 +44,13 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXPECTED_FRAGMENTS = 1742576  # culled, no depth test (llvmpipe --stats)
 EXPECTED_DEPTH_PASS = 1555040  # culled, pass depth LESS, sphere then ground (llvmpipe --stats)
 TRIANGLES = 73728
-VARIANTS = "abce"  # what rasterlab_bench runs (llvmpipe has z a b c d e f g)
-LIT = "bce"  # variants whose pictures are compared
+VARIANTS = "abcde"  # what rasterlab_bench runs (llvmpipe has z a b c d e f g; same letters)
+LIT = "bcde"  # variants whose pictures are compared
 WHAT = {
     "a": "depth test + constant colour",
     "b": "depth test + per-fragment Blinn-Phong, untextured",
     "c": "(b) x trilinear 1024² checker (CPU mip chain)",
+    "d": "(c) + 2048² shadow map pass + single-tap compare (bias 0.005)",
     "e": "(c) with 4x MSAA (+ resolve)",
 }
 

@@ -213,6 +213,7 @@ RenderPlan make_render_plan(const Scene& scene, const RenderOptions& o, const st
         p.left_out.emplace_back("depth buffer", need.reason);
     }
     if (sh.declared) {
+        p.passes.insert(p.passes.begin(), sh.before.begin(), sh.before.end());
         p.buffers.insert(p.buffers.end(), sh.buffers.begin(), sh.buffers.end());
         p.attributes = sh.attributes;
         p.passes.insert(p.passes.end(), sh.passes.begin(), sh.passes.end());

@@ -58,6 +58,29 @@ inline ShadowBias pcf_bias(ShadowBias b, int k) {
     return b;
 }
 
+// The slope-scaled part of the bias sized from the map itself (given; what
+// rasterlab_render uses): the window depth of a surface at angle θ to the
+// light changes by tan θ · (texel / 2) · d(depth)/dz across half a texel,
+// and the single tap compares against the texel's centre. Orthographic:
+// texel = (r − l)/R world units, d(depth)/dz = 1/(far − near), the same
+// everywhere. Perspective (fovy, near n, far f): texel = 2z·tan(fovy/2)/R and
+// d(depth)/dz = n·f/((f − n)·z²) at view depth z, so the product is largest at
+// z = n: tan(fovy/2)·f/((f − n)·R). `safety` (2 by default) covers Lab 3's
+// vertex snapping and the interpolation's rounding. The result keeps b's
+// constant part and clamp, and replaces its slope.
+inline ShadowBias texel_slope_bias(ShadowBias b, const LightCamera& cam, int resolution, double safety = 2.0) {
+    const double R = static_cast<double>(std::max(resolution, 1));
+    double half_texel = 0.0;
+    if (cam.kind == LightProjection::orthographic) {
+        const double side = std::max(cam.r - cam.l, cam.t - cam.b);
+        half_texel = 0.5 * side / (R * (cam.far - cam.near));
+    } else {
+        half_texel = std::tan(0.5 * cam.fovy) * cam.far / ((cam.far - cam.near) * R);
+    }
+    if (std::isfinite(half_texel) && half_texel > 0.0) b.slope = static_cast<float>(safety * half_texel);
+    return b;
+}
+
 // Visibility of world point P for this light (1 = lit). n_dot_l: cosine
 // between the unit shading normal and the unit direction to the light (for the
 // slope-scaled bias). A light without maps, a point on no cube face (P at the

@@ -7,12 +7,12 @@ target_compile_options(rasterlab_inspect PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
 # rasterlab_render SCENE -o OUT.png : renders any glTF with the labs of the current build.
 add_executable(rasterlab_render render.cpp)
-target_link_libraries(rasterlab_render PRIVATE lab07 lab06 lab05 lab04 lab03 rasterlab_common)  # --aa, depth, shading, textures
+target_link_libraries(rasterlab_render PRIVATE lab08 lab07 lab06 lab05 lab04 lab03 rasterlab_common)  # --aa, depth, shading, textures, shadows
 target_compile_options(rasterlab_render PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
 # rasterlab_bench [--threads N --frames N --warmup N] : times the standard benchmark scene (variant a: Lab 5 depth test).
 add_executable(rasterlab_bench bench.cpp)
-target_link_libraries(rasterlab_bench PRIVATE lab05 rasterlab_common)
+target_link_libraries(rasterlab_bench PRIVATE lab08 rasterlab_common)  # variant d: Lab 8 (brings lab07..lab01)
 target_compile_options(rasterlab_bench PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
 # (rasterlab_figures is defined in the top CMakeLists.txt: it links every lab.)
@@ -35,14 +35,14 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   # The apps run end to end (no timing is asserted: that is ./lab bench's job).
   # rasterlab_bench exits 3 unless the fragment count is llvmpipe's 1,742,576.
   add_test(NAME apps.bench.smoke COMMAND rasterlab_bench --frames 1 --warmup 0)
-  # Variants (b) Blinn-Phong, (c) trilinear checker, (e) = (c) with 4x MSAA: one frame each;
-  # exit 3 on a fragment count other than llvmpipe's (the picture checks are tools/bench.py's).
-  foreach(v b c e)
+  # Variants (b) Blinn-Phong, (c) trilinear checker, (d) 2048^2 shadow map, (e) = (c) with 4x MSAA:
+  # one frame each; exit 3 on a fragment count other than llvmpipe's (the picture checks are tools/bench.py's).
+  foreach(v b c d e)
     add_test(NAME apps.bench.smoke_${v} COMMAND rasterlab_bench --variant ${v} --frames 1 --warmup 0)
     set_tests_properties(apps.bench.smoke_${v} PROPERTIES LABELS apps)
   endforeach()
   add_test(NAME apps.render.benchmark
-           COMMAND rasterlab_render --scene benchmark --width 320 --height 180 -o "${CMAKE_CURRENT_BINARY_DIR}/bench.png")
+           COMMAND rasterlab_render --scene benchmark --width 320 --height 180 --shadow-res 256 -o "${CMAKE_CURRENT_BINARY_DIR}/bench.png")
   add_test(NAME apps.render.bad_option
            COMMAND sh -c "\"$0\" --scene benchmark --width -3 -o x.png; [ $? -eq 2 ]" $<TARGET_FILE:rasterlab_render>)
   add_test(NAME apps.render.missing_file
@@ -52,7 +52,7 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   # an unknown method is a bad option (exit 2, one line naming --aa).
   foreach(aa none ssaa4 ssaa16 ssaa-rgss4 msaa4 fxaa taa8)
     add_test(NAME apps.render.aa_${aa}
-             COMMAND rasterlab_render --scene benchmark --width 160 --height 90 --aa ${aa}
+             COMMAND rasterlab_render --scene benchmark --width 160 --height 90 --shadow-res 256 --aa ${aa}
                      -o "${CMAKE_CURRENT_BINARY_DIR}/bench_${aa}.png")
     set_tests_properties(apps.render.aa_${aa} PROPERTIES LABELS apps)
   endforeach()
@@ -90,7 +90,7 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   endfunction()
   set(out "${CMAKE_CURRENT_BINARY_DIR}")
   set(finite "non-finite values in the picture +0$")
-  set(small --width 96 --height 54 --explain --stats)
+  set(small --width 96 --height 54 --explain --stats --shadow-res 256)  # small shadow maps: CI time
 
   # Lab 7: every filter of the table renders the benchmark (its 1024x1024 checker),
   # builds only the structure it uses, and no NaN reaches the picture.
@@ -115,20 +115,23 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
     EXPECT "^rasterlab_render: --filter: .box. is not a texture filter \\(known: nearest.bilinear.bicubic.mip-nearest.trilinear.ripmap.sat.ewa\\)")
 
   # Lab 6: each shading frequency; normals are interpolated only for Phong, never
-  # for unlit draws; lights from the scene; the shadow pass is named as left out, never run.
+  # for unlit draws; lights from the scene (the benchmark's point light casts shadows: Lab 8).
   set(phong_attr "world position \\+ normal \\(Phong\\), perspective-correct, for 2 draws")
   rasterlab_render_check(shading_phong ARGS --scene benchmark ${small} -o "${out}/shading_phong.png"
     EXPECT "Blinn-Phong \\(Lab 6, Phong shading\\) for 2 of 2 draws" "1 light of the scene" "${phong_attr}"
-           "uv \\(TEXCOORD_0\\), perspective-correct, for 2 draws" "shadow pass: Lab 8 is not built" "${finite}"
-    REJECT "shadow pass[^:]" "shadow map")
+           "uv \\(TEXCOORD_0\\), perspective-correct, for 2 draws" "${finite}"
+           "shadow pass for light 0 \\(point\\): depth only \\(no colour buffer\\), 5 map.s. 256x256"
+           "1 of the 6 cube faces of light 0: no visible lit receiver" "shadow passes +5$" "shadow colour buffers +0$"
+    REJECT "shadow pass: ")
   rasterlab_render_check(shading_gouraud ARGS --scene benchmark ${small} --shading gouraud -o "${out}/shading_gouraud.png"
     EXPECT "vertex colour \\(Gouraud\\), perspective-correct, for 2 draws" "normals: not interpolated: Gouraud" "${finite}"
+           "shadow pass: --shading gouraud sums the lights at the vertices" "shadow passes +0$"
     REJECT "normal \\(Phong\\)")
   rasterlab_render_check(shading_flat ARGS --scene benchmark ${small} --shading flat -o "${out}/shading_flat.png"
     EXPECT "normals: not interpolated: flat shading" "${finite}" REJECT "normal \\(Phong\\)" "vertex colour \\(Gouraud\\)")
   rasterlab_render_check(shading_unlit ARGS --scene benchmark ${small} --shading unlit -o "${out}/shading_unlit.png"
     EXPECT "base colour unlit for 2 draws" "normals for 2 draws: --shading unlit" "lights: --shading unlit" "${finite}"
-    REJECT "normal \\(Phong\\)" "Vertex Processing outputs" "shadow pass" "Blinn-Phong")
+    REJECT "normal \\(Phong\\)" "Vertex Processing outputs" "shadow pass[: ]" "Blinn-Phong")
   # Flat shading of an untextured scene: nothing at all is interpolated.
   rasterlab_render_check(untextured_flat ARGS "${fx}/strip_fan.gltf" ${small} --shading flat -o "${out}/strip_fan_flat.png"
     EXPECT "uv for 3 draws: no base-colour texture" "vertex attributes: the shading interpolates none" "${finite}"
@@ -158,7 +161,31 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   rasterlab_render_check(unlit_material ARGS "${out}/unlit_triangle.gltf" ${small} -o "${out}/unlit_triangle.png"
     EXPECT "base colour unlit for 1 draw" "normals for 1 draw: unlit material \\(KHR_materials_unlit\\)"
            "lights: every drawn material is unlit" "vertex attributes: the shading interpolates none" "${finite}"
-    REJECT "Blinn-Phong" "shadow pass" "Vertex Processing outputs")
+    REJECT "Blinn-Phong" "shadow pass[: ]" "Vertex Processing outputs")
+
+  # Lab 8 options: --shadows none runs no pass; PCF sizes; bad values are bad options (exit 2).
+  rasterlab_render_check(shadows_none ARGS --scene benchmark ${small} --shadows none -o "${out}/shadows_none.png"
+    EXPECT "shadow pass: --shadows none" "shadow passes +0$" "${finite}" REJECT "shadow pass for light")
+  rasterlab_render_check(shadows_pcf5 ARGS --scene benchmark ${small} --shadows pcf5 -o "${out}/shadows_pcf5.png"
+    EXPECT "PCF 5x5 \\(Lab8.T7\\)" "shadow passes +5$" "${finite}")
+  foreach(bad pcf4 pcf9 pcf soft)
+    rasterlab_render_check(shadows_bad_${bad} CODE 2 ARGS --scene benchmark --shadows ${bad} -o "${out}/x.png"
+      EXPECT "^rasterlab_render: --shadows: .${bad}. is not one of none, hard, pcf1, pcf3, pcf5, pcf7")
+  endforeach()
+  foreach(bad 0 8193 -1 abc)
+    rasterlab_render_check(shadow_res_bad_${bad} CODE 2 ARGS --scene benchmark --shadow-res ${bad} -o "${out}/x.png"
+      EXPECT "^rasterlab_render: --shadow-res: ")
+  endforeach()
+
+  # Lab 7 part 2: --env as the background (any image as a lat-long map); bad files exit 1 naming them.
+  rasterlab_render_check(env_latlong ARGS --scene benchmark ${small} --env "${CMAKE_SOURCE_DIR}/common/assets/camera.png" -o "${out}/env.png"
+    EXPECT "background: environment map .*camera.png \\(lat-long 512x512\\)" "environment lookups \\(pixels\\) +[1-9]" "${finite}")
+  rasterlab_render_check(env_missing CODE 1 ARGS --scene benchmark --env "${out}/no_such_sky.exr" -o "${out}/x.png"
+    EXPECT "^rasterlab_render: .*no_such_sky.exr: ")
+  rasterlab_render_check(env_bad_cube CODE 1 ARGS --scene benchmark --env "${CMAKE_CURRENT_SOURCE_DIR}" -o "${out}/x.png"
+    EXPECT "^rasterlab_render: .*apps: .*px")
+  rasterlab_render_check(env_none ARGS --scene benchmark ${small} -o "${out}/env_none.png"
+    EXPECT "environment map: no --env" "environment lookups \\(pixels\\) +0$")
 
   # Output: EXR by extension, --linear PNG, --tone-map, a bad extension.
   rasterlab_render_check(output_exr ARGS --scene benchmark ${small} -o "${out}/bench.exr" EXPECT "write: OpenEXR float32, linear" "write exr" "${finite}")
@@ -178,4 +205,38 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
            COMMAND sh -c "[ -f \"$1\" ] || exit 77; out=$(\"$0\" \"$1\" --width 96 --height 72 --explain --stats -o \"$2\" 2>&1); code=$?; printf '%s\\n' \"$out\"; [ $code -eq 0 ] && printf '%s\\n' \"$out\" | grep -qE 'uv \\(TEXCOORD_0\\)' && printf '%s\\n' \"$out\" | grep -qE '${finite}'"
                    $<TARGET_FILE:rasterlab_render> "${box}" "${out}/assimp_box.png")
   set_tests_properties(apps.render.assimp_box_textured PROPERTIES LABELS apps SKIP_RETURN_CODE 77)
+
+  # Every glTF 2.0 model of Debian's assimp-testmodels (./lab test installs it), one test each
+  # (check_model_render.sh: rendered with a non-empty picture and no NaN, or refused with one
+  # line naming the file). Without the package, one skipped test says so.
+  set(assimp_dir "/usr/share/assimp/models/glTF2")
+  file(GLOB_RECURSE assimp_models "${assimp_dir}/*.gltf" "${assimp_dir}/*.glb")
+  list(SORT assimp_models)
+  if(NOT assimp_models)
+    add_test(NAME apps.assimp.package_missing
+             COMMAND sh -c "echo 'assimp-testmodels is not installed (${assimp_dir}): no model tests'; exit 77")
+    set_tests_properties(apps.assimp.package_missing PROPERTIES LABELS apps SKIP_RETURN_CODE 77)
+  endif()
+  foreach(model IN LISTS assimp_models)
+    file(RELATIVE_PATH rel "${assimp_dir}" "${model}")
+    string(REGEX REPLACE "[^A-Za-z0-9_.-]" "_" tname "${rel}")
+    add_test(NAME apps.assimp.${tname}
+             COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/check_model_render.sh" $<TARGET_FILE:rasterlab_render>
+                     "${model}" "${out}/assimp_${tname}.png")
+    set_tests_properties(apps.assimp.${tname} PROPERTIES LABELS apps TIMEOUT 30)
+  endforeach()
+endif()
+
+# test_render_plan: the render plan's rules, checked by counting the work the renderer does
+# (labs/apps/test_render_plan.cpp; label render_plan, not apps, so that it also runs under
+# ASan, where the end-to-end apps tests do not; no points: it is not a lab). Reference builds
+# only: in a student build the labs' bodies throw NotImplemented.
+if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS AND TARGET lab08 AND RASTERLAB_HAVE_SOLUTIONS AND RASTERLAB_STUDENT_LABS STREQUAL "none")
+  add_executable(test_render_plan test_render_plan.cpp $<TARGET_OBJECTS:rasterlab_catch_main>)
+  set_property(GLOBAL APPEND PROPERTY RASTERLAB_TEST_TARGETS test_render_plan)
+  target_link_libraries(test_render_plan PRIVATE lab08 lab07 lab06 lab05 lab04 lab03 rasterlab_test_support Catch2::Catch2)
+  target_compile_options(test_render_plan PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+  catch_discover_tests(test_render_plan
+    PROPERTIES LABELS render_plan TIMEOUT 120
+               ENVIRONMENT "RASTERLAB_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch")
 endif()

@@ -1,6 +1,6 @@
 // rasterlab_bench: times the reference renderer on the standard benchmark scene.
 //
-//   rasterlab_bench [--variant a|b|c|e|flat] [--threads N] [--frames N] [--warmup N]
+//   rasterlab_bench [--variant a|b|c|d|e|flat] [--threads N] [--frames N] [--warmup N]
 //                   [--png FILE] [--compare LLVMPIPE.png]
 //
 // The scene is shared/bench/llvmpipe/README.md's (make_benchmark_scene), drawn
@@ -17,10 +17,22 @@
 //         with (p00+p10+p01+p11+2)>>2, trilinear, repeat (lab7::TrilinearAlbedo,
 //         fast_trilinear.hpp); the chain is built once, before timing, as
 //         llvmpipe uploads its texture once;
+//   d     (c) + the 2048² shadow map of the spec: every frame a depth-only pass
+//         from the light (Lab 8's ShadowPass: Lab 3's front end + Lab 5's depth
+//         plane and depth test into a 2048x2048 float map cleared to 1, LESS,
+//         back faces culled, both meshes, NO colour buffer) with the light
+//         matrix perspective(90°, 1, 1, 20)·lookAt((3,5,2), (0,0.5,0), (0,1,0))
+//         (lab8::spot_light_camera with a 45° cone: the same matrix, tested in
+//         lab8.camera.benchmark_light_matrix); then (c) with
+//         lab8::ShadowedRows: sc = (C/w)/(C_w/w) of the interpolated light clip
+//         vector, vis = (sc.z − 0.005 > depth(sc.xy)) ? 0 : 1 (nearest texel)
+//         inside [0,1]³, else 1, and colour = clamp(0.05 + vis·E·(…)) — the
+//         unshadowed pixels are (c)'s shader's, the shadowed ones the same
+//         shader without the light (ambient 0.05);
 //   e     (c) with 4x MSAA (Lab 4's msaa4_pattern, shaded once per pixel,
 //         resolved per tile into the single-sample target);
 //   flat  Lab 3's FlatRenderer: one flat colour, NO depth test.
-// b, c, e run the vertex stage every frame (world position and normal per
+// b, c, d, e run the vertex stage every frame (world position and normal per
 // vertex, as lab6::vertex_shader does for Phong frequency), stage "vertex".
 // --png FILE writes the last frame as linear 8-bit values (clamped to [0,1],
 // no sRGB: the benchmark applies none). --compare FILE (llvmpipe's PNG of the
@@ -56,6 +68,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -68,6 +81,8 @@
 #include "05_visibility/renderer.hpp"
 #include "06_shading/fast_blinn_phong.hpp"
 #include "07_textures/fast_trilinear.hpp"
+#include "08_shadows/depth_pass.hpp"
+#include "08_shadows/shadowed_rows.hpp"
 #include "rasterlab/error.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/options.hpp"
@@ -104,8 +119,8 @@ Args parse(int argc, char** argv) {
         else if (arg == "--compare") a.compare = value();
         else if (arg == "--variant") {
             const std::string_view v = value();
-            if (v != "a" && v != "b" && v != "c" && v != "e" && v != "flat")
-                throw OptionError{fmt::format("--variant: '{}' is not one of a, b, c, e, flat", v)};
+            if (v != "a" && v != "b" && v != "c" && v != "d" && v != "e" && v != "flat")
+                throw OptionError{fmt::format("--variant: '{}' is not one of a, b, c, d, e, flat", v)};
             a.variant = v;
         } else if (arg == "-h" || arg == "--help") throw OptionError{""};
         else throw OptionError{fmt::format("{}: unknown option", arg)};
@@ -115,7 +130,7 @@ Args parse(int argc, char** argv) {
 }
 
 constexpr const char* kUsage =
-    "usage: rasterlab_bench [--variant a|b|c|e|flat] [--threads N] [--frames N] [--warmup N]\n"
+    "usage: rasterlab_bench [--variant a|b|c|d|e|flat] [--threads N] [--frames N] [--warmup N]\n"
     "                       [--png FILE] [--compare LLVMPIPE.png]\n";
 
 // CPU time of the whole process (all threads), ms: less disturbed than wall
@@ -242,8 +257,8 @@ int main(int argc, char** argv) {
         long long triangles = 0;
         for (const lab3::DrawCall& d : draws) triangles += static_cast<long long>(d.indices.size() / 3);
         const std::string& var = args.variant;
-        const bool flat_only = var == "flat", lit = var == "b" || var == "c" || var == "e";
-        const bool textured = var == "c" || var == "e", msaa = var == "e";
+        const bool flat_only = var == "flat", lit = var == "b" || var == "c" || var == "d" || var == "e";
+        const bool textured = var == "c" || var == "d" || var == "e", msaa = var == "e", shadowed = var == "d";
         if (var == "a")
             for (lab3::DrawCall& d : draws) d.color = glm::vec4(1.0f, 0.5f, 0.2f, 1.0f);  // variant (a)'s colour
 
@@ -253,7 +268,10 @@ int main(int argc, char** argv) {
         lab3::FlatRenderer flat(flat_only ? threads : 1);
         lab5::DepthRenderer<> zren(var == "a" ? threads : 1);
         lab5::DepthRenderer<Plain> bren(var == "b" ? threads : 1);
-        lab5::DepthRenderer<Textured> cren(textured ? threads : 1);
+        lab5::DepthRenderer<Textured> cren(textured && !shadowed ? threads : 1);
+        using Shadowed = lab8::ShadowedRows<Textured>;
+        lab5::DepthRenderer<Shadowed> dren(shadowed ? threads : 1);
+        lab8::ShadowPass spass(shadowed ? threads : 1);
         lab4::SampleOptions sopt;  // one sample at the pixel centre, back faces culled
         sopt.cull = CullMode::back;
         if (msaa) {
@@ -277,6 +295,30 @@ int main(int argc, char** argv) {
         const Plain plain(litdraws);
         const Textured tex(litdraws, lab6::ToneMap::clamp, lab7::TrilinearAlbedo{texdraws});
 
+        // Variant (d): the light's camera and map, and (c)'s shader without the
+        // light for the shadowed pixels (the same vertices, copied each frame).
+        std::vector<lab6::LitDraw> darkdraws = litdraws;
+        for (lab6::LitDraw& d : darkdraws) d.uniforms.lights.clear();
+        const Textured texdark(darkdraws, lab6::ToneMap::clamp, lab7::TrilinearAlbedo{texdraws});
+        std::vector<lab8::Caster> casters;
+        for (const Mesh& m : scene.meshes) casters.push_back({m.primitives[0].positions, m.primitives[0].indices, glm::dmat4(1.0)});
+        const glm::dvec3 light_pos(3, 5, 2);
+        // (only for (d): a build whose Lab 8 is unfinished still runs the other variants)
+        const lab8::LightCamera light_cam =
+            shadowed ? lab8::spot_light_camera(light_pos, glm::dvec3(0, 0.5, 0) - light_pos, glm::radians(45.0), 1.0, 20.0)
+                     : lab8::LightCamera{};
+        constexpr int kShadowSize = 2048;
+        lab8::LightShadow shadow;
+        shadow.bias = {0.005f, 0.0f, 0.005f};
+        shadow.pcf = 1;
+        shadow.maps.resize(1);
+        if (shadowed) {  // pass 1 once untimed, so the map exists for the shader's checks
+            RunReport r0;
+            spass.render(casters, light_cam, kShadowSize, CullMode::back, shadow.maps[0], r0);
+        }
+        std::optional<Shadowed> shadow_shader;
+        if (shadowed) shadow_shader.emplace(tex, texdark, litdraws, shadow);
+
         Framebuffer fb(kWidth, kHeight);
         const glm::vec4 background(0.2f, 0.3f, 0.4f, 1.0f);  // llvmpipe's clear colour
         auto frame = [&](RunReport& report) {
@@ -288,25 +330,32 @@ int main(int argc, char** argv) {
                 ScopedStage stage(report, "vertex");
                 for (std::size_t k = 0; k < scene.meshes.size(); ++k)
                     vertex_stage(scene.meshes[k].primitives[0], glm::mat4(1.0f), litdraws[k]);
+                if (shadowed)
+                    for (std::size_t k = 0; k < scene.meshes.size(); ++k) darkdraws[k].vertices = litdraws[k].vertices;
             }
+            if (shadowed) spass.render(casters, light_cam, kShadowSize, CullMode::back, shadow.maps[0], report);
             if (var == "a") zren.render(draws, sopt, fb, report);  // clears the depth buffer in "depth setup"
             else if (var == "b") bren.render(draws, sopt, fb, report, plain);
+            else if (shadowed) dren.render(draws, sopt, fb, report, *shadow_shader);
             else if (textured) cren.render(draws, sopt, fb, report, tex);
             else flat.render(draws, CullMode::back, fb, report);
         };
         auto set_counting = [&](bool on) {
             if (var == "a") zren.depth().count_rejected(on);
             else if (var == "b") bren.depth().count_rejected(on);
+            else if (shadowed) dren.depth().count_rejected(on);
             else if (textured) cren.depth().count_rejected(on);
         };
         auto rejected = [&]() -> long long {
             if (var == "a") return zren.depth().rejected();
             if (var == "b") return bren.depth().rejected();
+            if (shadowed) return dren.depth().rejected();
             return cren.depth().rejected();
         };
         auto reset = [&]() {
             if (var == "a") zren.depth().reset_rejected();
             else if (var == "b") bren.depth().reset_rejected();
+            else if (shadowed) dren.depth().reset_rejected();
             else if (textured) cren.depth().reset_rejected();
         };
 
@@ -325,6 +374,9 @@ int main(int argc, char** argv) {
         // The stages of a frame, in order (the renderers name their own).
         std::vector<std::string> stages{"clear"};
         if (lit) stages.push_back("vertex");
+        if (shadowed)
+            for (const char* st : {"shadow: clip + setup", "shadow: binning", "shadow: depth setup", "shadow: raster"})
+                stages.push_back(st);
         for (const char* st : {"clip + setup", "binning"}) stages.push_back(st);
         if (!flat_only) stages.push_back("depth setup");
         stages.push_back(msaa ? "raster + resolve" : "raster");
@@ -333,7 +385,7 @@ int main(int argc, char** argv) {
         frame_ms.reserve(static_cast<std::size_t>(args.frames));
         cpu_ms.reserve(static_cast<std::size_t>(args.frames));
         for (auto& s : stage_ms) s.reserve(static_cast<std::size_t>(args.frames));
-        long long fragments = -1, shaded = -1;
+        long long fragments = -1, shaded = -1, shadow_rasterized = 0, shadow_stored = 0;
         bool same_count = true;
         for (int f = 0; f < args.warmup + args.frames; ++f) {
             RunReport report;
@@ -346,6 +398,8 @@ int main(int argc, char** argv) {
             if (fragments >= 0 && n != fragments) same_count = false;
             fragments = n;
             shaded = flat_only ? n : report.count("shader invocations");
+            shadow_rasterized = report.count("shadow fragments rasterized");
+            shadow_stored = report.count("shadow fragments stored");
             if (f < args.warmup) continue;
             frame_ms.push_back(t);
             cpu_ms.push_back(cpu);
@@ -358,6 +412,7 @@ int main(int argc, char** argv) {
         const char* what = var == "a"   ? "depth test (Lab 5 z-buffer, float, LESS) + constant colour"
                            : var == "b" ? "depth test + per-fragment Blinn-Phong, untextured (Lab 6 fast shader)"
                            : var == "c" ? "depth test + Blinn-Phong x trilinear checker texture (Lab 6 + 7 fast shaders)"
+                           : var == "d" ? "(c) + 2048x2048 shadow map (Lab 8 depth-only pass) + single-tap compare, bias 0.005"
                            : var == "e" ? "(c) with 4x MSAA, shaded per pixel, resolved per tile"
                                         : "flat colour, NO depth test (Lab 3)";
         std::printf("rasterlab_bench: standard scene (shared/bench/llvmpipe/README.md), %dx%d, variant (%s):\n"
@@ -372,12 +427,19 @@ int main(int argc, char** argv) {
                     flat_only ? "" : lit ? "depth planes, coverage+depth test+shading " : "depth planes, coverage+depth test+", stats_text(fr).c_str(), mtris,
                     triangles);
         std::printf("  %-16s %s ms (process CPU time of the frame, all threads)\n", "cpu", stats_text(cpu).c_str());
+        if (shadowed)
+            std::printf("  shadow pass: %dx%d float depth, no colour buffer; %lld fragments rasterized, %lld stored "
+                        "(llvmpipe reports no count for it)\n",
+                        kShadowSize, kShadowSize, shadow_rasterized, shadow_stored);
         std::string json = fmt::format(
             "{{\"program\":\"rasterlab_bench\",\"variant\":\"{}\",\"width\":{},\"height\":{},\"threads\":{},"
             "\"frames\":{},\"warmup\":{},\"triangles\":{},\"fragments\":{},\"rasterized\":{},\"shaded\":{},"
             "\"frame_ms\":{{\"median\":{:.4f},\"min\":{:.4f},\"max\":{:.4f}}},\"mtris_per_s\":{:.4f},\"cpu_ms\":{:.4f}",
             var, kWidth, kHeight, threads, args.frames, args.warmup, triangles, fragments, rasterized, shaded,
             fr.median_ms, fr.min_ms, fr.max_ms, mtris, cpu.median_ms);
+        if (shadowed)
+            json += fmt::format(",\"shadow_size\":{},\"shadow_rasterized\":{},\"shadow_stored\":{}", kShadowSize,
+                                shadow_rasterized, shadow_stored);
         json += ",\"stages_ms\":{";
         for (std::size_t s = 0; s < stages.size(); ++s) {
             const TimingStats st = summarize_ms(stage_ms[s]);

@@ -1,6 +1,7 @@
 // rasterlab_render: renders a glTF scene with the labs of the current build
-// (Labs 3-7): Lab 3 coverage, Lab 4 antialiasing, Lab 5 depth, Lab 6
-// Blinn-Phong shading, Lab 7 textures. The scene -> shaders glue is
+// (Labs 3-8): Lab 3 coverage, Lab 4 antialiasing, Lab 5 depth, Lab 6
+// Blinn-Phong shading, Lab 7 textures, Lab 8 shadow maps. The frame is
+// scene_render.hpp (shared with test_render_plan). The scene -> shaders glue is
 // scene_shading.hpp; what runs and what is left out is the render plan
 // (--explain; common/src/pipeline.cpp).
 //
@@ -15,6 +16,10 @@
 // none, a headlight (directional, 1 lux along the gaze); ambient 0.1 always.
 // KHR_materials_unlit materials are drawn with their base colour. Base-colour
 // textures are sRGB-decoded and multiply the base colour (also when lit).
+// glTF normalTexture (+ scale) bends the normal with --shading phong (tangents
+// from the file's TANGENT or computed, only for those materials). Shadows:
+// Lab 8's shadow maps (scene_shadows.hpp). Features the loader ignores are
+// named in one warning line on stderr; the rest is drawn.
 //
 //   rasterlab_render SCENE.gltf|SCENE.glb -o OUT.png|OUT.exr [options]
 //   rasterlab_render --scene benchmark -o OUT.png [options]
@@ -37,8 +42,17 @@
 //   --filter NAME       texture filter for every texture (Lab 7's table): nearest,
 //                       bilinear, bicubic, mip-nearest, trilinear, ripmap, sat, ewa
 //                       (default: from each glTF sampler's min filter)
+//   --shadows none|hard|pcfN   Lab 8's shadow maps (N odd, 1..7: PCF NxN; pcf1 = hard).
+//                       Default hard: one depth-only pass per light the scene places whose
+//                       light frustum contains a visible lit receiver (the headlight casts
+//                       none; scene_shadows.hpp states the rule); not with --shading gouraud
+//   --shadow-res N      shadow map side, 1..8192 (default 2048)
 //   --tone-map clamp|reinhard   HDR to display (Lab 6's to_display; default clamp)
 //   --background R,G,B  the clear colour, linear, each in [0, 1] (default 0.05,0.06,0.08)
+//   --env FILE|DIR      an environment map as the background (Lab 7's envmap.hpp): a
+//                       lat-long EXR/HDR/PNG file, or a directory of six cube faces
+//                       px nx py ny pz nz (.exr, .hdr or .png); bad files: exit 1.
+//                       Perfect mirrors (metallic 1, roughness 0) reflect it.
 //   --explain           print the render plan (what runs, what was left out, why)
 //   --stats             print the run report (stage times, counters)
 //
@@ -58,6 +72,7 @@
 #include "03_rasterization/scene_draws.hpp"
 #include "04_antialiasing/methods.hpp"
 #include "05_visibility/render_scene.hpp"
+#include "apps/scene_render.hpp"
 #include "apps/scene_shading.hpp"
 #include "rasterlab/error.hpp"
 #include "rasterlab/gltf.hpp"
@@ -79,6 +94,8 @@ struct Args {
     RenderOptions options;
     lab4::Method method = lab4::find_method("none");
     apps::ShadingOptions shading;
+    apps::ShadowOptions shadows;
+    std::string env;
     glm::vec4 background{0.05f, 0.06f, 0.08f, 1.0f};  // linear
     bool explain = false, stats = false;
 };
@@ -152,8 +169,20 @@ Args parse(int argc, char** argv) {
             if (v == "clamp") a.shading.tone = lab6::ToneMap::clamp;
             else if (v == "reinhard") a.shading.tone = lab6::ToneMap::reinhard;
             else throw OptionError{fmt::format("{}: '{}' is not one of clamp, reinhard", arg, v)};
-        } else if (arg == "--linear" || arg == "--linear-output") a.linear = true;
+        } else if (arg == "--shadows") {
+            const std::string_view v = value();
+            lookup([&] {
+                apps::parse_shadows(v, a.shadows);
+                return 0;
+            });
+        } else if (arg == "--shadow-res")
+            a.shadows.resolution = parse_int_option(arg, value(), 1, apps::kMaxShadowResolution);
+        else if (arg == "--linear" || arg == "--linear-output") a.linear = true;
         else if (arg == "--background") a.background = parse_background(value());
+        else if (arg == "--env") {
+            a.env = value();
+            if (a.env.empty()) throw OptionError{"--env: needs a file (lat-long EXR/HDR/PNG) or a directory (six cube faces)"};
+        }
         else if (arg == "--scene") {
             const std::string_view v = value();
             if (v != "benchmark") throw OptionError{fmt::format("--scene: '{}' is not a procedural scene (known: benchmark)", v)};
@@ -175,78 +204,19 @@ Args parse(int argc, char** argv) {
     if (ext != ".png" && ext != ".exr")
         throw OptionError{fmt::format("-o: '{}' must end in .png or .exr", a.output)};
     a.exr = ext == ".exr";
-    // What the render plan needs to know of the method.
-    a.options.aa.method = std::string(a.method.name);
-    a.options.aa.samples = lab4::samples_of(a.method);
-    a.options.aa.per_sample_shading = a.method.kind == lab4::MethodKind::ssaa;
-    a.options.aa.post_process = a.method.kind == lab4::MethodKind::fxaa;
-    a.options.aa.frames = a.method.kind == lab4::MethodKind::taa ? a.method.frames : 1;
     return a;
 }
 
 constexpr const char* kUsage =
     "usage: rasterlab_render SCENE.gltf|--scene benchmark -o OUT.png|OUT.exr [--width W --height H --camera N\n"
     "                        --threads N --cull back|none --aa METHOD --shading MODE --filter NAME\n"
-    "                        --tone-map clamp|reinhard --linear --background R,G,B --explain --stats]\n"
+    "                        --shadows none|hard|pcf1|pcf3|pcf5|pcf7 --shadow-res N\n"
+    "                        --tone-map clamp|reinhard --linear --background R,G,B --env FILE|DIR\n"
+    "                        --explain --stats]\n"
     "  --aa: none, ssaa4, ssaa16, ssaa-rgss4, msaa4, fxaa, taa8 (Lab 4's methods)\n"
     "  --shading: phong (default), gouraud, flat, unlit (Lab 6)\n"
     "  --filter: nearest, bilinear, bicubic, mip-nearest, trilinear, ripmap, sat, ewa (Lab 7;\n"
     "            default: each glTF sampler's min filter)\n";
-
-// One frame with `shader`: Lab 5's z-buffer when the plan has one (every
-// method; MSAA shades per pixel with depth per sample), else without depth.
-template <class Shader>
-ImageF render_frame(const RenderPlan& plan, const lab4::Method& m, std::span<const lab3::DrawCall> draws,
-                    const glm::vec4& background, RunReport& report, const Shader& shader, int threads) {
-    if (plan.depth) {
-        lab5::MethodRenderer<lab5::ZBuffer, Shader> r(threads);
-        ImageF image = r.render(m, draws, plan.width, plan.height, background, plan.cull, report, {}, shader);
-        report.add_count("depth buffer allocations", r.renderer().depth().allocations());
-        return image;
-    }
-    lab4::MethodRenderer<Shader> r(threads);
-    ImageF image = r.render(m, draws, plan.width, plan.height, background, plan.cull, report, {}, shader);
-    report.add_count("depth buffer allocations", 0);
-    return image;
-}
-
-template <lab6::ShadingFrequency F>
-ImageF render_lab6(const RenderPlan& plan, const lab4::Method& m, std::span<const lab3::DrawCall> draws,
-                   const glm::vec4& bg, RunReport& report, const apps::SceneShading& sh, lab6::ToneMap tone, int threads) {
-    lab6::BlinnPhongShader<F> shader;
-    shader.draws = &sh.lit;
-    shader.tone = tone;
-    return render_frame(plan, m, draws, bg, report, shader, threads);
-}
-
-// The shader the scene needs: Lab 4's FlatShader when nothing is lit or
-// textured, Lab 6's BlinnPhongShader when nothing is textured, else SceneShader.
-ImageF render_scene(const RenderPlan& plan, const Args& args, std::span<const lab3::DrawCall> draws,
-                    const glm::vec4& bg, RunReport& report, const apps::SceneShading& sh) {
-    const int threads = args.options.threads;
-    const lab6::ToneMap tone = args.shading.tone;
-    if (sh.any_textured) {
-        apps::SceneShader shader;
-        shader.draws = &sh.draws;
-        shader.tone = tone;
-        shader.frequency = args.shading.lighting == apps::Lighting::flat      ? lab6::ShadingFrequency::flat
-                           : args.shading.lighting == apps::Lighting::gouraud ? lab6::ShadingFrequency::gouraud
-                                                                              : lab6::ShadingFrequency::phong;
-        return render_frame(plan, args.method, draws, bg, report, shader, threads);
-    }
-    if (sh.any_lit) {
-        switch (args.shading.lighting) {
-            case apps::Lighting::flat:
-                return render_lab6<lab6::ShadingFrequency::flat>(plan, args.method, draws, bg, report, sh, tone, threads);
-            case apps::Lighting::gouraud:
-                return render_lab6<lab6::ShadingFrequency::gouraud>(plan, args.method, draws, bg, report, sh, tone, threads);
-            default:
-                return render_lab6<lab6::ShadingFrequency::phong>(plan, args.method, draws, bg, report, sh, tone, threads);
-        }
-    }
-    lab5::PlannedRenderer renderer(threads);  // Lab 3's renderer when no depth and --aa none
-    return renderer.render(plan, args.method, draws, bg, report);
-}
 
 }  // namespace
 
@@ -263,15 +233,35 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        RunReport report;
+        RunReport load_report;
         Scene scene;
         {
-            ScopedStage stage(report, "load");
+            ScopedStage stage(load_report, "load");
             scene = args.procedural ? make_benchmark_scene() : load_gltf(args.scene);
         }
-        lab3::SceneView view;
+        // Features of the file the loader ignores: the picture is the rest of the
+        // file (e.g. the rest pose of a skin), so say so once, on stderr.
+        if (!scene.unsupported.empty()) {
+            std::string list;
+            for (const std::string& u : scene.unsupported) list += (list.empty() ? "" : ", ") + u;
+            std::fprintf(stderr, "rasterlab_render: %s: warning: not supported, ignored (the rest is drawn): %s\n",
+                         args.procedural ? "--scene benchmark" : args.scene.c_str(), list.c_str());
+        }
+        apps::RenderRequest rq;
+        rq.options = args.options;
+        apps::set_method(rq, args.method);
+        rq.shading = args.shading;
+        rq.shadows = args.shadows;
+        rq.env = args.env;
+        rq.background = args.background;
+        rq.cull_given = args.cull_given;
+        rq.scene_name = args.procedural ? "--scene benchmark" : args.scene;
+        rq.write_pass = args.exr ? "write: OpenEXR float32, linear"
+                                 : (args.linear ? "write: PNG 8-bit, linear (clamped to [0, 1], no sRGB curve; --linear)"
+                                                : "write: PNG 8-bit, sRGB-encoded");
+        apps::RenderResult result;
         try {
-            view = lab3::flatten_scene(scene, args.options.width, args.options.height, args.options.camera);
+            result = apps::render_scene(scene, rq, std::move(load_report));
         } catch (const InputError& e) {
             if (e.where() == "--camera") {
                 std::fprintf(stderr, "rasterlab_render: %s\n", e.what());
@@ -279,35 +269,9 @@ int main(int argc, char** argv) {
             }
             throw;
         }
-        for (lab3::DrawCall& d : view.draws) d.color.a = 1.0f;  // drawn opaque (no blending)
-        apps::SceneShading shading;
-        {
-            ScopedStage stage(report, "vertex processing + textures");
-            try {
-                shading = apps::build_scene_shading(scene, view, args.options.camera, args.shading);
-            } catch (const InputError& e) {  // e.g. a bad light: name the file too
-                throw InputError(args.procedural ? "--scene benchmark" : args.scene, e.what());
-            }
-        }
-        // glTF: a double-sided material is not back-face culled; the renderer
-        // has one cull mode per frame, so any such draw turns culling off.
-        if (!args.cull_given && shading.any_double_sided) {
-            args.options.cull = CullMode::none;
-            args.options.cull_reason = "a drawn material is double-sided; --cull back overrides";
-        }
-        args.options.shading = shading.plan;
-        args.options.shading.passes.push_back(
-            args.exr ? "write: OpenEXR float32, linear"
-                     : (args.linear ? "write: PNG 8-bit, linear (clamped to [0, 1], no sRGB curve; --linear)"
-                                    : "write: PNG 8-bit, sRGB-encoded"));
-        const RenderPlan plan = make_render_plan(scene, args.options, view.camera);
-        record_left_out(plan, report);
-        if (args.explain) std::fputs(plan.format().c_str(), stdout);
-
-        const ImageF image = render_scene(plan, args, view.draws, args.background, report, shading);
-        long long bad = 0;
-        for (std::size_t i = 0; i < image.size(); ++i) bad += !std::isfinite(image.data()[i]);
-        report.add_count("non-finite values in the picture", bad);
+        RunReport& report = result.report;
+        if (args.explain) std::fputs(result.plan.format().c_str(), stdout);
+        const ImageF& image = result.image;
         {
             ScopedStage stage(report, args.exr ? "write exr" : "write png");
             if (args.exr) write_exr(args.output, image);

@@ -10,7 +10,7 @@
 //                          prepared for their filter (lab7::FilteredTexture)
 //                          only when a drawn material samples them; and the
 //                          plan items (what is interpolated, built, left out).
-//   SceneShader            Fragment Processing for scenes with a texture
+//   SceneShader            (scene_shader.hpp) Fragment Processing for scenes with a texture
 //                          drawn: Lab 7 samples the base-colour texture, Lab 6
 //                          lights it. Scenes without one use Lab 6's
 //                          BlinnPhongShader, all-unlit untextured scenes Lab 4's
@@ -42,11 +42,17 @@
 #include "03_rasterization/scene_draws.hpp"
 #include "04_antialiasing/sample_draw.hpp"
 #include "06_shading/shade_draw.hpp"
+#include "07_textures/bump.hpp"
+#include "07_textures/envmap.hpp"
 #include "07_textures/filters.hpp"
 #include "07_textures/texture_shader.hpp"
+#include "08_shadows/shadow_shader.hpp"
 #include "rasterlab/error.hpp"
 #include "rasterlab/pipeline.hpp"
 #include "rasterlab/scene.hpp"
+#include "apps/lab_probes.hpp"
+#include "apps/scene_shader.hpp"
+#include "apps/work_counters.hpp"
 
 namespace rasterlab::apps {
 
@@ -58,7 +64,14 @@ struct ShadingOptions {
     Lighting lighting = Lighting::phong;
     lab6::ToneMap tone = lab6::ToneMap::clamp;
     const lab7::FilterMethod* filter = nullptr;  // --filter; nullptr: from each texture's glTF sampler
+    bool environment = false;  // --env given: mirror materials reflect it
 };
+
+// A glTF material that is a perfect mirror (with --env): a smooth metal,
+// metallic >= 0.99 and roughness <= 0.01. It reflects the environment along
+// Lab 7's reflect_incident, tinted by its base colour (a metal's reflectance,
+// glTF's F0 = base colour): L = base ⊙ env(r) (+ emissive); no Blinn-Phong.
+inline bool is_mirror(const Material& m) { return !m.unlit && m.metallic >= 0.99f && m.roughness <= 0.01f; }
 
 // What the renderer uses when a scene places no light: a headlight (a
 // directional light travelling along the camera's gaze) of kHeadlightLux, and
@@ -81,129 +94,6 @@ inline const lab7::FilterMethod& filter_of_sampler(const Sampler& s) {
     }
 }
 
-// One draw for SceneShader (index = the DrawCall's index).
-struct SceneDraw {
-    lab6::LitDraw lit;              // Lab 6: vertex outputs + uniforms (material of base = factor), or unlit
-    lab6::LitDraw lit0;             // textured + Gouraud only: the vertex colours of base colour 0
-    lab6::BlinnPhongMaterial m0;    // textured + lit: the material of base colour 0
-    lab7::TexturedDraw tex;         // Lab 7: uvs, texture (nullptr: none), factor
-    bool derivatives = false;       // the texture's filter needs d(uv)/dx, d(uv)/dy
-};
-
-// Lab 6's fragment input for fragment f of a lit draw (perspective-correct
-// weights; counter-clockwise on screen = front, as Lab 3 decides it).
-inline lab6::FragmentIn lab6_fragment(const lab6::LitDraw& d, const lab4::FragmentIn& f) {
-    lab6::FragmentIn in;
-    const std::size_t t = 3 * static_cast<std::size_t>(f.primitive);
-    for (int k = 0; k < 3; ++k) in.v[k] = &d.vertices[d.indices[t + static_cast<std::size_t>(k)]];
-    const lab4::TriangleVertices& tv = *f.vertices;
-    in.bary = glm::vec3(lab4::interpolation_weights(tv, f.position));
-    const double area =
-        (tv.v[1].x - tv.v[0].x) * (tv.v[2].y - tv.v[0].y) - (tv.v[1].y - tv.v[0].y) * (tv.v[2].x - tv.v[0].x);
-    in.front_facing = area >= 0.0;
-    return in;
-}
-
-// Fragment Processing with textures: base colour = factor × texel (Lab 7),
-// lit by Lab 6 (see the header comment), unlit draws get the base colour.
-struct SceneShader {
-    static constexpr bool uses_vertices = true;
-    const std::vector<SceneDraw>* draws = nullptr;
-    lab6::ShadingFrequency frequency = lab6::ShadingFrequency::phong;
-    lab6::ToneMap tone = lab6::ToneMap::clamp;
-
-    glm::vec4 shade(const lab4::FragmentIn& f) const {
-        const SceneDraw& d = (*draws)[f.draw];
-        glm::vec3 t(1.0f);
-        if (d.tex.texture) {
-            const std::size_t b = 3 * static_cast<std::size_t>(f.primitive);
-            const std::span<const std::uint32_t> idx = f.call->indices;
-            const std::array<glm::dvec2, 3> uv{glm::dvec2(d.tex.uvs[idx[b]]), glm::dvec2(d.tex.uvs[idx[b + 1]]),
-                                               glm::dvec2(d.tex.uvs[idx[b + 2]])};
-            const lab7::UvSample s =
-                lab7::uv_at(*f.vertices, uv, f.position, lab7::Interpolation::perspective, d.derivatives);
-            t = glm::vec3(d.tex.texture->sample(s.uv, s.d));
-        }
-        if (!d.lit.lit) return glm::vec4(glm::vec3(d.tex.factor) * t, 1.0f);
-        const lab6::FragmentIn in = lab6_fragment(d.lit, f);
-        const lab6::Uniforms& u = d.lit.uniforms;
-        if (!d.tex.texture) return glm::vec4(lab6::to_display(lab6::fragment_shader(in, u), tone), 1.0f);
-        lab6::Color L(0.0f);
-        if (frequency == lab6::ShadingFrequency::gouraud) {
-            const lab6::FragmentIn in0 = lab6_fragment(d.lit0, f);
-            const lab6::Color L0 = lab6::fragment_shader(in0, d.lit0.uniforms), L1 = lab6::fragment_shader(in, u);
-            L = L0 + t * (L1 - L0);
-        } else {
-            const lab6::BlinnPhongMaterial& m1 = u.material;
-            lab6::BlinnPhongMaterial m = m1;
-            m.k_a = d.m0.k_a + t * (m1.k_a - d.m0.k_a);
-            m.k_d = d.m0.k_d + t * (m1.k_d - d.m0.k_d);
-            m.k_s = d.m0.k_s + t * (m1.k_s - d.m0.k_s);
-            lab6::Surface s;
-            if (frequency == lab6::ShadingFrequency::flat) {
-                // As fragment_shader's flat: the face normal, at the centroid.
-                s.position = (in.v[0]->world + in.v[1]->world + in.v[2]->world) / 3.0f;
-                s.normal = lab6::face_normal(in.v[0]->world, in.v[1]->world, in.v[2]->world);
-            } else {
-                s.position = in.bary.x * in.v[0]->world + in.bary.y * in.v[1]->world + in.bary.z * in.v[2]->world;
-                s.normal = lab6::interpolate_normal(in.v[0]->normal, in.v[1]->normal, in.v[2]->normal, in.bary);
-            }
-            s.normal = lab6::shading_normal(s.normal, in.front_facing, u.double_sided);
-            L = lab6::blinn_phong(s, u.eye, m, u.lights, u.ambient);
-        }
-        return glm::vec4(lab6::to_display(L, tone), 1.0f);
-    }
-};
-
-namespace detail {
-// "lab 6: repair_normals is not implemented" from a NotImplemented.
-inline std::string unfinished(const NotImplemented& e) {
-    std::string w = e.what();
-    const std::string prefix = "rasterlab::NotImplemented: ";
-    if (w.rfind(prefix, 0) == 0) w = w.substr(prefix.size());
-    return w + " is not implemented";
-}
-}  // namespace detail
-
-// A student build part-way through the course: which lab function the
-// lighting (Lab 6) or the texturing (Lab 7, with filter m) would need that still
-// throws NotImplemented ("" when all are there). The renderer then draws
-// without that lab and says so in the plan, instead of failing mid-frame.
-inline std::string missing_lab6(lab6::ShadingFrequency f, lab6::ToneMap tone) {
-    try {
-        const std::vector<glm::vec3> p{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-        const std::vector<std::uint32_t> idx{0, 1, 2};
-        lab6::Uniforms u;
-        u.frequency = f;
-        u.normal = lab6::normal_matrix(glm::mat4(1.0f));
-        u.lights = {lab6::make_light(Light{}, glm::mat4(1.0f))};
-        const lab6::LitDraw d = lab6::vertex_stage(p, lab6::repair_normals(p, idx, {}), idx, u);
-        lab6::FragmentIn in;
-        for (int k = 0; k < 3; ++k) in.v[k] = &d.vertices[static_cast<std::size_t>(k)];
-        (void)lab6::to_display(lab6::fragment_shader(in, u), tone);
-        lab6::Surface s{glm::vec3(0.2f), glm::vec3(0, 0, 1)};
-        s.normal = lab6::shading_normal(lab6::interpolate_normal(s.normal, s.normal, s.normal, glm::vec3(1.0f / 3)), true, false);
-        (void)lab6::face_normal(p[0], p[1], p[2]);
-        (void)lab6::blinn_phong(s, glm::vec3(0, 0, 1), u.material, u.lights, glm::vec3(0.1f));
-    } catch (const NotImplemented& e) {
-        return detail::unfinished(e);
-    }
-    return "";
-}
-
-inline std::string missing_lab7(const lab7::FilterMethod& m) {
-    try {
-        (void)lab7::perspective_weights(glm::dvec3(1.0 / 3), glm::dvec3(1.0));
-        ImageF img(2, 2, 4);
-        img.fill(0.5f);
-        const lab7::FilteredTexture t(img, m);
-        (void)t.sample({0.3, 0.6}, lab7::UvDerivatives{{0.7, 0.1}, {0.05, 0.6}});
-    } catch (const NotImplemented& e) {
-        return detail::unfinished(e);
-    }
-    return "";
-}
-
 // Where the viewer is (for v in Blinn-Phong) and where it looks (the headlight).
 struct CameraPose {
     glm::vec3 eye{0.0f};
@@ -215,9 +105,38 @@ struct SceneShading {
     std::vector<SceneDraw> draws;            // one per DrawCall, when a texture is drawn (SceneShader)
     std::vector<lab6::LitDraw> lit;          // one per DrawCall otherwise (lab6::BlinnPhongShader)
     std::vector<std::unique_ptr<lab7::FilteredTexture>> textures;  // per Scene::textures; null = not drawn
+    std::vector<std::unique_ptr<ImageF>> normal_maps;  // per Scene::textures, decoded linear; null = not a used normal map
     std::vector<lab6::PunctualLight> lights;
+    bool headlight = false;                  // lights = the default headlight (the scene places none)
+    // Every draw of the view, before culling, in its order: what the shadow
+    // pass needs (casters: all; receivers: the visible lit ones).
+    struct Instance {
+        std::span<const glm::vec3> positions;
+        std::span<const std::uint32_t> indices;
+        glm::mat4 world{1.0f};
+        bool visible = true, lit = false;
+    };
+    std::vector<Instance> instances;
     bool any_lit = false, any_textured = false, any_double_sided = false;
     ShadingPlan plan;                        // for make_render_plan (RenderOptions::shading)
+    // Work done while building, counted where it happens (see add_counts).
+    struct Built {
+        long long draws_culled = 0, vertices_processed = 0, normals_computed = 0, textures_decoded = 0,
+                  mip_chains = 0, ripmaps = 0, sats = 0, normal_maps_decoded = 0, tangents_computed = 0,
+                  tangents_from_file = 0;
+    } built;
+    void add_counts(RunReport& report) const {
+        report.add_count("draws culled (bounding box outside the view frustum)", built.draws_culled);
+        report.add_count("vertices through Vertex Processing (lit draws)", built.vertices_processed);
+        report.add_count("vertex normals computed or repaired (lit draws)", built.normals_computed);
+        report.add_count("textures decoded", built.textures_decoded);
+        report.add_count("mipmaps built", built.mip_chains);
+        report.add_count("ripmaps built", built.ripmaps);
+        report.add_count("summed-area tables built", built.sats);
+        report.add_count("normal maps decoded", built.normal_maps_decoded);
+        report.add_count("tangents computed (vertices)", built.tangents_computed);
+        report.add_count("tangents from the file (vertices)", built.tangents_from_file);
+    }
 };
 
 namespace detail {
@@ -277,8 +196,11 @@ inline CameraPose camera_pose(const std::vector<detail::Placed>& cams, int camer
 
 // Builds the shading of every draw of `view` (lab3::flatten_scene of the same
 // scene and camera option). Bad lights are InputErrors naming the light.
+// `visible` (optional, one entry per draw of view, from visible_draws): a draw
+// with 0 gets no work at all (no Vertex Processing, no texture decoded for it)
+// and is removed from the result, so the caller removes it from its draws too.
 inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneView& view, int camera,
-                                        const ShadingOptions& opt) {
+                                        const ShadingOptions& opt, const std::vector<char>* visible = nullptr) {
     using detail::count_of;
     SceneShading out;
     std::vector<detail::Placed> meshes, cams, placed_lights;
@@ -314,6 +236,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
         head.direction = pose.gaze;
         head.intensity = kHeadlightLux;
         out.lights.push_back(head);
+        out.headlight = true;
         light_text = fmt::format("default (the scene places no light): a headlight, directional {} lux along the "
                                  "camera's gaze ({:.3f}, {:.3f}, {:.3f}), + ambient {}",
                                  kHeadlightLux, pose.gaze.x, pose.gaze.y, pose.gaze.z, kAmbient);
@@ -325,9 +248,14 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
     // Per draw, in flatten_scene's order.
     const Material default_material;  // glTF's default: base 1, metallic 1, roughness 1
     std::vector<std::vector<std::vector<glm::vec3>>> normals(scene.meshes.size());
-    std::size_t n_lit = 0, n_textured = 0, n_vertices = 0, n_mask = 0, n_normal_maps = 0;
+    std::size_t n_lit = 0, n_textured = 0, n_vertices = 0, n_mask = 0;
     std::size_t n_no_texture = 0, n_no_uv = 0, n_bad_image = 0, n_gouraud0 = 0;
     out.textures.resize(scene.textures.size());
+    out.normal_maps.resize(scene.textures.size());
+    std::size_t n_nm = 0, n_nm_no_uv = 0, n_nm_frequency = 0, n_nm_unlit = 0, n_nm_bad = 0, n_nm_file_t = 0;
+    std::string bump_missing;
+    bool bump_probed = false;
+    std::size_t n_mirror = 0, n_mirror_gouraud = 0, n_mirror_no_env = 0;
     std::vector<std::string> lab7_missing(lab7::filters().size());
     std::set<std::string> no_lab7;
     std::set<int> lab7_skipped;
@@ -338,10 +266,15 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
         for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi, ++k) {
             if (k >= view.draws.size()) throw InputError("rasterlab_render", "the scene's draws do not match its node tree");
             const Primitive& prim = mesh.primitives[pi];
+            out.instances.push_back({prim.positions, prim.indices, inst.world, !visible || (*visible)[k] != 0, false});
+            if (visible && !(*visible)[k]) {  // culled: a placeholder, removed below
+                out.draws.emplace_back();
+                ++out.built.draws_culled;
+                continue;
+            }
             const Material& mat = prim.material >= 0 ? scene.materials[static_cast<std::size_t>(prim.material)] : default_material;
             n_mask += mat.alpha_mode != AlphaMode::opaque;
             out.any_double_sided = out.any_double_sided || mat.double_sided;
-            n_normal_maps += mat.normal_texture >= 0;
             SceneDraw d;
             const glm::vec4 factor(glm::vec3(mat.base_color_factor), 1.0f);
             d.tex.factor = factor;
@@ -364,6 +297,10 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                         ft = std::make_unique<lab7::FilteredTexture>(
                             lab7::texture_from_srgb8(scene.images[static_cast<std::size_t>(tx.image)].pixels), m,
                             lab7::WrapMode{tx.sampler.wrap_s, tx.sampler.wrap_t});
+                        ++out.built.textures_decoded;
+                        out.built.mip_chains += m.prepared == lab7::Prepared::mipmap;
+                        out.built.ripmaps += m.prepared == lab7::Prepared::ripmap;
+                        out.built.sats += m.prepared == lab7::Prepared::sat;
                     }
                     d.tex.uvs = prim.uvs;
                     d.tex.texture = ft.get();
@@ -374,9 +311,13 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
             // Lighting: unlit materials (and --shading unlit) get the base colour.
             if (!lighting || mat.unlit) {
                 d.lit = lab6::unlit_draw(factor);
+                n_nm_unlit += mat.normal_texture >= 0;
             } else {
                 auto& nrm = normals[static_cast<std::size_t>(inst.index)][pi];
-                if (nrm.empty()) nrm = lab6::repair_normals(prim.positions, prim.indices, prim.normals);
+                if (nrm.empty()) {
+                    nrm = lab6::repair_normals(prim.positions, prim.indices, prim.normals);
+                    out.built.normals_computed += static_cast<long long>(nrm.size());
+                }
                 lab6::Uniforms u;
                 u.model = inst.world;
                 u.mvp = glm::mat4(view.draws[k].mvp);
@@ -389,6 +330,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 u.double_sided = mat.double_sided;
                 d.lit = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
                 n_vertices += d.lit.vertices.size();
+                out.built.vertices_processed += static_cast<long long>(d.lit.vertices.size());
                 if (d.tex.texture) {
                     Material black = mat;
                     black.base_color_factor = glm::vec4(0.0f, 0.0f, 0.0f, mat.base_color_factor.a);
@@ -397,17 +339,81 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                         u.material = d.m0;
                         d.lit0 = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
                         n_gouraud0 += d.lit0.vertices.size();
+                        out.built.vertices_processed += static_cast<long long>(d.lit0.vertices.size());
                     }
                 }
                 ++n_lit;
+                out.instances.back().lit = true;
+                if (opt.environment && is_mirror(mat)) {
+                    if (freq == lab6::ShadingFrequency::gouraud) ++n_mirror_gouraud;
+                    else {
+                        d.mirror = true;
+                        d.emissive = mat.emissive;
+                        ++n_mirror;
+                    }
+                } else if (!opt.environment && is_mirror(mat)) {
+                    ++n_mirror_no_env;
+                }
+                // Normal map: lit Phong draws with uvs; tangents only for these.
+                if (mat.normal_texture >= 0) {
+                    const int nt = mat.normal_texture;
+                    const Texture* ntx = nt < static_cast<int>(scene.textures.size()) ? &scene.textures[static_cast<std::size_t>(nt)] : nullptr;
+                    if (!bump_probed) bump_missing = missing_bump(), bump_probed = true;
+                    if (prim.uvs.empty()) ++n_nm_no_uv;
+                    else if (freq != lab6::ShadingFrequency::phong) ++n_nm_frequency;
+                    else if (!ntx || ntx->image < 0) ++n_nm_bad;
+                    else if (bump_missing.empty()) {
+                        auto& img = out.normal_maps[static_cast<std::size_t>(nt)];
+                        if (!img) {  // linear data, not colour: code / 255
+                            const Image8& src = scene.images[static_cast<std::size_t>(ntx->image)].pixels;
+                            img = std::make_unique<ImageF>(src.width(), src.height(), 4);
+                            const int ch = src.channels();
+                            for (int y = 0; y < src.height(); ++y)
+                                for (int x = 0; x < src.width(); ++x)
+                                    for (int c = 0; c < 4; ++c)
+                                        img->at(x, y, c) = c < ch ? static_cast<float>(src.at(x, y, c)) / 255.0f
+                                                                  : (c == 3 ? 1.0f : 0.0f);
+                            ++out.built.normal_maps_decoded;
+                        }
+                        d.normal_map = img.get();
+                        d.normal_wrap = lab7::WrapMode{ntx->sampler.wrap_s, ntx->sampler.wrap_t};
+                        d.normal_scale = mat.normal_scale;
+                        d.normal_uvs = prim.uvs;
+                        const std::size_t nv = d.lit.vertices.size();
+                        if (prim.tangents.size() == nv) {  // the file's TANGENT: by the model matrix, w kept
+                            const glm::mat3 m3(inst.world);
+                            const float flip = glm::determinant(m3) < 0.0f ? -1.0f : 1.0f;
+                            d.tangents.resize(nv);
+                            for (std::size_t v = 0; v < nv; ++v)
+                                d.tangents[v] = glm::vec4(m3 * glm::vec3(prim.tangents[v]), prim.tangents[v].w * flip);
+                            out.built.tangents_from_file += static_cast<long long>(nv);
+                            ++n_nm_file_t;
+                        } else {  // computed from world positions, unit world normals and uvs
+                            std::vector<glm::vec3> wp(nv), wn(nv);
+                            for (std::size_t v = 0; v < nv; ++v) wp[v] = d.lit.vertices[v].world, wn[v] = d.lit.vertices[v].normal;
+                            d.tangents = lab7::vertex_tangents(wp, wn, prim.uvs, prim.indices);
+                            out.built.tangents_computed += static_cast<long long>(nv);
+                        }
+                        ++n_nm;
+                    }
+                }
             }
             out.draws.push_back(std::move(d));
         }
     }
     if (k != view.draws.size()) throw InputError("rasterlab_render", "the scene's draws do not match its node tree");
+    if (visible) {  // drop the culled draws' placeholders (the caller drops the same draws)
+        std::size_t j = 0;
+        for (std::size_t i = 0; i < out.draws.size(); ++i)
+            if ((*visible)[i]) {
+                if (i != j) out.draws[j] = std::move(out.draws[i]);  // never a self-move
+                ++j;
+            }
+        out.draws.resize(j);
+    }
     const std::size_t n = out.draws.size(), n_unlit = n - n_lit;
     out.any_lit = n_lit > 0;
-    out.any_textured = n_textured > 0;
+    out.any_textured = n_textured > 0 || n_nm > 0 || n_mirror > 0;  // SceneShader draws textures, normal maps, mirrors
     if (!out.any_textured) {  // lab6::BlinnPhongShader draws it: hand it the LitDraws
         for (SceneDraw& d : out.draws) out.lit.push_back(std::move(d.lit));
         out.draws.clear();
@@ -430,7 +436,11 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
     const std::string why_unlit = opt.lighting == Lighting::unlit ? "--shading unlit" : "Lab 6 is not finished";
     if (n_lit == 0 && n > 0)
         plan.left_out.emplace_back("lights", lighting ? "every drawn material is unlit (KHR_materials_unlit)" : why_unlit);
-    if (n_lit > 0) plan.left_out.emplace_back("shadow pass", "Lab 8 is not built: lights cast no shadows");
+    // (The shadow passes are planned by scene_shadows.hpp.)
+    if (out.built.draws_culled > 0)
+        plan.left_out.emplace_back(count_of(static_cast<std::size_t>(out.built.draws_culled), "draw", "draws"),
+                                   "outside the view frustum (bounding box test): culled before Vertex Processing, "
+                                   "texture decoding and triangle setup");
 
     // Attributes: only what the draws' shading reads.
     if (n_lit > 0) {
@@ -467,7 +477,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
         const lab7::FilteredTexture* ft = out.textures[t].get();
         const std::string name = fmt::format("texture {}", t);
         if (!ft) {
-            if (!lab7_skipped.count(static_cast<int>(t)))
+            if (!lab7_skipped.count(static_cast<int>(t)) && !out.normal_maps[t])
                 plan.left_out.emplace_back(name, "no drawn material samples it: not decoded");
             continue;
         }
@@ -503,9 +513,50 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
     if (n_mask > 0)
         plan.left_out.emplace_back(fmt::format("alpha mode MASK/BLEND of {}", count_of(n_mask, "draw", "draws")),
                                    "drawn opaque (no alpha test or blending)");
-    if (n_normal_maps > 0)
-        plan.left_out.emplace_back(fmt::format("normal maps of {}", count_of(n_normal_maps, "draw", "draws")),
-                                   "not applied: shading uses the interpolated vertex normals");
+    // Normal maps (glTF normalTexture): where they apply, and why not elsewhere.
+    if (n_nm > 0) {
+        plan.attributes.push_back(fmt::format("tangent ({}), perspective-correct, for {} (normal-mapped)",
+                                              n_nm_file_t == n_nm ? "TANGENT of the file"
+                                              : n_nm_file_t == 0  ? "computed: Lab7 vertex_tangents"
+                                                                  : "TANGENT of the file, or computed",
+                                              count_of(n_nm, "draw", "draws")));
+        if (n_textured == 0)
+            plan.attributes.push_back(fmt::format("uv (TEXCOORD_0), perspective-correct, for {} (normal map only)",
+                                                  count_of(n_nm, "draw", "draws")));
+        for (std::size_t t = 0; t < out.normal_maps.size(); ++t)
+            if (out.normal_maps[t])
+                plan.buffers.push_back(fmt::format("normal map texture {}: {}x{} RGBA32F linear (code/255), bilinear, no mip "
+                                                   "chain: {}",
+                                                   t, out.normal_maps[t]->width(), out.normal_maps[t]->height(),
+                                                   detail::mib(out.normal_maps[t]->size() * sizeof(float))));
+    }
+    if (n_lit > n_nm)
+        plan.left_out.emplace_back(fmt::format("tangents for {}", count_of(n_lit - n_nm, "lit draw", "lit draws")),
+                                   "no normal map applied: not computed");
+    if (n_nm_no_uv > 0)
+        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n_nm_no_uv, "draw", "draws")),
+                                   "the primitive has no TEXCOORD_0: vertex normals");
+    if (n_nm_frequency > 0)
+        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n_nm_frequency, "draw", "draws")),
+                                   fmt::format("{} shading has no per-fragment normal (--shading phong applies it)", fq));
+    if (n_nm_unlit > 0)
+        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n_nm_unlit, "draw", "draws")),
+                                   "not lit: no normals at all");
+    if (n_nm_bad > 0)
+        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n_nm_bad, "draw", "draws")),
+                                   "its image could not be loaded: vertex normals");
+    if (n_mirror > 0)
+        plan.passes.push_back(fmt::format("reflections: {} (metallic 1, roughness 0) reflect the environment map "
+                                          "(Lab 7 reflect_incident), tinted by the base colour",
+                                          count_of(n_mirror, "mirror draw", "mirror draws")));
+    if (n_mirror_gouraud > 0)
+        plan.left_out.emplace_back(fmt::format("reflections of {}", count_of(n_mirror_gouraud, "mirror draw", "mirror draws")),
+                                   "Gouraud shading has no per-fragment normal: Blinn-Phong instead");
+    if (n_mirror_no_env > 0)
+        plan.left_out.emplace_back(fmt::format("reflections of {}", count_of(n_mirror_no_env, "mirror draw", "mirror draws")),
+                                   "no --env to reflect: Blinn-Phong instead");
+    if (!bump_missing.empty())
+        plan.left_out.emplace_back("normal maps", bump_missing + ": Lab 7 part 2 is not finished, vertex normals");
     return out;
 }
 

@@ -100,6 +100,7 @@ struct AntialiasingOptions {
 struct ShadingPlan {
     bool declared = false;
     std::string main;                     // how the main pass colours a fragment
+    std::vector<std::string> before;      // passes run before the main pass (e.g. depth-only passes from lights)
     std::vector<std::string> passes;      // run after the main pass and antialiasing (e.g. writing the file)
     std::vector<std::string> buffers;     // e.g. "mip chain of texture 0 (...): N B"
     std::vector<std::string> attributes;  // interpolated per fragment, and for which draws
