@@ -1,7 +1,9 @@
 # Catch2 v2 tests. One executable per lab (test_labNN) and one for common/
 # (test_common); catch_discover_tests makes every TEST_CASE its own ctest test,
 # labelled with its lab ("lab01", "common", "tools").
-add_library(rasterlab_catch_main OBJECT main.cpp)
+# main.cpp also holds the grader's test server (support/serve.cpp, see tests/grader/README.md).
+add_library(rasterlab_catch_main OBJECT main.cpp support/serve.cpp)
+target_include_directories(rasterlab_catch_main PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(rasterlab_catch_main PUBLIC Catch2::Catch2)
 
 # Test-only helpers (image comparison reports, tolerances) live in tests/support.
@@ -11,6 +13,7 @@ target_link_libraries(rasterlab_test_support PUBLIC rasterlab_common Catch2::Cat
 target_compile_options(rasterlab_test_support PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
 set(RASTERLAB_TEST_TIMEOUT 120)
+option(RASTERLAB_DISCOVER_TESTS "catch_discover_tests: every TEST_CASE a ctest test (runs each test program after linking)" ON)
 
 function(rasterlab_add_test_exe NAME LABEL)
   add_executable(${NAME} ${ARGN} $<TARGET_OBJECTS:rasterlab_catch_main>)
@@ -20,9 +23,14 @@ function(rasterlab_add_test_exe NAME LABEL)
   target_compile_definitions(${NAME} PRIVATE
     RASTERLAB_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
     RASTERLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  catch_discover_tests(${NAME}
-    PROPERTIES LABELS "${LABEL}" TIMEOUT ${RASTERLAB_TEST_TIMEOUT}
-               ENVIRONMENT "RASTERLAB_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch")
+  # The grader's private trees set RASTERLAB_DISCOVER_TESTS=OFF: discovery runs the
+  # freshly linked program (student code) outside any sandbox, and costs a start-up
+  # per lab; the grader reads the test names from the sources instead.
+  if(RASTERLAB_DISCOVER_TESTS)
+    catch_discover_tests(${NAME}
+      PROPERTIES LABELS "${LABEL}" TIMEOUT ${RASTERLAB_TEST_TIMEOUT}
+                 ENVIRONMENT "RASTERLAB_SCRATCH=${CMAKE_CURRENT_BINARY_DIR}/scratch")
+  endif()
 endfunction()
 
 if(RASTERLAB_COMMON_TESTS)

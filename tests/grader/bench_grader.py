@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """How long grading takes (a benchmark, not a test). Writes a Markdown table.
 
-  bench_grader.py [--labs 1 2 3] [--batch 20] [--jobs 2] [--no-ccache-cold] [-o FILE.md]
+  bench_grader.py [--labs 1 2 3] [--batch 20] [--jobs 2] [--no-ccache-cold] [--compare] [-o FILE.md]
 
 Measures, in its own build root (build/grader-bench/, removed first):
   cold        one submission (the reference bodies, every lab given) in an empty
@@ -10,6 +10,8 @@ Measures, in its own build root (build/grader-bench/, removed first):
               tree hit), and with --no-ccache-cold also with CCACHE_DISABLE=1.
   warm        the same labs again with every body file changed (a comment): only
               the lab libraries recompile and the tests relink.
+  --compare   warm again with --no-server (a program start per test case, the
+              grader before the test servers).
   batch       N fixture submissions (tests/grader/fixtures, repeated with a comment
               to reach N) of Lab 1, graded --jobs J at a time in the warm root.
 """
@@ -59,6 +61,7 @@ def main() -> int:
     ap.add_argument("--batch", type=int, default=20)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--no-ccache-cold", action="store_true", help="also a cold run with CCACHE_DISABLE=1")
+    ap.add_argument("--compare", action="store_true", help="also warm with --no-server (as before)")
     ap.add_argument("--root", default=os.path.join(REPO, "build", "grader-bench"))
     ap.add_argument("-o", "--output", default=None)
     a = ap.parse_args()
@@ -67,15 +70,20 @@ def main() -> int:
     tests = sum(len(B.lab_tests(REPO, l)) for l in labs if l.num in nums)
     root = os.path.abspath(a.root)
     work = tempfile.mkdtemp(prefix="rasterlab-bench-grader-")
-    rows = []
+    class Rows(list):
+        def append(self, row):  # each measurement as soon as it is made (a long run may be cut short)
+            super().append(row)
+            print(f"bench_grader: {row[0]}: {row[2]:.1f} s", file=sys.stderr, flush=True)
+
+    rows = Rows()
     try:
         sub = os.path.join(work, "sub")
         labargs = [str(n) for n in nums]
 
-        def grade(build_root: str, submission: str, env=None) -> float:
+        def grade(build_root: str, submission: str, env=None, extra=()) -> float:
             return run([sys.executable, GRADE, *labargs, "--submission", submission, "--build-root", build_root,
                         "--json", os.path.join(work, "r.json"), "--report", os.path.join(work, "report"),
-                        "--fresh"], env)
+                        "--fresh", *extra], env)
 
         if a.no_ccache_cold:
             cold_root = root + "-nocache"
@@ -90,7 +98,13 @@ def main() -> int:
                      grade(root, sub)))
         copy_bodies(labs, nums, sub, "warm: every body file changed")
         rows.append(("warm (common/ and tests built)", f"labs {','.join(labargs)}, {tests} tests", grade(root, sub)))
-        # The batch: the hostile fixtures (Lab 1), repeated with a comment up to N.
+        if a.compare:  # the same with one program start per test case (the grader before test servers)
+            copy_bodies(labs, nums, sub, "warm, no server: every body file changed")
+            rows.append(("warm, `--no-server` (a program start per test case)", f"labs {','.join(labargs)}, "
+                         f"{tests} tests", grade(root, sub, extra=["--no-server"])))
+        # The batch: the hostile fixtures (Lab 1), repeated with a comment up to N (--batch 0: none).
+        if a.batch <= 0:
+            return report(rows, a.output)
         bdir = os.path.join(work, "batch")
         fixtures = sorted(os.listdir(os.path.join(HERE, "fixtures")))
         for i in range(a.batch):
@@ -106,6 +120,10 @@ def main() -> int:
         rows.append((f"batch of {a.batch} fixture submissions, --jobs {a.jobs}", f"lab 1, {n1} tests each", dt))
     finally:
         shutil.rmtree(work, ignore_errors=True)
+    return report(rows, a.output)
+
+
+def report(rows: list, output: str | None = None) -> int:
     cpu = ""
     try:
         cpu = next(l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name"))
@@ -118,8 +136,8 @@ def main() -> int:
     md += [f"| {r} | {w} | {t:.1f} |" for r, w, t in rows]
     text = "\n".join(md) + "\n"
     print(text)
-    if a.output:
-        with open(a.output, "w", encoding="utf-8") as f:
+    if output:
+        with open(output, "w", encoding="utf-8") as f:
             f.write(text)
     return 0
 

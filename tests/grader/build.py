@@ -194,6 +194,7 @@ class Tree:
             "RASTERLAB_BUILD_TESTS": "ON",
             "RASTERLAB_SANITIZE": "OFF",
             "CMAKE_BUILD_TYPE": "Release",
+            "RASTERLAB_DISCOVER_TESTS": "OFF",  # never run the student's program outside the sandbox
         }
         cache = os.path.join(self.dir, "CMakeCache.txt")
         if os.path.exists(cache):
@@ -208,25 +209,37 @@ class Tree:
         if r.returncode != 0:
             raise SystemExit(f"grade: cmake configure failed:\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}")
 
-    def _build(self, target: str) -> tuple[bool, str]:
-        r = subprocess.run(["cmake", "--build", self.dir, "-j", str(self.jobs), "--target", target],
-                           capture_output=True, text=True)
+    def _build(self, *targets: str) -> tuple[bool, str]:
+        """One Ninja run for these targets; -k 0: every target that can be built is."""
+        # CCACHE_BASEDIR: paths inside the repository become relative, so the trees of one
+        # build root (all at the same depth) share ccache entries for identical sources.
+        env = dict(os.environ, CCACHE_BASEDIR=self.repo)
+        r = subprocess.run(["cmake", "--build", self.dir, "-j", str(self.jobs), "--target", *targets, "--",
+                            "-k", "0"], capture_output=True, text=True, env=env)
         return r.returncode == 0, r.stdout + r.stderr
 
     def build(self, graded: list[int], log) -> BuildResult:
-        """Each lab library on its own (one broken lab cannot hide another's result),
-        then test_labNN for each graded lab whose libraries all built."""
+        """Every lab library (one broken lab cannot hide another's result), then test_labNN
+        for each graded lab whose libraries all built: two Ninja runs that keep going past
+        failures, so the libraries compile and the test programs link in parallel; each
+        failure is given to its lab from Ninja's FAILED lines."""
         res = BuildResult()
         lib_ok: dict = {}
         top = max(graded)  # labs above the graded ones are not needed
-        for lab in self.labs:
-            if lab.num > top:
-                break
-            ok, out = self._build(f"lab{lab.nn}")
-            lib_ok[lab.num] = ok
-            if not ok:
+        needed = [lab for lab in self.labs if lab.num <= top]
+        ok, out = self._build(*[f"lab{lab.nn}" for lab in needed])
+        failed = {} if ok else failures_by_lab(out)
+        if not ok and not failed:  # a failure Ninja did not attribute: one library at a time
+            for lab in needed:
+                one_ok, one_out = self._build(f"lab{lab.nn}")
+                if not one_ok:
+                    failed[lab.num] = one_out
+        for lab in needed:
+            lib_ok[lab.num] = lab.num not in failed
+            if lab.num in failed:
                 who = "your code" if lab.num in self.student_labs else "the reference"
-                res.errors[lab.num] = f"lab {lab.num} does not compile ({who}):\n" + first_errors(out)
+                res.errors[lab.num] = f"lab {lab.num} does not compile ({who}):\n" + first_errors(failed[lab.num])
+        targets = []
         for n in graded:
             lab = next(l for l in self.labs if l.num == n)
             broken = [m for m in range(1, n) if lib_ok.get(m) is False]
@@ -237,17 +250,43 @@ class Tree:
                                  "(grade with --isolated to use the reference for earlier labs)")
                 continue
             exe = os.path.join(self.dir, "bin", f"test_lab{lab.nn}")
-            try:
-                os.unlink(exe)  # never run a binary left from another submission
-            except FileNotFoundError:
-                pass
-            log(f"building test_lab{lab.nn}")
-            ok, out = self._build(f"test_lab{lab.nn}")
-            if ok and os.path.exists(exe):
+            if self.student_labs:  # (the reference tree holds no submission: Ninja decides)
+                try:
+                    os.unlink(exe)  # never run a binary left from another submission
+                except FileNotFoundError:
+                    pass
+            targets.append((n, lab, exe))
+        if not targets:
+            return res
+        log("building " + ", ".join(f"test_lab{lab.nn}" for _n, lab, _e in targets))
+        ok, out = self._build(*[f"test_lab{lab.nn}" for _n, lab, _e in targets])
+        failed = {} if ok else failures_by_lab(out)
+        for n, lab, exe in targets:
+            if os.path.exists(exe):
                 res.ok[n] = exe
             else:
-                res.errors[n] = f"lab {n}: the tests do not link with your code:\n" + first_errors(out)
+                res.errors[n] = f"lab {n}: the tests do not link with your code:\n" + first_errors(failed.get(n, out))
         return res
+
+
+def failures_by_lab(log: str) -> dict:
+    """{lab number: the Ninja output of its failed steps} from a `ninja -k 0` log: each
+    "FAILED: <output>" line and what follows it up to the next step, given to the lab
+    its output belongs to (labNN.dir/…, liblabNN.a, test_labNN…)."""
+    out: dict = {}
+    current = None
+    for line in log.splitlines():
+        if line.startswith("FAILED: "):
+            m = re.search(r"\b(?:lib)?(?:test_)?lab(\d\d)\b", line)
+            current = int(m.group(1)) if m else None
+            if current is not None:
+                out.setdefault(current, "")
+        elif re.match(r"^\[\d+/\d+\] ", line) or line.startswith("ninja: "):
+            current = None
+            continue
+        if current is not None:
+            out[current] += line + "\n"
+    return out
 
 
 # ---------------------------------------------------------------- the tests of a lab (from trusted sources)

@@ -32,6 +32,7 @@ sys.path.insert(0, HERE)
 import build as B  # noqa: E402
 import hints as H  # noqa: E402
 import runner as R  # noqa: E402
+import session as S  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(HERE))
 HAVE_SOLUTIONS = os.path.isdir(os.path.join(REPO, "solutions"))  # False in a student release
@@ -200,31 +201,37 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
         if pending:
             log(f"running {len(pending)} tests ({njobs} at a time)")
 
-        slots: queue.Queue = queue.Queue()
-        for uid in (uids or slot_uids(max(1, njobs))):
-            slots.put(uid)
         image_dest = os.path.join(out_report, "images") if out_report else os.path.join(private, "images")
+        done_lock = threading.Lock()
+        finished: dict = {}
 
-        def run(job):
-            n, t, exe = job
-            lim = R.Limits(timeout=t["timeout"] or limits_default)
-            rdir = tempfile.mkdtemp(prefix="img-", dir=scratch_root)
-            uid = slots.get()
-            try:
-                o = R.run_test(plan, exe, t["name"], lim, private, scratch_root, uid=uid, report_dir=rdir)
-            finally:
-                slots.put(uid)
+        def on_done(job, o):
+            n, t, exe = job.key
             e = entry(n, t, o.passed, o.status, o.message, o.output, o.seconds)
-            if not o.passed:  # image reports and hints for known mistakes (advice only)
-                e["images"] = H.collect(rdir, image_dest, safe_name(t["name"]))
-            shutil.rmtree(rdir, ignore_errors=True)
-            journal.add({"exe_sha": exe_sha[n], "name": t["name"], "result": e})
+            with done_lock:
+                finished[t["name"]] = e
+                journal.add({"exe_sha": exe_sha[n], "name": t["name"], "result": e})
             if args.verbose:
                 log(f"{'PASS' if o.passed else 'FAIL'} {t['name']}: {o.message[:120]}")
-            return e
 
-        with ThreadPoolExecutor(max_workers=max(1, njobs)) as pool:
-            results.extend(pool.map(run, pending))
+        def on_reports(job, folder):  # image reports and hints for known mistakes (advice only)
+            n, t, exe = job.key
+            images = H.collect(folder, image_dest, safe_name(t["name"]))
+            if images:
+                with done_lock:
+                    e = finished[t["name"]]
+                    e["images"] = images
+                    journal.add({"exe_sha": exe_sha[n], "name": t["name"], "result": e})
+
+        jobs_ = [S.Job((n, t, exe), exe, t["name"], R.Limits(timeout=t["timeout"] or limits_default))
+                 for n, t, exe in pending]
+        if args.no_server:
+            one_process_per_test(plan, jobs_, uids or slot_uids(max(1, njobs)), private, scratch_root,
+                                 on_done, on_reports)
+        else:
+            S.run_all(plan, jobs_, uids or slot_uids(max(1, njobs)), private, scratch_root, on_done, on_reports,
+                      log=log if pending else None)
+        results.extend(finished[t["name"]] for _n, t, _e in pending)
     finally:
         shutil.rmtree(scratch_root, ignore_errors=True)
         shutil.rmtree(private, ignore_errors=True)
@@ -242,6 +249,29 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
         write_html(out_report, gs, results, build_errors)
     journal.finish()
     return gs, results, build_errors
+
+
+def one_process_per_test(plan, jobs: list, uids: list, private: str, scratch_root: str, on_done, on_reports) -> None:
+    """--no-server: every test case in a program started for it alone (the grader before the
+    test servers; slower by the program's start-up per test, kept for comparison and debugging)."""
+    slots: queue.Queue = queue.Queue()
+    for uid in uids:
+        slots.put(uid)
+
+    def run(job):
+        rdir = tempfile.mkdtemp(prefix="img-", dir=scratch_root)
+        uid = slots.get()
+        try:
+            o = R.run_test(plan, job.exe, job.name, job.limits, private, scratch_root, uid=uid, report_dir=rdir)
+        finally:
+            slots.put(uid)
+        on_done(job, o)
+        if not o.passed:
+            on_reports(job, rdir)
+        shutil.rmtree(rdir, ignore_errors=True)
+
+    with ThreadPoolExecutor(max_workers=max(1, len(uids))) as pool:
+        list(pool.map(run, jobs))
 
 
 def select_tests(args, by_num: dict, graded: list) -> dict:
@@ -300,12 +330,20 @@ def reference_times(args, labs: list, graded: list, tests_by_lab: dict) -> dict:
         scratch_root = tempfile.mkdtemp(prefix="rasterlab-ref-")
         os.chmod(scratch_root, 0o711)
         private = tempfile.mkdtemp(prefix="rasterlab-ref-private-")
-        uid = slot_uids(1, 64100)[0]
+        lock = threading.Lock()
+
+        def on_done(job, o):
+            with lock:
+                cache[job.key] = out[job.name] = round(o.seconds, 3) if o.passed else None
+
         try:
-            for key, exe, t in todo:
-                o = R.run_test(plan, exe, t["name"], R.Limits(timeout=t["timeout"] or args.timeout),
-                               private, scratch_root, uid=uid)
-                cache[key] = out[t["name"]] = round(o.seconds, 3) if o.passed else None
+            ref_jobs = [S.Job(key, exe, t["name"], R.Limits(timeout=t["timeout"] or args.timeout))
+                        for key, exe, t in todo]
+            if args.no_server:
+                one_process_per_test(plan, ref_jobs, slot_uids(1, 64100), private, scratch_root, on_done,
+                                     lambda job, folder: None)
+            else:
+                S.run_all(plan, ref_jobs, slot_uids(max(1, args.jobs), 64100), private, scratch_root, on_done)
         finally:
             shutil.rmtree(scratch_root, ignore_errors=True)
             shutil.rmtree(private, ignore_errors=True)
@@ -486,6 +524,8 @@ def main(argv=None) -> int:
     ap.add_argument("--build-only", action="store_true", help="build the trees, run nothing (warm-up)")
     ap.add_argument("--no-reference", action="store_true", help="do not time the reference solution")
     ap.add_argument("--no-sandbox", action="store_true", help="rlimits only (debugging the grader)")
+    ap.add_argument("--no-server", action="store_true",
+                    help="start the test program once per test case, not once per lab (slower; for comparison)")
     ap.add_argument("-v", "--verbose", action="store_true")
     args = ap.parse_args(argv)
     args.build_root = os.path.abspath(args.build_root)

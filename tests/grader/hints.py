@@ -99,6 +99,9 @@ IMAGE_VARIANTS = [
 RENDERED = {
     "depth_inverted": "your image matches the reference rendered with the depth test inverted — the nearer "
                       "fragment must win: keep a fragment when its depth is LESS than the z-buffer's (深度缓冲)",
+    "depth_nothing_passes": "your image matches the reference with the depth test inverted against a buffer "
+                            "cleared to 1 (far): no fragment passes, only the background is left — keep a "
+                            "fragment when its depth is LESS than the stored one (深度测试, GL_LESS)",
     "msaa_black_edges": "your image matches the reference with black MSAA edges — the samples a triangle does "
                         "not cover must keep the clear colour (clear every sample, resolve all of them)",
     "rotation_clockwise": "your image matches the reference drawn with the notes' clockwise rotation matrix — "

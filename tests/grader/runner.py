@@ -96,6 +96,41 @@ def detect(hide: list[str], readonly: list[str]) -> SandboxPlan:
     return plan
 
 
+def start_launcher(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: str, limits: Limits,
+                   keep_fd: int | None, keep_at: int, report: tuple | None = None,
+                   cpu_seconds: int | None = None) -> tuple[subprocess.Popen, int]:
+    """Start sandbox.py for one process (a test run, or a test server): it gets the
+    descriptor keep_fd (the XML file, or the server's socket) at number keep_at, and
+    "@XMLFD@" in argv becomes that number. Returns (launcher, read end of its status pipe);
+    keep_fd is closed here (the caller's copy)."""
+    status_r, status_w = os.pipe()
+    cfg_r, cfg_w = os.pipe()
+    cfg = {
+        "exe": exe, "argv": [a.replace("@XMLFD@", str(keep_at)) for a in argv], "env": env, "cwd": cwd,
+        "limits": {"cpu": cpu_seconds or max(1, int(limits.timeout + 0.999)), "as": limits.address_space,
+                   "fsize": limits.file_size, "nproc": limits.nproc},
+        "uid": plan.uid, "gid": plan.gid, "namespaces": plan.namespaces, "userns": plan.userns,
+        "hide": plan.hide, "readonly": plan.readonly, "status_fd": status_w, "xml_fd": keep_at,
+    }
+    if report and plan.namespaces:  # (host folder, folder inside the sandbox)
+        cfg["report_host"], cfg["report_inside"] = report
+    pass_fds = [status_w, cfg_r]
+    if keep_fd is not None:
+        pass_fds.append(keep_fd)
+        cfg["xml_src_fd"] = keep_fd
+    data = json.dumps(cfg).encode()
+    proc = subprocess.Popen([sys.executable, "-I", "-S", SANDBOX, str(cfg_r)], stdin=subprocess.DEVNULL,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, pass_fds=pass_fds,
+                            start_new_session=True, close_fds=True)
+    os.close(status_w)
+    os.close(cfg_r)
+    if keep_fd is not None:
+        os.close(keep_fd)
+    with os.fdopen(cfg_w, "wb") as f:  # small: fits the pipe buffer
+        f.write(data)
+    return proc, status_r
+
+
 def run_process(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: str, limits: Limits,
                 xml_path: str | None, report: tuple | None = None) -> dict:
     """Start the launcher, enforce wall clock and output caps, kill the whole group.
@@ -108,34 +143,8 @@ def run_process(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: st
         xml_file = os.open(xml_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
         if plan.uid is not None:
             os.fchown(xml_file, plan.uid, plan.gid)
-    status_r, status_w = os.pipe()
-    cfg_r, cfg_w = os.pipe()
-    cfg = {
-        "exe": exe, "argv": [a.replace("@XMLFD@", str(xml_fd_child)) for a in argv], "env": env, "cwd": cwd,
-        "limits": {"cpu": max(1, int(limits.timeout + 0.999)), "as": limits.address_space,
-                   "fsize": limits.file_size, "nproc": limits.nproc},
-        "uid": plan.uid, "gid": plan.gid, "namespaces": plan.namespaces, "userns": plan.userns,
-        "hide": plan.hide, "readonly": plan.readonly, "status_fd": status_w, "xml_fd": xml_fd_child,
-    }
-    if report and plan.namespaces:  # (host folder, folder inside the sandbox)
-        cfg["report_host"], cfg["report_inside"] = report
-    data = json.dumps(cfg).encode()
-    pass_fds = [status_w, cfg_r]
-    if xml_file is not None:
-        pass_fds.append(xml_file)
-        cfg["xml_src_fd"] = xml_file
-        data = json.dumps(cfg).encode()
-
     t0 = time.monotonic()
-    proc = subprocess.Popen([sys.executable, "-I", "-S", SANDBOX, str(cfg_r)], stdin=subprocess.DEVNULL,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, pass_fds=pass_fds,
-                            start_new_session=True, close_fds=True)
-    os.close(status_w)
-    os.close(cfg_r)
-    if xml_file is not None:
-        os.close(xml_file)
-    with os.fdopen(cfg_w, "wb") as f:  # small: fits the pipe buffer
-        f.write(data)
+    proc, status_r = start_launcher(plan, exe, argv, env, cwd, limits, xml_file, xml_fd_child, report)
     out = bytearray()
     total = 0
     killed = None
@@ -328,6 +337,12 @@ def run_test(plan: SandboxPlan, exe: str, name: str, limits: Limits, private_dir
             os.unlink(xml_path)
         except OSError:
             pass
+    return verdict(r, ok, msgs, problem, captured, limits)
+
+
+def verdict(r: dict, ok: bool, msgs: list, problem: str, captured: str, limits: Limits) -> Outcome:
+    """The Outcome from what the launcher (or the test server) saw of the process (r: exit or
+    signal, cpu, killed, output, truncated, seconds) and judge_xml's reading of the report."""
     output = captured + r["output"] + ("\n[grader: output truncated]" if r["truncated"] else "")
     details = {k: r.get(k) for k in ("exit", "signal", "cpu", "maxrss_kib", "bytes")}
     sec = r["seconds"]
@@ -351,6 +366,8 @@ def run_test(plan: SandboxPlan, exe: str, name: str, limits: Limits, private_dir
             msg += ": " + "; ".join(msgs[:5])
         return Outcome(False, "crashed", msg, output, sec, details)
     if "exit" not in r:
+        if r.get("server_error"):  # the test server died or misbehaved during this test
+            return Outcome(False, "crashed", r["server_error"], output, sec, details)
         return Outcome(False, "error", "grader: the sandbox failed: " + r.get("launcher_error", "?")[:500],
                        output, sec, details)
     code = r["exit"]

@@ -112,17 +112,36 @@ def setup_mounts(cfg: dict) -> None:
 REPORT_NAME_MAX = 64
 REPORT_FILES_MAX = 48
 REPORT_FILE_BYTES = 16 << 20
+REPORT_DIRS_MAX = 256
 
 
 def copy_reports(inside: str, host_fd: int) -> None:
     """After the test ended (init only): copy the image reports it wrote into its private,
-    size-capped /tmp out to the grader's folder. Regular files only, never links, capped."""
+    size-capped /tmp out to the grader's folder. Regular files only, never links, capped.
+    A test server's children write one numbered folder each (inside/<seq>/): those are
+    copied into host/<seq>/ (at most REPORT_DIRS_MAX of them)."""
     try:
         names = sorted(os.listdir(inside))
     except OSError:
         return
     copied = 0
+    dirs = 0
     for name in names:
+        if name.isdigit() and len(name) < 12 and dirs < REPORT_DIRS_MAX:
+            try:
+                st = os.lstat(os.path.join(inside, name))
+                if st.st_mode & 0o170000 != 0o040000:
+                    continue
+                os.mkdir(name, 0o755, dir_fd=host_fd)
+                sub = os.open(name, os.O_RDONLY | os.O_DIRECTORY | os.O_NOFOLLOW, dir_fd=host_fd)
+            except OSError:
+                continue
+            try:
+                dirs += 1
+                copy_reports(os.path.join(inside, name), sub)
+            finally:
+                os.close(sub)
+            continue
         if copied >= REPORT_FILES_MAX or len(name) > REPORT_NAME_MAX or not name.replace("_", "").replace(
                 ".", "").isalnum():
             continue
@@ -169,9 +188,12 @@ def become_test(cfg: dict, exe_fd: int) -> None:
     # After setuid (which clears it): die with the supervisor.
     _libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
     src = cfg.get("xml_src_fd")
-    if src is not None:  # the XML file at an unpredictable number, open across exec
-        os.dup2(src, cfg["xml_fd"], inheritable=True)
-        os.close(src)
+    if src is not None:  # the XML file (or a test server's socket) at its number, open across exec
+        if src == cfg["xml_fd"]:
+            os.set_inheritable(src, True)
+        else:
+            os.dup2(src, cfg["xml_fd"], inheritable=True)
+            os.close(src)
     os.set_inheritable(0, True)
     os.set_inheritable(1, True)
     os.set_inheritable(2, True)
@@ -188,6 +210,12 @@ def supervise(cfg: dict, exe_fd: int, status_fd: int, is_init: bool) -> int:
 
             os.write(2, f"grader sandbox: cannot start the test: {e}\n{traceback.format_exc()}".encode())
         os._exit(127)
+    src = cfg.get("xml_src_fd")
+    if src is not None:  # only the test keeps it (a test server's socket must see EOF when it dies)
+        try:
+            os.close(src)
+        except OSError:
+            pass
     while True:
         try:
             wpid, status, ru = os.wait4(-1, 0)
@@ -231,6 +259,8 @@ def main() -> int:
             os.write(2, f"grader sandbox: {e}\n".encode())
         os._exit(code)
     os.close(status_fd)
+    if cfg.get("xml_src_fd") is not None:
+        os.close(cfg["xml_src_fd"])
     _, status = os.waitpid(init, 0)
     return os.WEXITSTATUS(status) if os.WIFEXITED(status) else 1
 

@@ -22,6 +22,7 @@ sys.path.insert(0, HERE)
 import grade as G  # noqa: E402
 import hints as H  # noqa: E402
 import runner as R  # noqa: E402
+import session as S  # noqa: E402
 import pngio  # noqa: E402
 from pngio import Png  # noqa: E402
 
@@ -114,6 +115,130 @@ class Matcher(unittest.TestCase):
                 pngio.read_png(os.path.join(d, "bad.png"))
 
 
+# ------------------------------------------------------------ rendered mistakes
+# Small pictures made here the way the lab tests make their variants: a tiny
+# renderer draws a scene correctly (the reference) and with one mistake injected
+# (the variant the test offers with test::offer_mistake_variant). A "student"
+# image that is the variant (rendered slightly differently: noise of 2 codes)
+# must get that mistake's hint; the correct picture (same noise) must get none.
+
+BG = (40, 60, 120)
+
+
+def _blank(w: int, h: int, colour=BG) -> list:
+    return [[list(colour) for _ in range(w)] for _ in range(h)]
+
+
+def _png(rows: list) -> Png:
+    h, w = len(rows), len(rows[0])
+    return Png(w, h, 3, bytearray(max(0, min(255, round(c))) for row in rows for p in row for c in p))
+
+
+def depth_scene(mode: str, w: int = 48, h: int = 40) -> Png:
+    """Three overlapping rectangles at different depths. mode: 'less' (the z-buffer),
+    'greater_from_0' (the test inverted, buffer cleared to 0: the farthest wins),
+    'greater_from_1' (inverted against the usual clear value 1: nothing passes)."""
+    rects = [((4, 4, 30, 26), 0.3, (230, 120, 30)), ((14, 10, 44, 34), 0.6, (20, 200, 40)),
+             ((8, 18, 24, 38), 0.45, (200, 40, 200))]
+    img = _blank(w, h)
+    depth = [[1.0 if mode != "greater_from_0" else 0.0] * w for _ in range(h)]
+    for (x0, y0, x1, y1), z, col in rects:
+        for y in range(y0, y1):
+            for x in range(x0, x1):
+                keep = z < depth[y][x] if mode == "less" else z > depth[y][x]
+                if keep:
+                    depth[y][x] = z
+                    img[y][x] = list(col)
+    return _png(img)
+
+
+def msaa_scene(black_edges: bool, w: int = 40, h: int = 32) -> Png:
+    """A red triangle over a blue background, 4 samples per pixel, resolved by averaging.
+    black_edges: the samples of an edge pixel the triangle misses keep the black clear colour."""
+    offs = [(0.375, 0.125), (0.875, 0.375), (0.125, 0.625), (0.625, 0.875)]
+    a, b, c = (3.3, 2.7), (36.1, 9.2), (12.4, 29.6)
+
+    def inside(px, py):
+        def e(p, q):
+            return (q[0] - p[0]) * (py - p[1]) - (q[1] - p[1]) * (px - p[0])
+        return e(a, b) >= 0 and e(b, c) >= 0 and e(c, a) >= 0
+    img = _blank(w, h)
+    for y in range(h):
+        for x in range(w):
+            k = sum(inside(x + ox, y + oy) for ox, oy in offs)
+            other = (0, 0, 0) if black_edges and 0 < k < 4 else (0, 0, 255)
+            img[y][x] = [(k * r + (4 - k) * o) / 4 for r, o in zip((255, 0, 0), other)]
+    return _png(img)
+
+
+def rotated_f(clockwise: bool, n: int = 48) -> Png:
+    """An F of dots turned by 30°: counter-clockwise (right) or with the notes' clockwise matrix."""
+    import math
+    th = math.pi / 6
+    c, s = math.cos(th), math.sin(th)
+    m = ((c, s), (-s, c)) if clockwise else ((c, -s), (s, c))
+    img = _blank(n, n, (13, 13, 13))
+    pts = [(-6, t / 4) for t in range(-60, 61)] + [(t / 4, 15) for t in range(-24, 41)] + \
+        [(t / 4, 3) for t in range(-24, 17)]
+    for u, v in pts:
+        x, y = math.floor(n / 2 + m[0][0] * u + m[0][1] * v), math.floor(n / 2 + m[1][0] * u + m[1][1] * v)
+        if 0 <= x < n and 0 <= y < n:
+            img[y][x] = [255, 204, 51]
+    return _png(img)
+
+
+def textured(swapped: bool, w: int = 48, h: int = 32) -> Png:
+    """A quad with an asymmetric checker texture; swapped: texture(v, u) instead of (u, v)."""
+    img = _blank(w, h)
+    for y in range(h):
+        for x in range(w):
+            u, v = x / w, y / h
+            if swapped:
+                u, v = v, u
+            on = (int(u * 6) + int(v * 3)) % 2 == 0 or (u > 0.7 and v < 0.3)
+            img[y][x] = [220, 200, 60] if on else [30, 30 + int(150 * u), 90]
+    return _png(img)
+
+
+RENDERED_CASES = {  # key: (reference, variant) made by injecting the mistake
+    "depth_inverted": lambda: (depth_scene("less"), depth_scene("greater_from_0")),
+    "depth_nothing_passes": lambda: (depth_scene("less"), depth_scene("greater_from_1")),
+    "msaa_black_edges": lambda: (msaa_scene(False), msaa_scene(True)),
+    "rotation_clockwise": lambda: (rotated_f(False), rotated_f(True)),
+    "uv_swapped": lambda: (textured(False), textured(True)),
+}
+
+
+class RenderedMistakes(unittest.TestCase):
+    def test_every_rendered_key_has_a_case(self):
+        self.assertEqual(sorted(RENDERED_CASES), sorted(H.RENDERED))
+
+    def test_variant_gets_its_hint_and_the_reference_none(self):
+        for key, make in RENDERED_CASES.items():
+            with self.subTest(mistake=key):
+                ref, variant = make()
+                self.assertNotEqual(ref.pixels, variant.pixels)
+                student = noisy(variant, 2, seed=3)
+                found = H.match(student, ref, {key: variant})
+                self.assertTrue(found, f"no hint for {key}")
+                self.assertEqual(found[0]["mistake"], key)
+                self.assertEqual(found[0]["hint"], H.RENDERED[key])
+                # the correct picture (rendered slightly differently) gets no hint
+                self.assertEqual(H.match(noisy(ref, 2, seed=4), ref, {key: variant}), [])
+                # a picture wrong in another way gets no hint either
+                self.assertEqual(H.match(noisy(ref, 90, seed=5), ref, {key: variant}), [])
+
+    def test_through_a_report_folder(self):
+        """The files a test writes (NNN_variant_<key>.png beside NNN.json) become the hint."""
+        ref, variant = RENDERED_CASES["depth_inverted"]()
+        with tempfile.TemporaryDirectory() as src, tempfile.TemporaryDirectory() as out:
+            pngio.write_png(os.path.join(src, "000_variant_depth_inverted.png"), variant)
+            pngio.write_png(os.path.join(src, "000_variant_msaa_black_edges.png"), msaa_scene(True, 48, 40))
+            Collect.write_report(None, src, noisy(variant, 1), ref)
+            recs = H.collect(src, out, "lab5.zbuffer")
+            self.assertEqual([h["mistake"] for h in recs[0]["hints"]], ["depth_inverted"])
+
+
 class Collect(unittest.TestCase):
     """The grader's side of an image report: untrusted files in, re-encoded files + hints out."""
 
@@ -203,6 +328,32 @@ class EndToEnd(unittest.TestCase):
             recs = H.collect(rep, out, "probe")
             self.assertEqual(recs[0]["label"], "probe")
             self.assertTrue(os.path.exists(os.path.join(out, recs[0]["diff"])))
+
+    def test_report_out_of_a_test_server(self):
+        """The same through a test server (one program start, a forked process per test): the
+        reports of each test arrive in that test's own folder once the server has ended."""
+        exe = os.environ["RASTERLAB_TEST_COMMON"]
+        plan = R.detect([], [])
+        name = "common.test_support.images_match"
+        with tempfile.TemporaryDirectory() as private, tempfile.TemporaryDirectory() as scratch, \
+                tempfile.TemporaryDirectory() as out:
+            os.chmod(scratch, 0o711)
+            jobs = [S.Job(i, exe, name, R.Limits(timeout=20)) for i in range(2)]
+            outcomes, recs = {}, {}
+
+            def on_done(job, o):
+                outcomes[job.key] = o
+
+            def on_reports(job, folder):
+                recs[job.key] = H.collect(folder, out, f"probe{job.key}")
+
+            # this test passes and writes its reports anyway: ask for every test's reports
+            S.run_all(plan, jobs, G.slot_uids(1, 64150), private, scratch, on_done, on_reports, all_reports=True)
+            self.assertEqual(sorted(outcomes), [0, 1])
+            for k in (0, 1):
+                self.assertEqual(outcomes[k].status, "passed", outcomes[k].message)
+                self.assertEqual(len(recs[k]), 2, f"namespaces={plan.namespaces}")  # each test its own two
+                self.assertEqual(recs[k][0]["label"], "probe")
 
 
 if __name__ == "__main__":

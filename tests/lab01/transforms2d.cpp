@@ -6,6 +6,7 @@
 
 #include "01_transforms/transforms.hpp"
 #include "lab01_util.hpp"
+#include "support/support.hpp"
 
 using namespace rasterlab::lab1;
 using lab1test::max_abs_diff;
@@ -40,6 +41,50 @@ TEST_CASE("lab1.transform2d.scale_shear_reflect", "[lab01][points:4]") {
     CHECK(apply(shear2d_x(7), Vec2(0, 0)) == Vec2(0, 0));
 }
 
+namespace {
+
+// For the grader's image report when rotate2d is wrong (advice only): an asymmetric
+// figure (an "F" of dots around the centre of a 64×64 picture) turned by 30° with
+// the matrix `m`. The report shows the student's, the correct counter-clockwise one
+// and the mistake injected: the notes' clockwise matrix [[cos, sin], [−sin, cos]].
+rasterlab::ImageF rotated_f(const Mat3& m) {
+    const int n = 64;
+    rasterlab::ImageF img(n, n, 3);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+            for (int c = 0; c < 3; ++c) img.pixel(x, y)[c] = 0.05f;
+    auto dot = [&](double u, double v) {
+        const Vec2 p = apply(m, Vec2(u, v));
+        const int x = static_cast<int>(std::floor(32 + p.x)), y = static_cast<int>(std::floor(32 + p.y));
+        if (x < 0 || y < 0 || x >= n || y >= n) return;
+        float* q = img.pixel(x, y);
+        q[0] = 1.0f, q[1] = 0.8f, q[2] = 0.2f;
+    };
+    for (double t = -20; t <= 20; t += 0.25) dot(-8, t);                 // the stem
+    for (double t = -8; t <= 14; t += 0.25) dot(t, 20), dot(t, 19.5);    // the top bar
+    for (double t = -8; t <= 6; t += 0.25) dot(t, 4);                    // the middle bar
+    return img;
+}
+
+void report_rotation() {
+    if (rasterlab::test::image_report_dir().empty()) return;
+    const double th = pi / 6, c = std::cos(th), s = std::sin(th);
+    const Mat3 ccw = glm::transpose(Mat3(c, -s, 0, s, c, 0, 0, 0, 1));   // rows: (c, −s), (s, c)
+    const Mat3 notes = glm::transpose(Mat3(c, s, 0, -s, c, 0, 0, 0, 1)); // rows: (c, s), (−s, c)
+    const Mat3 theirs = rotate2d(th);
+    if (max_abs_diff(theirs, ccw) <= 1e-12) return;
+    rasterlab::test::offer_mistake_variant("rotation_clockwise", rotated_f(notes));
+    rasterlab::test::ImageReport r;
+    r.label = "an F turned by rotate2d(30°)";
+    r.metric = "largest entry difference of rotate2d(30°) from [[cos, −sin], [sin, cos]]";
+    r.value = max_abs_diff(theirs, ccw);
+    r.limit = 1e-15;
+    r.summary = "dots of an F turned by your rotate2d(π/6) and by [[cos, −sin], [sin, cos]]";
+    rasterlab::test::write_image_report(r, rotated_f(theirs), rotated_f(ccw));
+}
+
+}  // namespace
+
 TEST_CASE("lab1.transform2d.rotate", "[lab01][points:2]") {
     CHECK(max_abs_diff(apply(rotate2d(pi / 2), Vec2(1, 0)), Vec2(0, 1)) <= 1e-15);
     CHECK(max_abs_diff(apply(rotate2d(pi / 2), Vec2(0, 1)), Vec2(-1, 0)) <= 1e-15);
@@ -48,6 +93,10 @@ TEST_CASE("lab1.transform2d.rotate", "[lab01][points:2]") {
     CHECK(max_abs_diff(rotate2d(0.4) * rotate2d(1.1), rotate2d(1.5)) <= 1e-15);
     CHECK(std::abs(glm::determinant(rotate2d(2.3)) - 1.0) <= 1e-15);
     CHECK(affine_last_row(rotate2d(2.3)));
+    try {
+        report_rotation();  // advice for the grader's report; never changes the result
+    } catch (...) {
+    }
 }
 
 TEST_CASE("lab1.errata.rotate2d_counter_clockwise", "[lab01][points:2]") {

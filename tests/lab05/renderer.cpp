@@ -13,6 +13,7 @@
 #include "05_visibility/renderer.hpp"
 #include "lab05_util.hpp"
 #include "rasterlab/procedural.hpp"
+#include "support/support.hpp"
 
 using namespace lab5test;
 using lab3::DrawCall;
@@ -195,6 +196,10 @@ TEST_CASE("lab5.renderer.msaa_needs_depth_per_sample", "[lab05][points:5]") {
     const lab4::SamplePattern pat = lab4::msaa4_pattern();
     const auto v = snapped(tris[0]);
     long long edge = 0, wrong_sample = 0, wrong_pixel = 0;
+    // For the grader's image report (advice only): the expected picture, and the same
+    // with the mistake "MSAA black edges" injected — the samples of an edge pixel that
+    // the red triangle does not cover keep the black clear colour instead of blue.
+    ImageF expected_image(w, h, 4), black_edges(w, h, 4);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) {
             int k = 0;
@@ -206,6 +211,13 @@ TEST_CASE("lab5.renderer.msaa_needs_depth_per_sample", "[lab05][points:5]") {
             }
             edge += k > 0 && k < 4;
             const glm::vec4 expected = (static_cast<float>(k) * red + static_cast<float>(4 - k) * blue) / 4.0f;
+            const glm::vec4 black_edge =
+                k > 0 && k < 4 ? (static_cast<float>(k) * red + static_cast<float>(4 - k) * glm::vec4(0, 0, 0, 1)) / 4.0f
+                               : expected;
+            for (int c = 0; c < 4; ++c) {
+                expected_image.pixel(x, y)[c] = expected[c];
+                black_edges.pixel(x, y)[c] = black_edge[c];
+            }
             auto differs = [&](const Framebuffer& fb) {
                 const float* p = fb.color().pixel(x, y);
                 for (int c = 0; c < 4; ++c)
@@ -220,6 +232,20 @@ TEST_CASE("lab5.renderer.msaa_needs_depth_per_sample", "[lab05][points:5]") {
     CHECK(edge > 40);
     CHECK(wrong_sample == 0);
     CHECK(wrong_pixel > edge / 4);
+    if (wrong_sample != 0 && !test::image_report_dir().empty()) {
+        test::offer_mistake_variant("msaa_black_edges", black_edges);
+        ImageF clear_only(w, h, 4);  // the depth test inverted: nothing passes, the clear colour stays
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) clear_only.pixel(x, y)[3] = 1.0f;
+        test::offer_mistake_variant("depth_nothing_passes", clear_only);
+        test::ImageReport rep;
+        rep.label = "4x MSAA, red triangle in front of a blue quad";
+        rep.metric = "pixels wrong (per-sample depth)";
+        rep.value = static_cast<double>(wrong_sample);
+        rep.threshold = 1e-6;
+        rep.summary = std::to_string(wrong_sample) + " pixels differ from (k·red + (4 − k)·blue)/4";
+        test::write_image_report(rep, per_sample.color(), expected_image);
+    }
 }
 
 TEST_CASE("lab5.renderer.early_depth_test_saving", "[lab05][points:3]") {

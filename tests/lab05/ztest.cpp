@@ -7,6 +7,7 @@
 #include <random>
 
 #include "lab05_util.hpp"
+#include "support/support.hpp"
 
 using namespace lab5test;
 
@@ -44,6 +45,44 @@ Case random_case(std::mt19937& rng, int w, int h, const PixelRect& tile) {
     c.depth.resize(static_cast<std::size_t>(w) * h);
     for (float& d : c.depth) d = static_cast<float>(u(rng));
     return c;
+}
+
+// The reference with the mistake "depth test inverted" injected (for the grader's
+// hints only): the same per-pixel search as reference_owner, but a fragment is kept
+// when it is FARTHER than what the buffer holds, starting from `clear`. Against the
+// usual clear value 1 nothing passes (an empty picture); cleared to 0, the farthest
+// surface wins.
+std::vector<int> inverted_depth_owner(const std::vector<STri>& tris, int w, int h, double clear) {
+    std::vector<int> owner(static_cast<std::size_t>(w) * h, -1);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            double stored = clear;
+            for (std::size_t i = 0; i < tris.size(); ++i) {
+                if (!lab3test::reference_inside(snapped(tris[i]), x, y)) continue;
+                const double d = reference_depth(tris[i], x, y);
+                if (d > stored) {
+                    stored = d;
+                    owner[static_cast<std::size_t>(y) * w + x] = static_cast<int>(i);
+                }
+            }
+        }
+    return owner;
+}
+
+// On a wrong picture, when the grader asked for image reports: the student's and the
+// reference's visible-triangle maps, with the inverted-depth-test variants.
+void report_owner_maps(const std::vector<STri>& tris, const std::vector<int>& student, const std::vector<int>& ref,
+                       int w, int h, long long wrong) {
+    if (wrong == 0 || test::image_report_dir().empty()) return;
+    test::offer_mistake_variant("depth_inverted", test::label_image(inverted_depth_owner(tris, w, h, 0.0), w, h));
+    test::offer_mistake_variant("depth_nothing_passes",
+                                test::label_image(inverted_depth_owner(tris, w, h, 1.0), w, h));
+    test::ImageReport r;
+    r.label = "visible triangle per pixel (a colour per triangle)";
+    r.metric = "pixels with the wrong triangle";
+    r.value = static_cast<double>(wrong);
+    r.summary = std::to_string(wrong) + " pixels show another triangle than the nearest one";
+    test::write_image_report(r, test::label_image(student, w, h), test::label_image(ref, w, h));
 }
 
 }  // namespace
@@ -146,6 +185,7 @@ TEST_CASE("lab5.zbuffer.nearest_wins_in_any_order", "[lab05][points:6]") {
     CHECK(ties < 40);  // the scene has few near-ties: the comparison means something
     CHECK(covered > 3000);
     CHECK(differing(first, ref) == 0);
+    report_owner_maps(tris, first, ref, w, h, differing(first, ref));
     for (int rep = 0; rep < 12; ++rep) {
         std::shuffle(order.begin(), order.end(), rng);
         INFO("permutation " << rep);

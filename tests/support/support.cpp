@@ -184,6 +184,27 @@ void offer_mistake_variant(const std::string& mistake, const ImageF& image) {
     }
 }
 
+ImageF label_image(const std::vector<int>& labels, int w, int h) {
+    ImageF out(w, h, 3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int id = labels[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+            float* p = out.pixel(x, y);
+            if (id == -1) {
+                p[0] = p[1] = p[2] = 0.0f;
+            } else if (id < 0) {
+                p[0] = p[1] = p[2] = 0.2f;
+            } else {  // golden-angle hues, bright: neighbouring labels look different
+                const double hue = std::fmod(0.618033988749895 * id, 1.0) * 6.0;
+                const int k = static_cast<int>(hue);
+                const float f = static_cast<float>(hue - k);
+                const float v[6][3] = {{1, f, 0}, {1 - f, 1, 0}, {0, 1, f}, {0, 1 - f, 1}, {f, 0, 1}, {1, 0, 1 - f}};
+                for (int c = 0; c < 3; ++c) p[c] = 0.1f + 0.8f * v[k % 6][c];
+            }
+        }
+    return out;
+}
+
 ImageF diff_image(const ImageF& actual, const ImageF& expected, float threshold) {
     ImageF out(actual.width(), actual.height(), 3);
     const int ch = std::min(actual.channels(), expected.channels());

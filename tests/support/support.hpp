@@ -13,6 +13,7 @@
 //    write_image_report and tests/grader/README.md, "Image reports and hints").
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 
@@ -62,6 +63,11 @@ void write_image_report(const ImageReport& r, const ImageF& student, const Image
 // next to the next report as NNN_variant_<mistake>.png. `mistake` must be a key of
 // tests/grader/hints.py's RENDERED table. Nothing when no report is requested.
 void offer_mistake_variant(const std::string& mistake, const ImageF& image);
+
+// A picture of a label map (e.g. which triangle is visible at each pixel) for image
+// reports: label i ≥ 0 gets a distinct colour, -1 black, any other negative grey.
+// labels[y * w + x] is pixel (x, y); row 0 = bottom, as in ImageF.
+ImageF label_image(const std::vector<int>& labels, int w, int h);
 
 }  // namespace test
 }  // namespace rasterlab
