@@ -6,6 +6,7 @@
 // the study (labs/08_shadows/study.hpp). Renderer glue, not a task: 0 points.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <vector>
 
 #include "08_shadows/shadow_shader.hpp"
@@ -59,14 +60,15 @@ TEST_CASE("lab8.render_bias.terminator_acne", "[lab08][points:0][extreme]") {
 
 TEST_CASE("lab8.render_bias.texel_slope_values", "[lab08][points:0]") {
     // Analysis (texel_slope_bias's comment): orthographic (r − l)/(2R(f − n));
-    // perspective tan(fovy/2)·f/((f − n)·R); times the safety factor.
-    LightCamera ortho;
-    ortho.kind = LightProjection::orthographic;
-    ortho.l = -2, ortho.r = 2, ortho.b = -1, ortho.t = 1, ortho.near = 1, ortho.far = 9;
-    CHECK(texel_slope_bias({}, ortho, 256, 1.0).slope == Approx(4.0 / (2 * 256 * 8.0)));
-    LightCamera persp;
-    persp.kind = LightProjection::perspective;
-    persp.fovy = 1.5707963267948966, persp.near = 1, persp.far = 20;
+    // perspective tan(fovy/2)·f/((f − n)·R); times the safety factor. The
+    // cameras come from Lab8.T1 and T3b, so the values follow their frusta.
+    const LightCamera ortho = directional_light_camera({0.0, -1.0, 0.0}, Box{{-2.0, 0.0, -1.0}, {2.0, 1.0, 1.0}});
+    REQUIRE(ortho.kind == LightProjection::orthographic);
+    const double side = std::max(ortho.r - ortho.l, ortho.t - ortho.b);
+    CHECK(texel_slope_bias({}, ortho, 256, 1.0).slope == Approx(side / (2 * 256 * (ortho.far - ortho.near))));
+    LightCamera persp = point_light_face_camera({0.0, 0.0, 0.0}, 0, 1.0, 20.0);
+    REQUIRE(persp.kind == LightProjection::perspective);
+    REQUIRE(persp.fovy == Approx(1.5707963267948966));
     CHECK(texel_slope_bias({}, persp, 1024).slope == Approx(2.0 * 20.0 / (19.0 * 1024)));
     persp.far = persp.near;  // degenerate: the slope stays what it was
     CHECK(texel_slope_bias(ShadowBias{0.005f, 0.25f, 0.05f}, persp, 1024).slope == 0.25f);
