@@ -20,6 +20,7 @@ Framebuffer::Framebuffer(Framebuffer&& o) noexcept {
 Framebuffer& Framebuffer::operator=(const Framebuffer& o) {
     if (this != &o) {
         color_ = o.color();
+        count_pixels(color_);
         pending_.store(false, std::memory_order_release);
     }
     return *this;

@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
             const std::filesystem::path out = dir / ("lab08_" + std::string(c.name) + ".png");
             write_png(out, r.image);
             std::printf("%-12s %8lld %8lld %12lld %10.1f  %s\n", c.name, r.report.count("shadow passes"),
-                        r.report.count("shadow colour buffers"), r.report.count("shadow fragments stored"), ms,
+                        r.report.count("shadow colour pixels allocated"), r.report.count("shadow fragments stored"), ms,
                         out.string().c_str());
         }
         return 0;

@@ -13,8 +13,10 @@
 // That is Lab 5's z-buffer path without a shader and without a framebuffer:
 // nothing is interpolated (the only per-vertex data kept are the screen
 // vertices the depth plane needs) and no colour exists anywhere — the type
-// has no colour storage, and the counter "shadow colour buffers" is 0 by
-// construction (counted so that the render plan's rule can be tested).
+// has no colour storage, and the counter "shadow colour pixels allocated"
+// (Framebuffer::pixels_allocated() before and after the pass, so it would
+// see a colour buffer made anywhere during it) stays 0: the render plan's
+// rule, measured.
 // Every tile is cleared by its own worker just before use, so the map is a
 // plain float image when render returns (no lazy-clear bookkeeping to read
 // through), and a render is bit-identical at any thread count.
@@ -22,7 +24,7 @@
 // Counters added to the report (summed over the passes of a frame):
 //   "shadow passes"                 passes run (1 per map: 6 for a point light's cube)
 //   "shadow depth buffer allocations" times a map's storage was (re)allocated
-//   "shadow colour buffers"         0 (there is none)
+//   "shadow colour pixels allocated" Framebuffer pixels allocated during the pass (0)
 //   "shadow triangles rasterized"   emitted triangles after clipping and culling
 //   "shadow fragments rasterized"   covered pixel centres before the depth test
 //   "shadow fragments stored"       pixels that passed the depth test (written)
@@ -37,6 +39,7 @@
 #include "05_visibility/visibility.hpp"
 #include "08_shadows/shadows.hpp"
 #include "rasterlab/error.hpp"
+#include "rasterlab/framebuffer.hpp"
 #include "rasterlab/pipeline.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/thread_pool.hpp"
@@ -68,6 +71,7 @@ public:
         if (size < 1 || size > kMaxShadowMapSize)
             throw InputError("shadow map", "size must be 1.." + std::to_string(kMaxShadowMapSize) + ", got " +
                                                std::to_string(size));
+        const long long colour_pixels_before = Framebuffer::pixels_allocated();
         map.camera = camera;
         const std::size_t n = static_cast<std::size_t>(size) * static_cast<std::size_t>(size);
         long long allocations = 0;
@@ -129,7 +133,7 @@ public:
             report.add_time(std::string("shadow: ") + st, inner.time_ms(st));
         report.add_count("shadow passes", 1);
         report.add_count("shadow depth buffer allocations", allocations);
-        report.add_count("shadow colour buffers", 0);
+        report.add_count("shadow colour pixels allocated", Framebuffer::pixels_allocated() - colour_pixels_before);
         report.add_count("shadow triangles rasterized", static_cast<long long>(front_.size()));
         report.add_count("shadow fragments rasterized", covered);
         report.add_count("shadow fragments stored", stored);

@@ -121,7 +121,7 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
     EXPECT "Blinn-Phong \\(Lab 6, Phong shading\\) for 2 of 2 draws" "1 light of the scene" "${phong_attr}"
            "uv \\(TEXCOORD_0\\), perspective-correct, for 2 draws" "${finite}"
            "shadow pass for light 0 \\(point\\): depth only \\(no colour buffer\\), 5 map.s. 256x256"
-           "1 of the 6 cube faces of light 0: no visible lit receiver" "shadow passes +5$" "shadow colour buffers +0$"
+           "1 of the 6 cube faces of light 0: no visible lit receiver" "shadow passes +5$" "shadow colour pixels allocated +0$"
     REJECT "shadow pass: ")
   rasterlab_render_check(shading_gouraud ARGS --scene benchmark ${small} --shading gouraud -o "${out}/shading_gouraud.png"
     EXPECT "vertex colour \\(Gouraud\\), perspective-correct, for 2 draws" "normals: not interpolated: Gouraud" "${finite}"
@@ -217,12 +217,42 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
              COMMAND sh -c "echo 'assimp-testmodels is not installed (${assimp_dir}): no model tests'; exit 77")
     set_tests_properties(apps.assimp.package_missing PROPERTIES LABELS apps SKIP_RETURN_CODE 77)
   endif()
+  # The models refused today, each with a one-line reason (the Lab 8 handout lists them):
+  # required extensions we do not implement (KHR_technique_webgl, KHR_draco_mesh_compression),
+  # points/lines primitive modes, and the package's deliberately broken files. Every other
+  # model must render: a model moving from rendered to refused (or back) fails its test.
+  set(assimp_refused
+    "BoxTextured-glTF-techniqueWebGL/BoxTextured.gltf"
+    "BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb"
+    "IncorrectVertexArrays/Cube.gltf"
+    "IndexOutOfRange/AllIndicesOutOfRange.gltf"
+    "IndexOutOfRange/IndexOutOfRange.gltf"
+    "MissingBin/BoxTextured.gltf"
+    "RecursiveNodes/RecursiveNodes.gltf"
+    "SchemaFailures/sceneWrongType.gltf"
+    "TestNoRootNode/NoScene.gltf"
+    "TestNoRootNode/SceneWithoutNodes.gltf"
+    "draco/2CylinderEngine.gltf"
+    "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf"
+    "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf"
+    "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf"
+    "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf"
+    "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_07.gltf"
+    "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_08.gltf"
+    "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_09.gltf"
+    "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_10.gltf"
+    "wrongTypes/badArray.gltf"
+  )
   foreach(model IN LISTS assimp_models)
     file(RELATIVE_PATH rel "${assimp_dir}" "${model}")
     string(REGEX REPLACE "[^A-Za-z0-9_.-]" "_" tname "${rel}")
+    set(expect rendered)
+    if(rel IN_LIST assimp_refused)
+      set(expect refused)
+    endif()
     add_test(NAME apps.assimp.${tname}
              COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/check_model_render.sh" $<TARGET_FILE:rasterlab_render>
-                     "${model}" "${out}/assimp_${tname}.png")
+                     "${model}" "${out}/assimp_${tname}.png" ${expect})
     set_tests_properties(apps.assimp.${tname} PROPERTIES LABELS apps TIMEOUT 30)
   endforeach()
 endif()

@@ -22,7 +22,7 @@
 // shadow what is in it), drawn opaque with the main pass's cull mode. The
 // light cameras are fitted (Lab 8's light_cameras) to the world bounds of all
 // draws. Pass 1 is depth only: Lab 8's ShadowPass has no colour storage at all
-// (its counter "shadow colour buffers" is 0 by construction).
+// (its counter "shadow colour pixels allocated" measures that: 0).
 #include <algorithm>
 #include <cstddef>
 #include <string>
@@ -76,22 +76,29 @@ struct SceneShadows {
 };
 
 // Which Lab 8 function a shadow pass would need that still throws NotImplemented ("" when none).
+// Every light type is probed (T1 directional, T2 spot, T3a/T3b the point light's cube, T4–T7
+// the lookup), so a half-finished Lab 8 turns shadows off with this plan line instead of
+// failing in the middle of a frame.
 inline std::string missing_lab8(int pcf) {
     try {
-        lab6::PunctualLight l;
-        l.type = Light::Type::directional;
-        l.direction = glm::vec3(0.0f, -1.0f, 0.0f);
         const lab8::Box box{glm::dvec3(-1.0), glm::dvec3(1.0)};
-        const std::vector<lab8::LightCamera> cams = lab8::light_cameras(l, box);
         const std::vector<glm::vec3> p{{-1, 0, -1}, {1, 0, -1}, {0, 0, 1}};
         const std::vector<std::uint32_t> idx{0, 1, 2};
         const std::vector<lab8::Caster> casters{{p, idx, glm::dmat4(1.0)}};
         lab8::ShadowPass pass(1);
-        lab8::LightShadow sh;
-        RunReport scratch;
-        lab8::render_light_shadow(pass, casters, cams, glm::dvec3(0.0), 4, CullMode::none, sh, scratch);
-        sh.pcf = pcf;
-        (void)lab8::light_visibility(sh, glm::dvec3(0.0, -0.5, 0.0), 1.0);
+        for (const Light::Type type : {Light::Type::directional, Light::Type::spot, Light::Type::point}) {
+            lab6::PunctualLight l;
+            l.type = type;
+            l.position = glm::vec3(0.0f, 3.0f, 0.0f);
+            l.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+            l.outer_cone = 0.7f;
+            const std::vector<lab8::LightCamera> cams = lab8::light_cameras(l, box);
+            lab8::LightShadow sh;
+            RunReport scratch;
+            lab8::render_light_shadow(pass, casters, cams, glm::dvec3(l.position), 4, CullMode::none, sh, scratch);
+            sh.pcf = pcf;
+            (void)lab8::light_visibility(sh, glm::dvec3(0.0, -0.5, 0.0), 1.0);
+        }
     } catch (const NotImplemented& e) {
         return detail::unfinished(e);
     }
@@ -110,13 +117,13 @@ inline void grow(lab8::Box& b, bool& empty, const glm::dvec3& p) {
 
 // Runs pass 1 for every light that needs it (the rule above) and writes the
 // plan's lines into plan. Counters: Lab 8's ShadowPass ("shadow passes",
-// "shadow depth buffer allocations", "shadow colour buffers", ...), plus
+// "shadow depth buffer allocations", "shadow colour pixels allocated", ...), plus
 // "shadow passes" 0 and "lights skipped by the shadow rule" here.
 inline SceneShadows build_scene_shadows(const SceneShading& sh, const ShadowOptions& o, Lighting lighting, CullMode cull,
                                         int threads, bool flat_scene, ShadingPlan& plan, RunReport& report) {
     SceneShadows out;
     report.add_count("shadow passes", 0);
-    report.add_count("shadow colour buffers", 0);
+    report.add_count("shadow colour pixels allocated", 0);
     auto skip = [&](const std::string& what, const std::string& why) { plan.left_out.emplace_back(what, why); };
     if (!sh.any_lit || sh.lights.empty()) return out;  // nothing is lit: the lights are already left out
     if (sh.headlight) {

@@ -331,15 +331,23 @@ Run render_shadows(const Scene& s, const char* mode, int threads = 2, apps::Ligh
 
 TEST_CASE("apps.plan.shadow_pass_only_when_a_light_needs_it", "[apps]") {
     const Scene lit = round_trip(shadow_scene(true), "shadow_spot");
-    // With the need: one depth-only pass for the spot light, no colour buffer.
+    // With the need: one depth-only pass for the spot light, no colour buffer:
+    // the frame allocates colour storage for the 96x72 picture only, the same
+    // as without the pass (a pass drawn with a colour renderer would add 256²).
+    const long long fb_before_on = Framebuffer::pixels_allocated();
     const Run on = render_shadows(lit, "hard");
+    const long long fb_on = Framebuffer::pixels_allocated() - fb_before_on;
     CHECK(on["shadow passes"] == 1);
     CHECK(on["shadow depth buffer allocations"] == 1);
-    CHECK(on["shadow colour buffers"] == 0);
+    CHECK(on["shadow colour pixels allocated"] == 0);
     CHECK(on["shadow fragments stored"] > 0);
     // Without it, each case: no pass at all.
+    const long long fb_before_none = Framebuffer::pixels_allocated();
     const Run none = render_shadows(lit, "none");
+    const long long fb_none = Framebuffer::pixels_allocated() - fb_before_none;
     CHECK(none["shadow passes"] == 0);
+    CHECK(fb_none >= 96 * 72);  // the counter sees the picture's buffer
+    CHECK(fb_on == fb_none);
     CHECK(left_out_has(none.r.plan, "shadow pass"));
     const Run away = render_shadows(round_trip(shadow_scene(true, Light::Type::spot, false), "shadow_up"), "hard");
     CHECK(away["shadow passes"] == 0);  // its frustum holds no visible receiver

@@ -121,13 +121,22 @@ def copy_reports(inside: str, host_fd: int) -> None:
     A test server's children write one numbered folder each (inside/<seq>/): those are
     copied into host/<seq>/ (at most REPORT_DIRS_MAX of them)."""
     try:
-        names = sorted(os.listdir(inside))
+        # Numbered folders in test order (numerically: "1000" after "257").
+        names = sorted(os.listdir(inside), key=lambda n: (0, int(n), n) if n.isdigit() and len(n) < 12 else (1, 0, n))
     except OSError:
         return
     copied = 0
     dirs = 0
     for name in names:
-        if name.isdigit() and len(name) < 12 and dirs < REPORT_DIRS_MAX:
+        if name.isdigit() and len(name) < 12 and dirs >= REPORT_DIRS_MAX:
+            # Only failed image tests write reports, so a server reaching the cap is far
+            # beyond any lab's size; say so rather than drop reports unseen.
+            if dirs == REPORT_DIRS_MAX:
+                print(f"grader sandbox: more than {REPORT_DIRS_MAX} report folders; {name} and later not copied",
+                      file=sys.stderr)
+                dirs += 1
+            continue
+        if name.isdigit() and len(name) < 12:
             try:
                 st = os.lstat(os.path.join(inside, name))
                 if st.st_mode & 0o170000 != 0o040000:

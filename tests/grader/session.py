@@ -225,6 +225,8 @@ class Session:
                 how, val = parts[2], int(parts[3])
                 if how in ("exit", "signal"):
                     r[how] = val
+                elif how == "wait_error":
+                    r["server_error"] = f"the test server lost track of the test's process (wait4 errno {val})"
                 else:
                     r["server_error"] = f"the test server could not start the test (errno {val})"
                 r["cpu"], r["maxrss_kib"] = float(parts[4]), int(parts[5])

@@ -66,19 +66,22 @@ rasterlab::ImageF rotated_f(const Mat3& m) {
     return img;
 }
 
+// The largest entry error the rotate test accepts (its checks use the same bound).
+constexpr double kRotateTolerance = 1e-15;
+
 void report_rotation() {
     if (rasterlab::test::image_report_dir().empty()) return;
     const double th = pi / 6, c = std::cos(th), s = std::sin(th);
     const Mat3 ccw = glm::transpose(Mat3(c, -s, 0, s, c, 0, 0, 0, 1));   // rows: (c, −s), (s, c)
     const Mat3 notes = glm::transpose(Mat3(c, s, 0, -s, c, 0, 0, 0, 1)); // rows: (c, s), (−s, c)
     const Mat3 theirs = rotate2d(th);
-    if (max_abs_diff(theirs, ccw) <= 1e-12) return;
+    if (max_abs_diff(theirs, ccw) <= kRotateTolerance) return;
     rasterlab::test::offer_mistake_variant("rotation_clockwise", rotated_f(notes));
     rasterlab::test::ImageReport r;
     r.label = "an F turned by rotate2d(30°)";
     r.metric = "largest entry difference of rotate2d(30°) from [[cos, −sin], [sin, cos]]";
     r.value = max_abs_diff(theirs, ccw);
-    r.limit = 1e-15;
+    r.limit = kRotateTolerance;
     r.summary = "dots of an F turned by your rotate2d(π/6) and by [[cos, −sin], [sin, cos]]";
     rasterlab::test::write_image_report(r, rotated_f(theirs), rotated_f(ccw));
 }
@@ -86,12 +89,12 @@ void report_rotation() {
 }  // namespace
 
 TEST_CASE("lab1.transform2d.rotate", "[lab01][points:2]") {
-    CHECK(max_abs_diff(apply(rotate2d(pi / 2), Vec2(1, 0)), Vec2(0, 1)) <= 1e-15);
-    CHECK(max_abs_diff(apply(rotate2d(pi / 2), Vec2(0, 1)), Vec2(-1, 0)) <= 1e-15);
-    CHECK(max_abs_diff(apply(rotate2d(pi / 6), Vec2(2, 0)), Vec2(std::sqrt(3.0), 1)) <= 1e-15);
+    CHECK(max_abs_diff(apply(rotate2d(pi / 2), Vec2(1, 0)), Vec2(0, 1)) <= kRotateTolerance);
+    CHECK(max_abs_diff(apply(rotate2d(pi / 2), Vec2(0, 1)), Vec2(-1, 0)) <= kRotateTolerance);
+    CHECK(max_abs_diff(apply(rotate2d(pi / 6), Vec2(2, 0)), Vec2(std::sqrt(3.0), 1)) <= kRotateTolerance);
     // Rotations about the origin compose by adding angles, and have det 1.
-    CHECK(max_abs_diff(rotate2d(0.4) * rotate2d(1.1), rotate2d(1.5)) <= 1e-15);
-    CHECK(std::abs(glm::determinant(rotate2d(2.3)) - 1.0) <= 1e-15);
+    CHECK(max_abs_diff(rotate2d(0.4) * rotate2d(1.1), rotate2d(1.5)) <= kRotateTolerance);
+    CHECK(std::abs(glm::determinant(rotate2d(2.3)) - 1.0) <= kRotateTolerance);
     CHECK(affine_last_row(rotate2d(2.3)));
     try {
         report_rotation();  // advice for the grader's report; never changes the result

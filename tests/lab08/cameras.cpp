@@ -125,6 +125,8 @@ TEST_CASE("lab8.camera.errors", "[lab08][points:1]") {
     CHECK_THROWS_AS(spot_light_camera({0, 0, 0}, {0, 0, -1}, 1.6, 1, 2), InputError);
     CHECK_THROWS_AS(spot_light_camera({0, 0, 0}, {0, 0, -1}, 0.5, 0, 2), InputError);
     CHECK_THROWS_AS(spot_light_camera({0, 0, 0}, {0, 0, -1}, 0.5, 2, 2), InputError);
+    CHECK_THROWS_AS(spot_light_camera({nan, 0, 0}, {0, 0, -1}, 0.5, 1, 2), InputError);  // non-finite position
+    CHECK_THROWS_AS(directional_light_camera({0, -1, 0}, Box{{nan, 0, 0}, {1, 1, 1}}), InputError);  // non-finite box
     CHECK_THROWS_AS(point_light_face_camera({0, 0, 0}, 6, 1, 2), InputError);
     CHECK_THROWS_AS(point_light_face_camera({0, 0, 0}, -1, 1, 2), InputError);
     CHECK_THROWS_AS(point_light_face_camera({nan, 0, 0}, 0, 1, 2), InputError);

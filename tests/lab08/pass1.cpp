@@ -67,7 +67,7 @@ TEST_CASE("lab8.pass1.depth_only_counters", "[lab08][points:2]") {
     RunReport r1;
     pass.render(casters, down, 64, CullMode::back, map, r1);
     CHECK(r1.count("shadow passes") == 1);
-    CHECK(r1.count("shadow colour buffers") == 0);
+    CHECK(r1.count("shadow colour pixels allocated") == 0);
     CHECK(r1.count("shadow depth buffer allocations") == 1);
     // The square [−1,1]² at distance 4 under a 90° cone covers the middle quarter of the map:
     // texel centres with |x_ndc| < 1/4, i.e. columns and rows 24..39: 16 × 16 texels.

@@ -153,6 +153,7 @@ struct Ended {
     int status = 0;
     rusage ru{};
     bool timed_out = false;
+    int wait_errno = 0;  // wait4 failed (it should not: it is our child); status is then meaningless
 };
 
 // Waits for the child until the wall-clock limit (SIGCHLD is blocked in the server).
@@ -166,7 +167,10 @@ Ended wait_child(pid_t pid, long wall_ms) {
     for (;;) {
         const pid_t r = ::wait4(pid, &e.status, WNOHANG, &e.ru);
         if (r == pid) return e;
-        if (r < 0 && errno != EINTR) return e;  // (cannot happen: it is our child)
+        if (r < 0 && errno != EINTR) {  // (should not happen: it is our child)
+            e.wait_errno = errno;
+            return e;
+        }
         const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(deadline - clock::now()).count();
         if (left <= 0) {
             ::kill(-pid, SIGKILL);
@@ -219,8 +223,9 @@ int serve(int control, const char* argv0, RunCatch run) {
         }
         const double cpu = static_cast<double>(e.ru.ru_utime.tv_sec + e.ru.ru_stime.tv_sec) +
                            1e-6 * static_cast<double>(e.ru.ru_utime.tv_usec + e.ru.ru_stime.tv_usec);
-        std::string how = WIFSIGNALED(e.status) ? "signal " + std::to_string(WTERMSIG(e.status))
-                                                : "exit " + std::to_string(WEXITSTATUS(e.status));
+        std::string how = e.wait_errno != 0       ? "wait_error " + std::to_string(e.wait_errno)
+                          : WIFSIGNALED(e.status) ? "signal " + std::to_string(WTERMSIG(e.status))
+                                                  : "exit " + std::to_string(WEXITSTATUS(e.status));
         char tail[96];
         std::snprintf(tail, sizeof tail, " %.3f %ld %d\n", cpu, static_cast<long>(e.ru.ru_maxrss), e.timed_out ? 1 : 0);
         if (!send_line(control, "DONE " + std::to_string(req.seq) + " " + how + tail)) return 5;

@@ -18,7 +18,11 @@
 //   grader → server  RUN seq fd_number test_spec nonce cpu_s as_bytes fsize_bytes
 //                    nproc wall_ms kill_all scratch report_base   (+ the XML fd)
 //   server → grader  READY pid (once), then per test
-//                    DONE seq exit|signal N cpu_s maxrss_kib timed_out(0|1)
+//                    DONE seq exit|signal|wait_error N cpu_s maxrss_kib timed_out(0|1)
+//                    (maxrss_kib is the forked child's peak resident set: it includes
+//                    the pages it still shares copy-on-write with the server, such as
+//                    the ~260 loaded libraries, so it reads higher than the same test
+//                    run as its own process with --no-server)
 namespace rasterlab::test {
 
 // Runs Catch2 on an argument vector (main.cpp's Catch::Session().run).

@@ -63,8 +63,8 @@ struct CoverageMask {
 class Framebuffer {
 public:
     Framebuffer() = default;
-    Framebuffer(int width, int height) : color_(width, height, 4) {}
-    Framebuffer(const Framebuffer& o) : color_(o.color()) {}
+    Framebuffer(int width, int height) : color_(width, height, 4) { count_pixels(color_); }
+    Framebuffer(const Framebuffer& o) : color_(o.color()) { count_pixels(color_); }
     Framebuffer(Framebuffer&& o) noexcept;
     Framebuffer& operator=(const Framebuffer& o);
     Framebuffer& operator=(Framebuffer&& o) noexcept;
@@ -90,6 +90,12 @@ public:
     // only where it drew nothing, so every pixel is written once.
     void clear_except(const PixelRect& tile, const std::uint64_t* written, const glm::vec4& rgba);
 
+    // Pixels of colour storage every Framebuffer of the process has allocated
+    // so far (construction with a size, and copies; a move allocates none).
+    // A counter for the render plan's tests: a pass that allocates no colour
+    // buffer leaves it unchanged.
+    static long long pixels_allocated() noexcept { return allocated_.load(std::memory_order_relaxed); }
+
     ImageF& color() {
         flush();
         return color_;
@@ -100,6 +106,11 @@ public:
     }
 
 private:
+    static void count_pixels(const ImageF& c) noexcept {
+        allocated_.fetch_add(static_cast<long long>(c.width()) * c.height(), std::memory_order_relaxed);
+    }
+    inline static std::atomic<long long> allocated_{0};
+
     void flush() const {
         if (pending_.load(std::memory_order_acquire)) flush_slow();
     }
