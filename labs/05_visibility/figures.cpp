@@ -94,24 +94,6 @@ ImageF enlarge(const ImageF& in, int k) {
     return out;
 }
 
-// Panels side by side with a gap of `gap` white pixels.
-ImageF side_by_side(const std::vector<ImageF>& panels, int gap = 12) {
-    int w = 0, h = 0;
-    for (const ImageF& p : panels) {
-        w += p.width() + gap;
-        h = std::max(h, p.height());
-    }
-    ImageF out(w - gap, h, 4, 1.0f);
-    int x0 = 0;
-    for (const ImageF& p : panels) {
-        for (int y = 0; y < p.height(); ++y)
-            for (int x = 0; x < p.width(); ++x)
-                for (int c = 0; c < 4; ++c) out.at(x0 + x, y, c) = c < p.channels() ? p.at(x, y, c) : 1.0f;
-        x0 += p.width() + gap;
-    }
-    return out;
-}
-
 long long count_differing(const ImageF& a, const ImageF& b) {
     long long n = 0;
     for (int y = 0; y < a.height(); ++y)
@@ -171,7 +153,7 @@ RASTERLAB_FIGURE(painter_cyclic_overlap, 5,
         if (best_wrong < 0 || n < best_wrong) best_wrong = n, best = o;
     } while (std::next_permutation(o.begin(), o.end()));
     const ImageF best_img = render<lab4::NoDepth>(sc.draws(best), w, h);
-    write_png(ctx.png(), side_by_side({enlarge(painter, 4), enlarge(best_img, 4), enlarge(z, 4)}));
+    write_png(ctx.png(), hstack({enlarge(painter, 4), enlarge(best_img, 4), enlarge(z, 4)}, 12));
     ctx.notes.push_back(fmt::format("painter order {} {} {}: {} pixels wrong; best of the 6 orders: {} pixels wrong",
                                     order[0], order[1], order[2], count_differing(painter, z), best_wrong));
 }
@@ -190,7 +172,7 @@ RASTERLAB_FIGURE(painter_interpenetration, 5,
     const std::vector<int> other{order[1], order[0]};
     const ImageF z = render<lab5::ZBuffer>(sc.draws(order), w, h);
     const ImageF p1 = render<lab4::NoDepth>(sc.draws(order), w, h), p2 = render<lab4::NoDepth>(sc.draws(other), w, h);
-    write_png(ctx.png(), side_by_side({enlarge(p1, 5), enlarge(p2, 5), enlarge(z, 5)}));
+    write_png(ctx.png(), hstack({enlarge(p1, 5), enlarge(p2, 5), enlarge(z, 5)}, 12));
     ctx.notes.push_back(fmt::format("pixels wrong: {} and {} for the two orders, 0 for the z-buffer",
                                     count_differing(p1, z), count_differing(p2, z)));
 }
@@ -209,7 +191,7 @@ RASTERLAB_FIGURE(msaa_depth_per_sample, 5,
     const std::vector<DrawCall> d = sc.draws({0, 1, 2});
     const ImageF good = render<lab5::ZBuffer>(d, w, h, 4, {0, 0, 0, 1});
     const ImageF bad = render<lab5::PixelDepth>(d, w, h, 4, {0, 0, 0, 1});
-    write_png(ctx.png(), side_by_side({enlarge(good, 8), enlarge(bad, 8)}));
+    write_png(ctx.png(), hstack({enlarge(good, 8), enlarge(bad, 8)}, 12));
     ctx.notes.push_back(fmt::format("{} pixels differ between per-sample and per-pixel depth", count_differing(good, bad)));
 }
 
@@ -257,7 +239,7 @@ RASTERLAB_FIGURE(transparency_limitation, 5,
         return img;
     };
     const ImageF right = draw({0, 1}), wrong = draw({1, 0});
-    write_png(ctx.png(), side_by_side({enlarge(right, 5), enlarge(wrong, 5)}));
+    write_png(ctx.png(), hstack({enlarge(right, 5), enlarge(wrong, 5)}, 12));
     ctx.notes.push_back(fmt::format("{} pixels differ between the two orders", count_differing(right, wrong)));
 }
 
@@ -285,7 +267,7 @@ RASTERLAB_FIGURE(benchmark_depth, 5,
             const float v = std::pow(r.depth().depth(x, y), 64.0f);
             for (int c = 0; c < 3; ++c) depth.at(x, y, c) = v;
         }
-    write_png(ctx.png(), side_by_side({fb.color(), depth}, 8));
+    write_png(ctx.png(), hstack({fb.color(), depth}, 8));
     ctx.notes.push_back(fmt::format("{} fragments shaded, {} rejected by the early depth test",
                                     report.count("fragments"),
                                     report.count("fragments rejected by the depth test (not shaded: early depth test)")));

@@ -27,23 +27,6 @@ using namespace rasterlab;
 using namespace rasterlab::lab7;
 constexpr double kPi = std::numbers::pi;
 
-ImageF hstack(const std::vector<ImageF>& panels, int gap = 6) {
-    int w = 0, h = 0;
-    for (const ImageF& p : panels) {
-        w += p.width() + (w > 0 ? gap : 0);
-        h = std::max(h, p.height());
-    }
-    ImageF out(w, h, 4, 1.0f);
-    int x0 = 0;
-    for (const ImageF& p : panels) {
-        for (int y = 0; y < p.height(); ++y)
-            for (int x = 0; x < p.width(); ++x)
-                for (int c = 0; c < 4; ++c) out.pixel(x0 + x, y)[c] = c < p.channels() ? p.pixel(x, y)[c] : 1.0f;
-        x0 += p.width() + gap;
-    }
-    return out;
-}
-
 struct View7 {
     glm::dmat4 vp{1.0};
     glm::vec3 eye{0.0f};

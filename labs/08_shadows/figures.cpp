@@ -16,23 +16,6 @@ namespace {
 using namespace rasterlab;
 using namespace rasterlab::lab8;
 
-ImageF hstack(const std::vector<ImageF>& panels, int gap = 6) {
-    int w = 0, h = 0;
-    for (const ImageF& p : panels) {
-        w += p.width() + (w > 0 ? gap : 0);
-        h = std::max(h, p.height());
-    }
-    ImageF out(w, h, 4, 1.0f);
-    int x0 = 0;
-    for (const ImageF& p : panels) {
-        for (int y = 0; y < p.height(); ++y)
-            for (int x = 0; x < p.width(); ++x)
-                for (int c = 0; c < 4; ++c) out.pixel(x0 + x, y)[c] = c < p.channels() ? p.pixel(x, y)[c] : 1.0f;
-        x0 += p.width() + gap;
-    }
-    return out;
-}
-
 // A crop (x0, y0, w, h) enlarged `zoom` times (nearest).
 ImageF zoom(const ImageF& img, int x0, int y0, int w, int h, int z) {
     ImageF out(w * z, h * z, 4, 1.0f);

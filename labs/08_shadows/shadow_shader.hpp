@@ -138,23 +138,32 @@ inline lab6::Color shadowed_blinn_phong(const lab6::Surface& s, const lab6::Vec3
     return L;
 }
 
-// lab6::fragment_shader with shadows, for the phong and flat frequencies
-// (flat: the shading point is the centroid, as fragment_shader's). Gouraud
-// mixes the lights at the vertices, before any shadow is known:
-// InputError("shadows", …).
-inline lab6::Color shadowed_fragment(const lab6::FragmentIn& in, const lab6::Uniforms& u, const ShadowSet& shadows) {
+// The shading point and normal of a fragment, as lab6::fragment_shader builds
+// them: flat → the triangle's centroid and face normal; phong → the
+// interpolated world position and normal; then the side facing the eye
+// (lab6::shading_normal). Gouraud has no per-fragment surface.
+inline lab6::Surface fragment_surface(const lab6::FragmentIn& in, lab6::ShadingFrequency frequency, bool double_sided) {
     lab6::Surface s;
-    if (u.frequency == lab6::ShadingFrequency::gouraud)
-        throw InputError("shadows", "Gouraud shading sums the lights at the vertices: use phong (or flat) with shadows");
-    if (u.frequency == lab6::ShadingFrequency::flat) {
+    if (frequency == lab6::ShadingFrequency::flat) {
         s.position = (in.v[0]->world + in.v[1]->world + in.v[2]->world) / 3.0f;
         s.normal = lab6::face_normal(in.v[0]->world, in.v[1]->world, in.v[2]->world);
     } else {
         s.position = in.bary.x * in.v[0]->world + in.bary.y * in.v[1]->world + in.bary.z * in.v[2]->world;
         s.normal = lab6::interpolate_normal(in.v[0]->normal, in.v[1]->normal, in.v[2]->normal, in.bary);
     }
-    s.normal = lab6::shading_normal(s.normal, in.front_facing, u.double_sided);
-    return shadowed_blinn_phong(s, u.eye, u.material, u.lights, u.ambient, shadows);
+    s.normal = lab6::shading_normal(s.normal, in.front_facing, double_sided);
+    return s;
+}
+
+// lab6::fragment_shader with shadows, for the phong and flat frequencies
+// (flat: the shading point is the centroid, as fragment_shader's). Gouraud
+// mixes the lights at the vertices, before any shadow is known:
+// InputError("shadows", …).
+inline lab6::Color shadowed_fragment(const lab6::FragmentIn& in, const lab6::Uniforms& u, const ShadowSet& shadows) {
+    if (u.frequency == lab6::ShadingFrequency::gouraud)
+        throw InputError("shadows", "Gouraud shading sums the lights at the vertices: use phong (or flat) with shadows");
+    return shadowed_blinn_phong(fragment_surface(in, u.frequency, u.double_sided), u.eye, u.material, u.lights, u.ambient,
+                                shadows);
 }
 
 // lab6::BlinnPhongShader<F> (shade_draw.hpp) with shadows: a Shader of Lab 4's

@@ -101,16 +101,7 @@ struct SceneShader {
                 m.k_d = d.m0.k_d + t * (m1.k_d - d.m0.k_d);
                 m.k_s = d.m0.k_s + t * (m1.k_s - d.m0.k_s);
             }
-            lab6::Surface s;
-            if (frequency == lab6::ShadingFrequency::flat) {
-                // As fragment_shader's flat: the face normal, at the centroid.
-                s.position = (in.v[0]->world + in.v[1]->world + in.v[2]->world) / 3.0f;
-                s.normal = lab6::face_normal(in.v[0]->world, in.v[1]->world, in.v[2]->world);
-            } else {
-                s.position = in.bary.x * in.v[0]->world + in.bary.y * in.v[1]->world + in.bary.z * in.v[2]->world;
-                s.normal = lab6::interpolate_normal(in.v[0]->normal, in.v[1]->normal, in.v[2]->normal, in.bary);
-            }
-            s.normal = lab6::shading_normal(s.normal, in.front_facing, u.double_sided);
+            lab6::Surface s = lab8::fragment_surface(in, frequency, u.double_sided);
             if (d.normal_map) {  // Phong only: the interpolated TBN frame, then the map's normal
                 const std::size_t b = 3 * static_cast<std::size_t>(f.primitive);
                 const std::span<const std::uint32_t> idx = f.call->indices;

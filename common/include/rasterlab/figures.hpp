@@ -16,7 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "rasterlab/image.hpp"
+
 namespace rasterlab {
+
+// Panels side by side, bottom-aligned, `gap` pixels of white between them, as one
+// RGBA image (missing channels of a panel read as 1).
+ImageF hstack(const std::vector<ImageF>& panels, int gap = 6);
 
 struct FigureContext {
     std::filesystem::path dir;  // out/figures/labNN, created before the call
