@@ -36,6 +36,9 @@
 //     RowTriangle begin_triangle(const FragmentIn& f) const;   // f: the triangle, at the tile's
 //                                                              //   origin pixel (f.x, f.y, f.position)
 //     void shade_row(const RowTriangle& t, int x0, int y, std::uint64_t bits, float* out) const;
+// and optionally, for all rows of a (triangle, tile) at once,
+//     void shade_rows(const RowTriangle& t, int x0, int y0, const std::uint64_t* rows, int h,
+//                     float* out, std::ptrdiff_t stride) const;   // row j: bits rows[j], out + j·stride
 // is handed whole tile rows instead of single fragments: for every set bit k of
 // `bits` it shades pixel (x0 + k, y) at (x0 + k, y) − (f.x, f.y) + f.position
 // and writes its RGBA at out + 4k (nothing else). begin_triangle runs once per
@@ -208,6 +211,21 @@ constexpr bool shader_uses_vertices() {
 }
 }  // namespace detail
 
+// A row shader on rows[0 … h−1] of a tile (row j = pixel row y0 + j), pixel
+// (x0 + k, y0 + j) to out + j·stride + 4k: the shader's shade_rows where it
+// has one (it packs the pixels of all rows into its lanes), else shade_row row
+// by row.
+template <class Shader, class RowTriangle>
+void shade_rows(const Shader& shader, const RowTriangle& rt, int x0, int y0, const std::uint64_t* rows, int h,
+                float* out, std::ptrdiff_t stride) {
+    if constexpr (requires { shader.shade_rows(rt, x0, y0, rows, h, out, stride); }) {
+        shader.shade_rows(rt, x0, y0, rows, h, out, stride);
+    } else {
+        for (int j = 0; j < h; ++j)
+            if (rows[j]) shader.shade_row(rt, x0, y0 + j, rows[j], out + j * stride);
+    }
+}
+
 template <class Depth = NoDepth, class Shader = FlatShader>
 class SampleRenderer {
 public:
@@ -298,6 +316,7 @@ private:
         std::array<CoverageMask, kMaxSamples> mask;
         std::array<std::uint64_t, kTileSize> any{}, touched{};
         std::vector<glm::vec4> buffer;  // [pixel of the tile][sample]
+        std::vector<float> rgba;         // a packed row shader's tile of RGBA (MSAA, per-pixel shading)
         long long fragments = 0, samples = 0, invocations = 0;
     };
 
@@ -363,9 +382,11 @@ private:
                 const auto rt = shader_->begin_triangle(
                     fragment(i, tile.x0, tile.y0, per_sample ? 0 : -1,
                              per_sample ? at_sample(tile.x0, tile.y0, off) : centre(tile.x0, tile.y0)));
-                for (int j = 0, h = tile.height(); j < h; ++j)
-                    if (const std::uint64_t b = m.rows[static_cast<std::size_t>(j)])
-                        shader_->shade_row(rt, tile.x0, tile.y0 + j, b, color.pixel(tile.x0, tile.y0 + j));
+                const PixelRect& box = front_.box(i);
+                const int j0 = std::max(box.y0, tile.y0) - tile.y0, j1 = std::min(box.y1, tile.y1) - tile.y0;
+                if (j1 > j0)
+                    shade_rows(*shader_, rt, tile.x0, tile.y0 + j0, m.rows.data() + j0, j1 - j0,
+                                    color.pixel(tile.x0, tile.y0 + j0), 4 * static_cast<std::ptrdiff_t>(color.width()));
             } else {
                 const int sample = opt_.rate == ShadingRate::per_sample ? 0 : -1;
                 for_bits(tile, m.rows.data(), [&](int x, int y) {
@@ -448,11 +469,14 @@ private:
             if constexpr (kRows) {
                 if (per_pixel) {
                     const auto rt = shader_->begin_triangle(fragment(i, tile.x0, tile.y0, -1, centre(tile.x0, tile.y0)));
-                    alignas(16) float row[4 * kTileSize];
+                    // The tile's RGBA first (packed across rows where the shader can), then the samples.
+                    constexpr std::ptrdiff_t stride = 4 * kTileSize;
+                    s.rgba.resize(static_cast<std::size_t>(stride) * kTileSize);
+                    shade_rows(*shader_, rt, tile.x0, tile.y0, s.any.data(), h, s.rgba.data(), stride);
                     for (int j = 0; j < h; ++j) {
                         const std::uint64_t a = s.any[static_cast<std::size_t>(j)];
                         if (!a) continue;
-                        shader_->shade_row(rt, tile.x0, tile.y0 + j, a, row);
+                        const float* row = s.rgba.data() + j * stride;
                         for (std::uint64_t b = a; b; b &= b - 1) {
                             const int bit = std::countr_zero(b);
                             glm::vec4 c;

@@ -203,6 +203,28 @@ public:
         fast_detail::w4::blinn_phong_row(d, t, tone_, albedo_, x0, y, bits, out);
     }
 
+    // The set bits of rows[0 … h−1] (row j = pixel row y0 + j), pixel (x0 + k, y0 + j)
+    // written to out + j·stride + 4k (lab4::SampleRenderer's packed row shaders):
+    // the covered pixels of all rows packed into the lanes, so a small
+    // triangle costs one pass per 8 (or 4) pixels, not one per row; the same
+    // bits as shade_row, pixel by pixel (tests/lab06/fast_blinn_phong.cpp).
+    void shade_rows(const RowTriangle& t, int x0, int y0, const std::uint64_t* rows, int h, float* out,
+                    std::ptrdiff_t stride) const {
+        const Draw& d = *static_cast<const Draw*>(t.draw);
+        if (!d.lit) {
+            for (int j = 0; j < h; ++j) shade_row(t, x0, y0 + j, rows[j], out + j * stride);
+            return;
+        }
+#if RASTERLAB_HAVE_AVX2_LANES
+        if constexpr (kWide) {
+            if (avx2_) {
+                fast_detail::w8::blinn_phong_rows(d, t, tone_, albedo_, x0, y0, rows, h, out, stride);
+                return;
+            }
+        }
+#endif
+        fast_detail::w4::blinn_phong_rows(d, t, tone_, albedo_, x0, y0, rows, h, out, stride);
+    }
     // Whether shade_row runs 8 lanes (AVX2). On by default where
     // lanes8::available() and the Albedo has an 8-lane lookup (`wide`);
     // use_avx2(false) forces the 4-lane SSE2 path (tests compare the two).

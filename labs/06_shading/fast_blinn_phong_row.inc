@@ -45,68 +45,137 @@ inline void store_rgba(F r, F g, F b, unsigned mk, float* out) {
 #endif
 }
 
+// Stores RGBA (alpha 1) of lanes 0 … n−1 to dst[0 … n−1] (any addresses).
+inline void store_rgba_lanes(F r, F g, F b, int n, float* const* dst) {
+#if RASTERLAB_LANES == 8
+    const __m256 R = reinterpret_cast<__m256>(r), G = reinterpret_cast<__m256>(g), B = reinterpret_cast<__m256>(b);
+    const __m256 A = _mm256_set1_ps(1.0f);
+    const __m256 t0 = _mm256_unpacklo_ps(R, G), t1 = _mm256_unpackhi_ps(R, G);
+    const __m256 t2 = _mm256_unpacklo_ps(B, A), t3 = _mm256_unpackhi_ps(B, A);
+    const __m256 p[4] = {_mm256_shuffle_ps(t0, t2, 0x44), _mm256_shuffle_ps(t0, t2, 0xee),
+                         _mm256_shuffle_ps(t1, t3, 0x44), _mm256_shuffle_ps(t1, t3, 0xee)};  // lanes j | j + 4
+    for (int j = 0; j < 4 && j < n; ++j) _mm_storeu_ps(dst[j], _mm256_castps256_ps128(p[j]));
+    for (int j = 4; j < n; ++j) _mm_storeu_ps(dst[j], _mm256_extractf128_ps(p[j - 4], 1));
+#elif defined(__SSE2__)
+    __m128 R = reinterpret_cast<__m128>(r), G = reinterpret_cast<__m128>(g), B = reinterpret_cast<__m128>(b);
+    __m128 A = _mm_set1_ps(1.0f);
+    _MM_TRANSPOSE4_PS(R, G, B, A);
+    const __m128 p[4] = {R, G, B, A};
+    for (int j = 0; j < n; ++j) _mm_storeu_ps(dst[j], p[j]);
+#else
+    for (int j = 0; j < n; ++j) {
+        dst[j][0] = r[j];
+        dst[j][1] = g[j];
+        dst[j][2] = b[j];
+        dst[j][3] = 1.0f;
+    }
+#endif
+}
+
+// The displayed RGB of kLanes pixels at offsets (fx, fy) from the triangle's
+// origin pixel, each lane its own pixel (any rows). Every plane is evaluated
+// as (v + b·fy) + a·fx, the order of the row loop before (so the same bits).
+template <class Albedo, class RowTriangle>
+inline V3 blinn_phong_lanes(const Draw& d, const RowTriangle& t, ToneMap tone, const Albedo& albedo, F fx, F fy) {
+    auto at = [fx, fy](const lab4::Plane& p) { return (splat(p.v) + splat(p.b) * fy) + splat(p.a) * fx; };
+    const F D = at(t.D);
+    const F inv_D = vrcp(D);
+    const V3 P{at(t.P[0]) * inv_D, at(t.P[1]) * inv_D, at(t.P[2]) * inv_D};
+    const V3 n = normalize_or_zero(V3{at(t.N[0]), at(t.N[1]), at(t.N[2])} * splat(t.flip));
+    V3 kd{splat(d.k_d.x), splat(d.k_d.y), splat(d.k_d.z)};
+    if constexpr (Albedo::enabled) {
+        V3 a;
+#if RASTERLAB_LANES == 8
+        albedo.lookup8(t.tex, fx, fy, D, inv_D, a);
+#else
+        albedo.lookup(t.tex, fx, fy, D, inv_D, a);
+#endif
+        kd = V3{kd.x * a.x, kd.y * a.y, kd.z * a.z};
+    }
+    const V3 v = normalize_or_zero(V3{splat(d.eye.x), splat(d.eye.y), splat(d.eye.z)} - P);
+    V3 L{splat(d.base.x), splat(d.base.y), splat(d.base.z)};
+    for (const Light1& li : d.lights) {
+        V3 l;
+        V3 E{splat(li.E.x), splat(li.E.y), splat(li.E.z)};
+        if (li.directional) {
+            l = V3{splat(li.l.x), splat(li.l.y), splat(li.l.z)};
+        } else {
+            const V3 dl = V3{splat(li.position.x), splat(li.position.y), splat(li.position.z)} - P;
+            const F r2 = dot(dl, dl);
+            const F rinv = vrsqrt(r2);
+            const auto has = r2 > 0.0f;
+            l = dl * (has ? rinv : splat(0.0f));
+            const F r = r2 * rinv;
+            // 1/max(r, kMinLightDistance)²
+            F att = has ? (r < kMinLightDistance ? splat(1.0f / (kMinLightDistance * kMinLightDistance))
+                                                 : rinv * rinv)
+                        : splat(0.0f);
+            if (std::isfinite(li.range)) {
+                const F q = r * (1.0f / li.range), q2 = q * q;
+                att *= vmin(vmax(1.0f - q2 * q2, splat(0.0f)), splat(1.0f));
+            }
+            E = E * att;
+        }
+        const F diff = vmax(dot(n, l), splat(0.0f));
+        const V3 h = normalize_or_zero(v + l, 1e-12f);
+        const F c = dot(n, h);
+        const F spec = d.p_int ? clamped_power_int(c, static_cast<unsigned>(d.p)) : clamped_power(c, d.p);
+        L.x += E.x * (kd.x * diff + d.k_s.x * spec);
+        L.y += E.y * (kd.y * diff + d.k_s.y * spec);
+        L.z += E.z * (kd.z * diff + d.k_s.z * spec);
+    }
+    return V3{display(L.x, tone), display(L.y, tone), display(L.z, tone)};
+}
+
 // Shades the set bits of one tile row (lab4::SampleRenderer's row shaders).
 template <class Albedo, class RowTriangle>
 void blinn_phong_row(const Draw& d, const RowTriangle& t, ToneMap tone, const Albedo& albedo, int x0, int y,
                      std::uint64_t bits, float* out) {
-    const float fy = static_cast<float>(y - t.y0);
-    auto row = [fy](const lab4::Plane& p) { return p.v + p.b * fy; };
-    const float D0 = row(t.D), P0[3] = {row(t.P[0]), row(t.P[1]), row(t.P[2])},
-                N0[3] = {row(t.N[0]), row(t.N[1]), row(t.N[2])};
+    const F fy = splat(static_cast<float>(y - t.y0));
     const F step = ramp();
     const int first = std::countr_zero(bits), last = 63 - std::countl_zero(bits);
     for (int k = first; k <= last; k += kLanes) {
         const unsigned mk = static_cast<unsigned>(bits >> k) & ((1u << kLanes) - 1u);
         if (!mk) continue;
         const F fx = splat(static_cast<float>(x0 + k - t.x0)) + step;
-        const F D = D0 + t.D.a * fx;
-        const F inv_D = vrcp(D);
-        const V3 P{(P0[0] + t.P[0].a * fx) * inv_D, (P0[1] + t.P[1].a * fx) * inv_D,
-                   (P0[2] + t.P[2].a * fx) * inv_D};
-        const V3 n = normalize_or_zero(
-            V3{N0[0] + t.N[0].a * fx, N0[1] + t.N[1].a * fx, N0[2] + t.N[2].a * fx} * splat(t.flip));
-        V3 kd{splat(d.k_d.x), splat(d.k_d.y), splat(d.k_d.z)};
-        if constexpr (Albedo::enabled) {
-            V3 a;
-#if RASTERLAB_LANES == 8
-            albedo.lookup8(t.tex, fx, splat(fy), D, inv_D, a);
-#else
-            albedo.lookup(t.tex, fx, splat(fy), D, inv_D, a);
-#endif
-            kd = V3{kd.x * a.x, kd.y * a.y, kd.z * a.z};
-        }
-        const V3 v = normalize_or_zero(V3{splat(d.eye.x), splat(d.eye.y), splat(d.eye.z)} - P);
-        V3 L{splat(d.base.x), splat(d.base.y), splat(d.base.z)};
-        for (const Light1& li : d.lights) {
-            V3 l;
-            V3 E{splat(li.E.x), splat(li.E.y), splat(li.E.z)};
-            if (li.directional) {
-                l = V3{splat(li.l.x), splat(li.l.y), splat(li.l.z)};
-            } else {
-                const V3 dl = V3{splat(li.position.x), splat(li.position.y), splat(li.position.z)} - P;
-                const F r2 = dot(dl, dl);
-                const F rinv = vrsqrt(r2);
-                const auto has = r2 > 0.0f;
-                l = dl * (has ? rinv : splat(0.0f));
-                const F r = r2 * rinv;
-                // 1/max(r, kMinLightDistance)²
-                F att = has ? (r < kMinLightDistance ? splat(1.0f / (kMinLightDistance * kMinLightDistance))
-                                                     : rinv * rinv)
-                            : splat(0.0f);
-                if (std::isfinite(li.range)) {
-                    const F q = r * (1.0f / li.range), q2 = q * q;
-                    att *= vmin(vmax(1.0f - q2 * q2, splat(0.0f)), splat(1.0f));
-                }
-                E = E * att;
-            }
-            const F diff = vmax(dot(n, l), splat(0.0f));
-            const V3 h = normalize_or_zero(v + l, 1e-12f);
-            const F c = dot(n, h);
-            const F spec = d.p_int ? clamped_power_int(c, static_cast<unsigned>(d.p)) : clamped_power(c, d.p);
-            L.x += E.x * (kd.x * diff + d.k_s.x * spec);
-            L.y += E.y * (kd.y * diff + d.k_s.y * spec);
-            L.z += E.z * (kd.z * diff + d.k_s.z * spec);
-        }
-        store_rgba(display(L.x, tone), display(L.y, tone), display(L.z, tone), mk, out + 4 * k);
+        const V3 c = blinn_phong_lanes(d, t, tone, albedo, fx, fy);
+        store_rgba(c.x, c.y, c.z, mk, out + 4 * k);
     }
+}
+
+// Shades the set bits of rows[0 … h−1] (row j is pixel row y0 + j; bit k is
+// pixel x0 + k), PACKED: the covered pixels of all rows, kLanes at a time,
+// whatever row each is in, so a triangle a few pixels wide fills the lanes
+// (one pass per kLanes pixels, not one per row). Pixel (x0 + k, y0 + j)'s RGBA
+// goes to out + j·stride + 4k. The same bits as blinn_phong_row, pixel by pixel.
+template <class Albedo, class RowTriangle>
+void blinn_phong_rows(const Draw& d, const RowTriangle& t, ToneMap tone, const Albedo& albedo, int x0, int y0,
+                      const std::uint64_t* rows, int h, float* out, std::ptrdiff_t stride) {
+    alignas(32) std::int32_t xs[kLanes], ys[kLanes];
+    float* dst[kLanes];
+    int n = 0;
+    auto flush = [&] {
+        for (int k = n; k < kLanes; ++k) {  // idle lanes repeat the last pixel (finite values, not stored)
+            xs[k] = xs[n - 1];
+            ys[k] = ys[n - 1];
+        }
+        I xi, yi;
+        std::memcpy(&xi, xs, sizeof xi);
+        std::memcpy(&yi, ys, sizeof yi);
+        const V3 c = blinn_phong_lanes(d, t, tone, albedo, to_float(xi), to_float(yi));
+        store_rgba_lanes(c.x, c.y, c.z, n, dst);
+        n = 0;
+    };
+    for (int j = 0; j < h; ++j) {
+        const std::int32_t fy = y0 + j - t.y0;
+        float* row = out + j * stride;
+        for (std::uint64_t b = rows[j]; b; b &= b - 1) {
+            const int k = std::countr_zero(b);
+            xs[n] = x0 + k - t.x0;
+            ys[n] = fy;
+            dst[n] = row + 4 * k;
+            if (++n == kLanes) flush();
+        }
+    }
+    if (n) flush();
 }

@@ -65,6 +65,20 @@ inline F vfloor(F x) {
 inline I to_int(F x) { return __builtin_convertvector(x, I); }  // truncates
 inline F to_float(I x) { return __builtin_convertvector(x, F); }
 inline I vmin(I a, I b) { return a < b ? a : b; }
+// Whether any / every lane of a comparison mask (−1 or 0 per lane) is set.
+inline int mask_bits(I m) {
+#if RASTERLAB_LANES == 8
+    return _mm256_movemask_ps(reinterpret_cast<__m256>(m));
+#elif defined(__SSE2__)
+    return _mm_movemask_ps(reinterpret_cast<__m128>(m));
+#else
+    int b = 0;
+    for (int k = 0; k < kLanes; ++k) b |= (m[k] != 0 ? 1 : 0) << k;
+    return b;
+#endif
+}
+inline bool any_lane(I m) { return mask_bits(m) != 0; }
+inline bool all_lanes(I m) { return mask_bits(m) == (1 << kLanes) - 1; }
 
 // A 3-vector of lanes.
 struct V3 {

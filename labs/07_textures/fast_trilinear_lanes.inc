@@ -9,18 +9,16 @@ inline I splat_int(std::int32_t x) { return x - I{}; }
 
 // Bilinear RGB in level L[j] at wrapped (fu, fv) ∈ [0, 1), lane by lane.
 inline V3 bilinear(const Rgba8MipChain& c, I L, F fu, F fv) {
+    const bool same = all_lanes(L == L[0]);
     const Rgba8MipChain::Level* lv[kLanes];
-    bool same = true;
-    for (int k = 0; k < kLanes; ++k) {
-        lv[k] = &c.level(L[k]);
-        same = same && lv[k] == lv[0];
-    }
     I wi, hi;
     if (same) {
+        lv[0] = &c.level(L[0]);
         wi = splat_int(lv[0]->width);
         hi = splat_int(lv[0]->height);
     } else {
         for (int k = 0; k < kLanes; ++k) {
+            lv[k] = &c.level(L[k]);
             wi[k] = lv[k]->width;
             hi[k] = lv[k]->height;
         }
@@ -88,9 +86,7 @@ inline void trilinear(const Rgba8MipChain& c, F u, F v, F lambda, V3& out) {
     v = (v > -16777216.0f) & (v < 16777216.0f) ? v : splat(0.0f);
     const F fu = u - vfloor(u), fv = v - vfloor(v);
     out = bilinear(c, d0, fu, fv);
-    bool any = false;
-    for (int k = 0; k < kLanes; ++k) any = any || f[k] > 0.0f;
-    if (any) {  // where f = 0 the blend below gives out exactly, so skipping it changes no lane
+    if (any_lane(f > 0.0f)) {  // where f = 0 the blend below gives out exactly, so skipping it changes no lane
         const V3 c1 = bilinear(c, vmin(d0 + 1, splat_int(top)), fu, fv);
         out = V3{out.x + f * (c1.x - out.x), out.y + f * (c1.y - out.y), out.z + f * (c1.z - out.z)};
     }

@@ -100,6 +100,46 @@ public:
             lit_->shade_row(t.lit, x0, y, bits, out);
             return;
         }
+        std::uint64_t lit = 0, dark = 0;
+        classify_row(t, x0, y, bits, out, lit, dark);
+        if (lit) lit_->shade_row(t.lit, x0, y, lit, out);
+        if (dark) unlit_->shade_row(t.unlit, x0, y, dark, out);
+    }
+
+    // All rows of a (triangle, tile) (lab4::SampleRenderer's packed row
+    // shaders): the rows classified first, then the lit pixels of all rows
+    // shaded in one packed call, and the dark ones in another.
+    void shade_rows(const RowTriangle& t, int x0, int y0, const std::uint64_t* rows, int h, float* out,
+                    std::ptrdiff_t stride) const {
+        if (!t.shaded) {
+            lab4::shade_rows(*lit_, t.lit, x0, y0, rows, h, out, stride);
+            return;
+        }
+        std::uint64_t lit[kTileSize], dark[kTileSize];
+        bool any_dark = false;
+        for (int j = 0; j < h; ++j) {
+            lit[j] = dark[j] = 0;
+            if (rows[j]) classify_row(t, x0, y0 + j, rows[j], out + j * stride, lit[j], dark[j]);
+            any_dark = any_dark || dark[j];
+        }
+        lab4::shade_rows(*lit_, t.lit, x0, y0, lit, h, out, stride);
+        if (any_dark) lab4::shade_rows(*unlit_, t.unlit, x0, y0, dark, h, out, stride);
+    }
+
+    glm::vec4 shade(const lab4::FragmentIn& f) const {
+        const RowTriangle t = begin_triangle(f);
+        alignas(16) float px[4];
+        shade_row(t, f.x, f.y, 1, px);
+        return {px[0], px[1], px[2], px[3]};
+    }
+
+private:
+    // The visibility of the set bits of one row: fully lit pixels → `lit`, fully
+    // shadowed → `dark` (both shaded later by the caller), partly lit (PCF)
+    // shaded and mixed here into out + 4k. Sets up t.unlit on the first pixel
+    // that needs it.
+    void classify_row(const RowTriangle& t, int x0, int y, std::uint64_t bits, float* out, std::uint64_t& lit,
+                      std::uint64_t& dark) const {
         const ShadowMap& m = shadow_->maps[0];
         const float fy = static_cast<float>(y - t.y0);
         const float cx0 = t.C[0].v + t.C[0].b * fy, cy0 = t.C[1].v + t.C[1].b * fy, cz0 = t.C[2].v + t.C[2].b * fy,
@@ -107,7 +147,7 @@ public:
         const float W = static_cast<float>(m.width), H = static_cast<float>(m.height);
         const int r = (shadow_->pcf - 1) / 2;
         const float inv_taps = 1.0f / static_cast<float>(shadow_->pcf * shadow_->pcf);
-        std::uint64_t lit = 0, dark = 0, part = 0;
+        std::uint64_t part = 0;
         alignas(16) float vis[64];
         // Four pixels at a time (GCC vector extensions; the same operations per lane in
         // the same order as one pixel at a time, so the same bits), then the texel
@@ -155,8 +195,6 @@ public:
             t.unlit = unlit_->begin_triangle(t.f);
             t.unlit_ready = true;
         }
-        if (lit) lit_->shade_row(t.lit, x0, y, lit, out);
-        if (dark) unlit_->shade_row(t.unlit, x0, y, dark, out);
         if (part) {
             alignas(16) float a[4 * 64], u[4 * 64];
             lit_->shade_row(t.lit, x0, y, part, a);
@@ -168,14 +206,6 @@ public:
         }
     }
 
-    glm::vec4 shade(const lab4::FragmentIn& f) const {
-        const RowTriangle t = begin_triangle(f);
-        alignas(16) float px[4];
-        shade_row(t, f.x, f.y, 1, px);
-        return {px[0], px[1], px[2], px[3]};
-    }
-
-private:
     const Inner* lit_;
     const Inner* unlit_;
     const std::vector<lab6::LitDraw>* draws_;

@@ -1,3 +1,5 @@
+// Also: its packed rows (shade_rows: the pixels of all rows of a triangle in
+// a tile packed into the lanes) give the same bits as row by row.
 // The fast Blinn-Phong row shader's two widths (labs/06_shading/fast_lanes.hpp:
 // 8 lanes with AVX2, 4 with SSE2) give the same picture BIT FOR BIT: the same
 // operations per lane in the same order, no FMA. Renderer glue for ./lab bench,
@@ -10,6 +12,7 @@
 #include "06_shading/fast_blinn_phong.hpp"
 #include "lab06_util.hpp"
 #include "rasterlab/procedural.hpp"
+#include "support/row_by_row.hpp"
 
 using namespace lab6test;
 
@@ -39,9 +42,11 @@ bool same_bits(const ImageF& a, const ImageF& b) {
 }
 }  // namespace
 
-TEST_CASE("lab6.fast.avx2_equals_sse2_bit_for_bit", "[lab06][points:0]") {
+TEST_CASE("lab6.fast.widths_and_packed_rows_bit_for_bit", "[lab06][points:0]") {
     const Mesh m = make_uv_sphere(40, 20, 1.0f, {0.0f, 1.0f, 0.0f});
     const Primitive& p = m.primitives[0];
+    static_assert(requires(const FastBlinnPhongShader<>& s) { s.shade_rows({}, 0, 0, nullptr, 0, nullptr, 0); },
+                  "the renderer takes the packed path");
     // Every branch of the kernel: point light with and without range, a
     // directional light, p a power of two (squarings), another integer
     // (square-and-multiply) and a fraction (std::pow), clamp and Reinhard,
@@ -90,6 +95,11 @@ TEST_CASE("lab6.fast.avx2_equals_sse2_bit_for_bit", "[lab06][points:0]") {
             INFO("p " << c.p << ", samples " << o->pattern.count << ", shaded pixels " << shaded);
             CHECK(shaded > 3000);  // the sphere is there
             CHECK(same_bits(a, b));
+            // Packed rows against one row at a time, at both widths.
+            const ImageF rows_narrow = draw_sphere(rasterlab::testing::RowByRow<FastBlinnPhongShader<>>{&narrow}, *o, 1);
+            const ImageF rows_wide = draw_sphere(rasterlab::testing::RowByRow<FastBlinnPhongShader<>>{&wide}, *o, 2);
+            CHECK(same_bits(a, rows_narrow));
+            CHECK(same_bits(b, rows_wide));
         }
     }
 }

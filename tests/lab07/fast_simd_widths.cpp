@@ -2,7 +2,9 @@
 // 8 lanes with AVX2 and gathers, 4 with SSE2) gives the same picture BIT FOR BIT
 // through lab6::FastBlinnPhongShader. Renderer glue for ./lab bench, not a
 // student task: 0 points. Expected values: the 4-lane path (its agreement with
-// the lesson's reference is fast_trilinear.cpp's business).
+// the lesson's reference is fast_trilinear.cpp's business). Also: the packed
+// rows (shade_rows: the pixels of all rows of a triangle in a tile packed into
+// the lanes) give the same bits as one row at a time, at both widths.
 #include <catch2/catch.hpp>
 
 #include <cstring>
@@ -10,11 +12,12 @@
 #include "06_shading/fast_blinn_phong.hpp"
 #include "07_textures/fast_trilinear.hpp"
 #include "lab07_util.hpp"
+#include "support/row_by_row.hpp"
 
 using namespace rasterlab;
 using namespace rasterlab::lab7;
 
-TEST_CASE("lab7.fast.avx2_equals_sse2_bit_for_bit", "[lab07][points:0]") {
+TEST_CASE("lab7.fast.widths_and_packed_rows_bit_for_bit", "[lab07][points:0]") {
     // A tilted plane running toward the horizon (every mip level, level
     // changes inside 8-pixel groups) and repeat far outside [0, 1].
     Image8 level0(64, 64, 4);
@@ -62,8 +65,8 @@ TEST_CASE("lab7.fast.avx2_equals_sse2_bit_for_bit", "[lab07][points:0]") {
     REQUIRE(wide.use_avx2());
     lab4::SampleOptions o;
     o.cull = CullMode::none;
-    auto draw = [&](const Shader& shader, int threads) {
-        lab4::SampleRenderer<lab4::NoDepth, Shader> r(threads);
+    auto draw = [&](const auto& shader, int threads) {
+        lab4::SampleRenderer<lab4::NoDepth, std::decay_t<decltype(shader)>> r(threads);
         Framebuffer fb(150, 110);
         fb.clear({0, 0, 0, 0});
         RunReport report;
@@ -77,4 +80,7 @@ TEST_CASE("lab7.fast.avx2_equals_sse2_bit_for_bit", "[lab07][points:0]") {
     CHECK(covered > 5000);  // the plane is there
     REQUIRE(a.size() == b.size());
     CHECK(std::memcmp(a.storage().data(), b.storage().data(), a.size() * sizeof(float)) == 0);
+    const ImageF c = draw(testing::RowByRow<Shader>{&narrow}, 1), d = draw(testing::RowByRow<Shader>{&wide}, 2);
+    CHECK(std::memcmp(a.storage().data(), c.storage().data(), a.size() * sizeof(float)) == 0);
+    CHECK(std::memcmp(b.storage().data(), d.storage().data(), b.size() * sizeof(float)) == 0);
 }

@@ -2,11 +2,14 @@
 // never the ambient or emissive part. Expected values: Lab 6's blinn_phong
 // with the shadowed light removed (the lesson's reference, independent of
 // Lab 8), and the reference shadowed shader for the fast row path.
+#include <cstring>
+
 #include "04_antialiasing/sample_draw.hpp"
 #include "05_visibility/renderer.hpp"
 #include "06_shading/fast_blinn_phong.hpp"
 #include "08_shadows/shadowed_rows.hpp"
 #include "lab08_util.hpp"
+#include "support/row_by_row.hpp"
 
 using namespace lab8test;
 
@@ -132,6 +135,15 @@ TEST_CASE("lab8.shading.fast_rows_match_reference", "[lab08][points:2]") {
         RunReport ta, tb;
         ra.render(draws, so, fa, ta, fast);
         rb.render(draws, so, fb, tb, ref);
+        {  // the packed rows (shade_rows) give the same bits as one row at a time
+            using Rows = rasterlab::testing::RowByRow<ShadowedRows<lab6::FastBlinnPhongShader<>>>;
+            Framebuffer fc(W, H);
+            fc.clear(glm::vec4(0, 0, 0, 1));
+            lab5::DepthRenderer<Rows> rc(2);
+            RunReport tc;
+            rc.render(draws, so, fc, tc, Rows{&fast});
+            CHECK(std::memcmp(fa.color().data(), fc.color().data(), fa.color().size() * sizeof(float)) == 0);
+        }
         long differ = 0, brighter = 0, shadowed = 0, covered = 0;
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) {
