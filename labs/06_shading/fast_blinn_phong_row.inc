@@ -151,28 +151,30 @@ void blinn_phong_row(const Draw& d, const RowTriangle& t, ToneMap tone, const Al
 template <class Albedo, class RowTriangle>
 void blinn_phong_rows(const Draw& d, const RowTriangle& t, ToneMap tone, const Albedo& albedo, int x0, int y0,
                       const std::uint64_t* rows, int h, float* out, std::ptrdiff_t stride) {
-    alignas(32) std::int32_t xs[kLanes], ys[kLanes];
+    // The lanes' offsets are built in registers (a lane written by a blend),
+    // not in memory: scalar stores read back as one vector would stall.
+    I lane;
+    for (int k = 0; k < kLanes; ++k) lane[k] = k;
+    I xs{}, ys{};
     float* dst[kLanes];
     int n = 0;
     auto flush = [&] {
-        for (int k = n; k < kLanes; ++k) {  // idle lanes repeat the last pixel (finite values, not stored)
-            xs[k] = xs[n - 1];
-            ys[k] = ys[n - 1];
-        }
-        I xi, yi;
-        std::memcpy(&xi, xs, sizeof xi);
-        std::memcpy(&yi, ys, sizeof yi);
-        const V3 c = blinn_phong_lanes(d, t, tone, albedo, to_float(xi), to_float(yi));
+        // idle lanes repeat the last pixel (finite values, not stored)
+        const auto idle = lane >= n;
+        xs = idle ? xs[n - 1] - I{} : xs;
+        ys = idle ? ys[n - 1] - I{} : ys;
+        const V3 c = blinn_phong_lanes(d, t, tone, albedo, to_float(xs), to_float(ys));
         store_rgba_lanes(c.x, c.y, c.z, n, dst);
         n = 0;
     };
     for (int j = 0; j < h; ++j) {
-        const std::int32_t fy = y0 + j - t.y0;
+        const I fy = (y0 + j - t.y0) - I{};
         float* row = out + j * stride;
         for (std::uint64_t b = rows[j]; b; b &= b - 1) {
             const int k = std::countr_zero(b);
-            xs[n] = x0 + k - t.x0;
-            ys[n] = fy;
+            const auto at = lane == n;
+            xs = at ? (x0 + k - t.x0) - I{} : xs;
+            ys = at ? fy : ys;
             dst[n] = row + 4 * k;
             if (++n == kLanes) flush();
         }
