@@ -8,7 +8,7 @@ namespace rasterlab {
 long long CoverageMask::count() const noexcept {
     long long n = 0;
     const int h = tile.height();
-    for (int j = 0; j < h; ++j) n += std::popcount(rows[static_cast<std::size_t>(j)]);
+    for (int j = 0; j < h; ++j) n += count_bits(rows[static_cast<std::size_t>(j)]);
     return n;
 }
 

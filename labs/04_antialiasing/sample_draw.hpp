@@ -451,7 +451,7 @@ private:
                 std::uint64_t a = 0;
                 for (int k = 0; k < S; ++k) a |= s.mask[static_cast<std::size_t>(k)].rows[static_cast<std::size_t>(j)];
                 s.any[static_cast<std::size_t>(j)] = a;
-                pixels += std::popcount(a);
+                pixels += count_bits(a);
                 // First touch of a pixel in this tile: its samples start as the framebuffer's colour.
                 const std::uint64_t fresh = a & ~s.touched[static_cast<std::size_t>(j)];
                 for (std::uint64_t b = fresh; b; b &= b - 1) {

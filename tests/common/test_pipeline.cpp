@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <bit>
 #include <atomic>
 #include <random>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include "rasterlab/error.hpp"
+#include "rasterlab/framebuffer.hpp"
 #include "rasterlab/pipeline.hpp"
 #include "rasterlab/procedural.hpp"
 
@@ -376,4 +378,19 @@ TEST_CASE("common.pipeline.render_plan.declared_shading", "[common]") {
     int none = 0;
     for (const auto& [what, why] : q.left_out) none += what == "vertex attributes";
     CHECK(none == 1);
+}
+
+TEST_CASE("common.pipeline.count_bits_equals_popcount", "[common]") {
+    // The inline bit count of mask rows against the standard library's.
+    std::uint64_t x = 0x9e3779b97f4a7c15ull;
+    CHECK(count_bits(0) == 0);
+    CHECK(count_bits(~std::uint64_t{0}) == 64);
+    for (int k = 0; k < 64; ++k) CHECK(count_bits(std::uint64_t{1} << k) == 1);
+    for (int i = 0; i < 10000; ++i) {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        const std::uint64_t m = i % 3 == 0 ? x & (x >> 5) : x;  // sparse and dense rows
+        REQUIRE(count_bits(m) == std::popcount(m));
+    }
 }

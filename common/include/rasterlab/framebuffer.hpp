@@ -36,6 +36,15 @@ inline PixelRect intersect(const PixelRect& a, const PixelRect& b) noexcept {
     return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
+// The number of set bits of a mask row, inline. (std::popcount in a build for
+// baseline x86-64, which has no POPCNT instruction, is a call into libgcc.)
+inline int count_bits(std::uint64_t x) noexcept {
+    x = x - ((x >> 1) & 0x5555555555555555ull);
+    x = (x & 0x3333333333333333ull) + ((x >> 2) & 0x3333333333333333ull);
+    x = (x + (x >> 4)) & 0x0f0f0f0f0f0f0f0full;
+    return static_cast<int>((x * 0x0101010101010101ull) >> 56);
+}
+
 // Coverage of one triangle within one tile. rows[j] describes pixel row
 // tile.y0 + j; bit i of it is pixel tile.x0 + i. Rows at or beyond
 // tile.height() are unused.
