@@ -446,8 +446,13 @@ private:
                 covered += n;
             }
             if (covered == 0) continue;
+            // Only the rows of the triangle's box can be covered (cover_sample
+            // leaves the others 0 in every sample's mask).
+            const PixelRect& box = front_.box(i);
+            const int j0 = std::max(box.y0, tile.y0) - tile.y0, j1 = std::min(box.y1, tile.y1) - tile.y0;
+            std::fill_n(s.any.begin(), h, std::uint64_t{0});
             long long pixels = 0;
-            for (int j = 0; j < h; ++j) {
+            for (int j = j0; j < j1; ++j) {
                 std::uint64_t a = 0;
                 for (int k = 0; k < S; ++k) a |= s.mask[static_cast<std::size_t>(k)].rows[static_cast<std::size_t>(j)];
                 s.any[static_cast<std::size_t>(j)] = a;
@@ -472,8 +477,9 @@ private:
                     // The tile's RGBA first (packed across rows where the shader can), then the samples.
                     constexpr std::ptrdiff_t stride = 4 * kTileSize;
                     s.rgba.resize(static_cast<std::size_t>(stride) * kTileSize);
-                    shade_rows(*shader_, rt, tile.x0, tile.y0, s.any.data(), h, s.rgba.data(), stride);
-                    for (int j = 0; j < h; ++j) {
+                    shade_rows(*shader_, rt, tile.x0, tile.y0 + j0, s.any.data() + j0, j1 - j0,
+                               s.rgba.data() + j0 * stride, stride);
+                    for (int j = j0; j < j1; ++j) {
                         const std::uint64_t a = s.any[static_cast<std::size_t>(j)];
                         if (!a) continue;
                         const float* row = s.rgba.data() + j * stride;
