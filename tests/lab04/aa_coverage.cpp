@@ -162,6 +162,25 @@ TEST_CASE("lab4.aa.resolve.average", "[lab04][points:1]") {
     }
     const std::vector<glm::vec4> three = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 1, 1, 1}};
     CHECK(resolve(three).x == static_cast<float>(1.0 / 3.0));
+    // The contract's arithmetic exactly (sum in double in index order, one
+    // division, one rounding to float) on values whose sums round, for the
+    // counts a renderer uses and odd ones.
+    std::uint32_t seed = 12345u;
+    auto next = [&seed] {
+        seed = seed * 1664525u + 1013904223u;
+        return static_cast<float>(seed >> 8) / 16777216.0f * 3.0f - 1.0f;
+    };
+    for (int n : {1, 2, 3, 4, 5, 8, 16}) {
+        for (int trial = 0; trial < 50; ++trial) {
+            std::vector<glm::vec4> v(static_cast<std::size_t>(n));
+            for (glm::vec4& c : v) c = {next(), next(), next(), next()};
+            double sum[4] = {0, 0, 0, 0};
+            for (const glm::vec4& c : v)
+                for (int ch = 0; ch < 4; ++ch) sum[ch] += c[ch];
+            const glm::vec4 got = resolve(v);
+            for (int ch = 0; ch < 4; ++ch) REQUIRE(got[ch] == static_cast<float>(sum[ch] / n));
+        }
+    }
 }
 
 TEST_CASE("lab4.aa.resolve.no_black_edge", "[lab04][points:4]") {
