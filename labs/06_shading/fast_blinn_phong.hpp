@@ -10,8 +10,10 @@
 //   per (triangle, tile)  begin_triangle: lab4::AttributePlanes — the planes of
 //                         1/w, P/w and N/w over the screen (attr/w and 1/w are
 //                         affine in screen space), in float about the tile origin;
-//   per tile row          each plane's value at the row start;
-//   per 8 (or 4) pixels   P = (P/w)/(1/w); n = normalize(N/w) (the division by
+//   per 8 (or 4) pixels   the covered pixels of all rows of the (triangle, tile)
+//                         packed into the lanes (shade_rows; shade_row takes one
+//                         row); each plane evaluated per lane at its pixel;
+//                         P = (P/w)/(1/w); n = normalize(N/w) (the division by
 //                         1/w does not change a direction); v, l, h normalized
 //                         with one 1/sqrt each; one light at a time inlined
 //                         (point or directional); max(0, n·h)^p by squaring when

@@ -74,7 +74,9 @@ inline void store_rgba_lanes(F r, F g, F b, int n, float* const* dst) {
 
 // The displayed RGB of kLanes pixels at offsets (fx, fy) from the triangle's
 // origin pixel, each lane its own pixel (any rows). Every plane is evaluated
-// as (v + b·fy) + a·fx, the order of the row loop before (so the same bits).
+// as (v + b·fy) + a·fx in every lane, so a pixel's value does not depend on
+// which lane, pass or row order computes it (blinn_phong_row and
+// blinn_phong_rows give the same bits).
 template <class Albedo, class RowTriangle>
 inline V3 blinn_phong_lanes(const Draw& d, const RowTriangle& t, ToneMap tone, const Albedo& albedo, F fx, F fy) {
     auto at = [fx, fy](const lab4::Plane& p) { return (splat(p.v) + splat(p.b) * fy) + splat(p.a) * fx; };
