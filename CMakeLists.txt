@@ -17,6 +17,14 @@ option(RASTERLAB_BUILD_TESTS "Build the Catch2 tests" ON)
 option(RASTERLAB_COMMON_TESTS "Build the tests of common/ and the tools (not lab tests)" ON)
 option(RASTERLAB_HIDDEN_TESTS "Compile tests/labNN/hidden/ when present" ON)
 option(RASTERLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# Compile-speed options for the student's lab libraries, set by the grader's private
+# trees (tests/grader/build.py); the release, debug, student and CI builds leave them
+# off. RASTERLAB_PCH: a precompiled header per student lab library (the headers its
+# reference bodies include). RASTERLAB_STUDENT_OPT: compile options appended to the
+# student lab libraries (the grader: -O1). RASTERLAB_LINKER: -fuse-ld= for every program.
+option(RASTERLAB_PCH "Precompiled headers for the student lab libraries" OFF)
+set(RASTERLAB_STUDENT_OPT "" CACHE STRING "Extra compile options of the student lab libraries (e.g. -O1)")
+set(RASTERLAB_LINKER "" CACHE STRING "Linker of every program (gold, lld; empty: the compiler's default)")
 
 # ccache, when installed, lets the reference, starter and grader builds share
 # every object whose flags are the same (all but the lab libraries).
@@ -30,6 +38,9 @@ add_compile_options(-ffp-contract=off)
 if(RASTERLAB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(RASTERLAB_LINKER)
+  add_link_options(-fuse-ld=${RASTERLAB_LINKER})
 endif()
 
 # Warnings: errors in trusted code (common/, solutions/, apps, tests); plain warnings

@@ -28,6 +28,59 @@ function(rasterlab_lab_is_student NUM OUT)
   set(${OUT} ${result} PARENT_SCOPE)
 endfunction()
 
+# RASTERLAB_PCH (the grader's trees): a precompiled header for the student library
+# TARGET of lab DIR. It holds the headers the reference bodies of the lab include
+# (solutions/DIR/*.cpp; in a student release, which has none, the lab's contract
+# header labs/NN_topic/topic.hpp), so parsing the headers (about half of a body's
+# compile time) is done once per tree, not once per submission. Only headers are
+# taken: .inc fragments (included inside functions) and intrinsics headers are not;
+# a quoted name must exist in labs/ or common/include. The PCH is force-included
+# first, so a body compiles as if it began with these includes (a missing #include
+# of one of them goes unnoticed; a macro defined before an #include cannot change a
+# header already included).
+function(rasterlab_lab_pch TARGET DIR)
+  if(RASTERLAB_HAVE_SOLUTIONS)
+    file(GLOB scan "${CMAKE_SOURCE_DIR}/solutions/${DIR}/*.cpp")
+  else()
+    string(REGEX REPLACE "^[0-9]+_" "" topic "${DIR}")
+    set(scan "")
+    if(EXISTS "${CMAKE_SOURCE_DIR}/labs/${DIR}/${topic}.hpp")
+      set(scan "${CMAKE_SOURCE_DIR}/labs/${DIR}/${topic}.hpp")
+    endif()
+  endif()
+  if(scan)
+    set_property(DIRECTORY "${CMAKE_SOURCE_DIR}" APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scan})
+  endif()
+  set(headers "")
+  foreach(f IN LISTS scan)
+    if(f MATCHES "\\.hpp$")
+      file(RELATIVE_PATH rel "${CMAKE_SOURCE_DIR}/labs" "${f}")
+      list(APPEND headers "<${rel}>")
+      continue()
+    endif()
+    file(STRINGS "${f}" lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]")
+    foreach(line IN LISTS lines)
+      if(NOT line MATCHES "#[ \t]*include[ \t]*([<\"])([^>\"]+)[>\"]")
+        continue()
+      endif()
+      set(quote "${CMAKE_MATCH_1}")
+      set(name "${CMAKE_MATCH_2}")
+      if(name MATCHES "\\.inc$" OR name MATCHES "intrin\\.h$")
+        continue()
+      endif()
+      if(quote STREQUAL "\"" AND NOT EXISTS "${CMAKE_SOURCE_DIR}/labs/${name}"
+         AND NOT EXISTS "${CMAKE_SOURCE_DIR}/common/include/${name}")
+        continue()
+      endif()
+      list(APPEND headers "<${name}>")
+    endforeach()
+  endforeach()
+  list(REMOVE_DUPLICATES headers)
+  if(headers)
+    target_precompile_headers(${TARGET} PRIVATE ${headers})
+  endif()
+endfunction()
+
 function(rasterlab_add_lab NUM TOPIC)
   cmake_parse_arguments(LAB "" "" "DEPENDS;LINK" ${ARGN})
   set(dir "${NUM}_${TOPIC}")
@@ -71,7 +124,13 @@ function(rasterlab_add_lab NUM TOPIC)
     target_link_libraries(lab${NUM} PUBLIC ${LAB_LINK})
   endif()
   if(student)
-    target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STUDENT_WARNINGS})
+    target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STUDENT_WARNINGS} ${RASTERLAB_STUDENT_OPT})
+    if(RASTERLAB_PCH)
+      rasterlab_lab_pch(lab${NUM} "${dir}")
+      # A new submission never hits ccache, and ccache cannot cache objects built with a
+      # PCH without sloppiness settings: it would only add its own preprocessing run.
+      set_target_properties(lab${NUM} PROPERTIES CXX_COMPILER_LAUNCHER "")
+    endif()
   else()
     target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STRICT_WARNINGS})
   endif()

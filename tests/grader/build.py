@@ -136,6 +136,24 @@ def first_errors(log: str, max_lines: int = 25) -> str:
     return "\n".join(keep[:max_lines])
 
 
+def fast_build_options() -> dict:
+    """CMake options of the grader's trees that only make the student's build faster
+    (see tests/grader/README.md, "Build speed"): a precompiled header per student lab
+    library, -O1 for the student lab libraries (results are the same: no fast-math,
+    -ffp-contract=off everywhere; the tests' time is mostly the tests' own code and
+    common/, at -O3) and gold for linking. RASTERLAB_GRADER_CMAKE="K=V;K=V"
+    overrides them (benchmarks: e.g. "RASTERLAB_PCH=OFF;RASTERLAB_STUDENT_OPT=")."""
+    opts = {"RASTERLAB_PCH": "ON", "RASTERLAB_STUDENT_OPT": "-O1",
+            "RASTERLAB_LINKER": "gold" if shutil.which("ld.gold") else ""}
+    for item in filter(None, os.environ.get("RASTERLAB_GRADER_CMAKE", "").split(";")):
+        k, _, v = item.partition("=")
+        if not re.fullmatch(r"RASTERLAB_(PCH|STUDENT_OPT|LINKER)", k.strip()):
+            raise SystemExit(f"grade: RASTERLAB_GRADER_CMAKE: {k!r} is not one of RASTERLAB_PCH, "
+                             "RASTERLAB_STUDENT_OPT, RASTERLAB_LINKER")
+        opts[k.strip()] = v.strip()
+    return opts
+
+
 class Tree:
     """One configured CMake tree for one variant (which labs come from the student).
 
@@ -195,6 +213,7 @@ class Tree:
             "RASTERLAB_SANITIZE": "OFF",
             "CMAKE_BUILD_TYPE": "Release",
             "RASTERLAB_DISCOVER_TESTS": "OFF",  # never run the student's program outside the sandbox
+            **fast_build_options(),
         }
         cache = os.path.join(self.dir, "CMakeCache.txt")
         if os.path.exists(cache):

@@ -88,13 +88,34 @@ class Journal:
                 except (ValueError, KeyError):
                     pass  # a line cut by the interruption
         self.f = open(path, "a", encoding="utf-8")
+        # Each entry is written and flushed at once (a killed grader loses nothing: the bytes
+        # are the kernel's); the fsync (~4 ms here) is done by a thread of its own, so the
+        # test slots do not wait for the disk: a power cut may lose the last fraction of a second.
+        self._dirty = threading.Event()
+        self._closing = False
+        self._syncer = threading.Thread(target=self._sync_loop, daemon=True)
+        self._syncer.start()
 
     def add(self, entry: dict) -> None:
         self.f.write(json.dumps(entry) + "\n")
         self.f.flush()
-        os.fsync(self.f.fileno())
+        self._dirty.set()
+
+    def _sync_loop(self) -> None:
+        while True:
+            self._dirty.wait()
+            if self._closing:
+                return
+            self._dirty.clear()
+            try:
+                os.fsync(self.f.fileno())
+            except (OSError, ValueError):
+                return
 
     def finish(self) -> None:
+        self._closing = True
+        self._dirty.set()
+        self._syncer.join()
         self.f.close()
         os.unlink(self.path)
 
@@ -223,7 +244,8 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
                     e["images"] = images
                     journal.add({"exe_sha": exe_sha[n], "name": t["name"], "result": e})
 
-        jobs_ = [S.Job((n, t, exe), exe, t["name"], R.Limits(timeout=t["timeout"] or limits_default))
+        jobs_ = [S.Job((n, t, exe), exe, t["name"], R.Limits(timeout=t["timeout"] or limits_default),
+                       estimate=ref_times.get(t["name"]))  # schedules the servers (session.run_all)
                  for n, t, exe in pending]
         if args.no_server:
             one_process_per_test(plan, jobs_, uids or slot_uids(max(1, njobs)), private, scratch_root,

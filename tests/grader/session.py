@@ -50,6 +50,11 @@ class Job:
     exe: str
     name: str
     limits: R.Limits
+    estimate: float | None = None  # expected run time (s): the reference's, when known
+
+
+UNKNOWN_ESTIMATE = 0.1  # s for a test without a reference time
+STARTUP_GUESS = 0.75    # s for a server start before one has been measured
 
 
 class Session:
@@ -308,7 +313,15 @@ def run_all(plan: R.SandboxPlan, jobs: list, uids: list, private_dir: str, scrat
     serving: dict = {e: 0 for e in remaining}
     stats = {"servers": 0, "restarts": 0, "startup_seconds": 0.0}
 
+    def work(e: str) -> float:
+        """The expected time of the tests of program e not yet taken."""
+        return sum(UNKNOWN_ESTIMATE if j.estimate is None else j.estimate for j in remaining[e])
+
     def pick(current: str | None):
+        """The next job for a worker that serves `current`: its own program's while there are
+        any; then a program nobody serves, the longest expected first (so the slots end
+        together); then help with a served one only when its expected remaining time is worth
+        a server start (a start costs ~0.5-1 s of CPU: OpenImageIO's ~260 shared libraries)."""
         with lock:
             if current and remaining.get(current):
                 return remaining[current].pop()
@@ -318,11 +331,13 @@ def run_all(plan: R.SandboxPlan, jobs: list, uids: list, private_dir: str, scrat
             if not left:
                 return None
             free = [e for e in left if serving[e] == 0]
-            if not free:  # help with another program only when it is worth a start-up
-                left = [e for e in left if len(remaining[e]) > 3]
+            if not free:
+                startup = (stats["startup_seconds"] / stats["servers"]) if stats["servers"] else STARTUP_GUESS
+                # helping halves (at best) what is left of e, and costs a start-up
+                left = [e for e in left if work(e) / (serving[e] + 1) > startup]
                 if not left:
                     return None
-            e = (free or sorted(left, key=lambda x: -len(remaining[x])))[0]
+            e = max(free or left, key=work)
             serving[e] += 1
             return remaining[e].pop()
 
