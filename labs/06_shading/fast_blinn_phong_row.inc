@@ -169,11 +169,22 @@ void blinn_phong_rows(const Draw& d, const RowTriangle& t, ToneMap tone, const A
         store_rgba_lanes(c.x, c.y, c.z, n, dst);
         n = 0;
     };
+    constexpr std::uint64_t full = (std::uint64_t{1} << kLanes) - 1u;
     for (int j = 0; j < h; ++j) {
         const I fy = (y0 + j - t.y0) - I{};
         float* row = out + j * stride;
-        for (std::uint64_t b = rows[j]; b; b &= b - 1) {
+        for (std::uint64_t b = rows[j]; b;) {
             const int k = std::countr_zero(b);
+            if (n == 0 && k <= 64 - kLanes && ((b >> k) & full) == full) {
+                // kLanes covered pixels in a row (the inside of a large triangle):
+                // the lanes straight from the row, one contiguous store.
+                const V3 c = blinn_phong_lanes(d, t, tone, albedo, to_float(((x0 + k - t.x0) - I{}) + lane),
+                                               to_float(fy));
+                store_rgba(c.x, c.y, c.z, static_cast<unsigned>(full), row + 4 * k);
+                b &= ~(full << k);
+                continue;
+            }
+            b &= b - 1;
             const auto at = lane == n;
             xs = at ? (x0 + k - t.x0) - I{} : xs;
             ys = at ? fy : ys;
