@@ -386,7 +386,7 @@ private:
                 const int j0 = std::max(box.y0, tile.y0) - tile.y0, j1 = std::min(box.y1, tile.y1) - tile.y0;
                 if (j1 > j0)
                     shade_rows(*shader_, rt, tile.x0, tile.y0 + j0, m.rows.data() + j0, j1 - j0,
-                                    color.pixel(tile.x0, tile.y0 + j0), 4 * static_cast<std::ptrdiff_t>(color.width()));
+                               color.pixel(tile.x0, tile.y0 + j0), 4 * static_cast<std::ptrdiff_t>(color.width()));
             } else {
                 const int sample = opt_.rate == ShadingRate::per_sample ? 0 : -1;
                 for_bits(tile, m.rows.data(), [&](int x, int y) {

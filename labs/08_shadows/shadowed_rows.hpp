@@ -18,8 +18,11 @@
 // NDC is (C/w)/(C_w/w): the eye's 1/w cancels and no division by it is needed
 // — the benchmark's "interpolated clip-space vector, divided per fragment".
 // Then T4's sc, the outside rule, the T6 single tap (or T7's k×k mean) in
-// float, and the row's bits are split: visibility 1 → lit.shade_row, 0 →
-// unlit.shade_row, in between → both, mixed as unlit + v·(lit − unlit).
+// float, and the row's bits are split: visibility 1 → lit, 0 → unlit, in
+// between → both, mixed as unlit + v·(lit − unlit). shade_rows classifies all
+// rows of the (triangle, tile) first and then hands the lit pixels of every row
+// to lit.shade_rows in one call and the shadowed ones to unlit.shade_rows (the
+// inner shader packs them into its lanes).
 //
 // Agreement with the reference (ShadowedBlinnPhongShader, shadow_shader.hpp):
 // with v ∈ {0, 1} each pixel is the inner shader's own value with or without
