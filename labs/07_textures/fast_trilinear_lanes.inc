@@ -7,6 +7,20 @@
 
 inline I splat_int(std::int32_t x) { return x - I{}; }
 
+// Byte shift / 8 of every texel (shift ∈ {0, 8, 16}) as an integer 0 … 255.
+#if RASTERLAB_LANES == 8
+// One byte shuffle instead of a shift and a mask: the same integer, so the same float.
+inline I byte_of(I t, int shift) {
+    const char c = static_cast<char>(shift / 8), z = static_cast<char>(0x80);
+    const __m256i sel = _mm256_setr_epi8(c, z, z, z, static_cast<char>(c + 4), z, z, z, static_cast<char>(c + 8), z, z,
+                                         z, static_cast<char>(c + 12), z, z, z, c, z, z, z, static_cast<char>(c + 4), z,
+                                         z, z, static_cast<char>(c + 8), z, z, z, static_cast<char>(c + 12), z, z, z);
+    return reinterpret_cast<I>(_mm256_shuffle_epi8(reinterpret_cast<__m256i>(t), sel));
+}
+#else
+inline I byte_of(I t, int shift) { return (t >> shift) & 0xff; }
+#endif
+
 // Bilinear RGB in level L[j] at wrapped (fu, fv) ∈ [0, 1), lane by lane.
 inline V3 bilinear(const Rgba8MipChain& c, I L, F fu, F fv) {
     const bool same = all_lanes(L == L[0]);
@@ -66,8 +80,8 @@ inline V3 bilinear(const Rgba8MipChain& c, I L, F fu, F fv) {
         }
     }
     auto channel = [&](int shift) {
-        const F c00 = to_float((t00 >> shift) & 0xff), c10 = to_float((t10 >> shift) & 0xff);
-        const F c01 = to_float((t01 >> shift) & 0xff), c11 = to_float((t11 >> shift) & 0xff);
+        const F c00 = to_float(byte_of(t00, shift)), c10 = to_float(byte_of(t10, shift));
+        const F c01 = to_float(byte_of(t01, shift)), c11 = to_float(byte_of(t11, shift));
         const F u0 = c00 + a * (c10 - c00), u1 = c01 + a * (c11 - c01);
         return (u0 + b * (u1 - u0)) * (1.0f / 255.0f);
     };

@@ -118,6 +118,8 @@ public:
             lab4::shade_rows(*lit_, t.lit, x0, y0, rows, h, out, stride);
             return;
         }
+        // Rows 0 … h−1 are set below and only those are read (zeroing all 64 per
+        // (triangle, tile) would cost more than the classification of a small triangle).
         std::uint64_t lit[kTileSize], dark[kTileSize];
         bool any_dark = false;
         for (int j = 0; j < h; ++j) {
@@ -125,8 +127,11 @@ public:
             if (rows[j]) classify_row(t, x0, y0 + j, rows[j], out + j * stride, lit[j], dark[j]);
             any_dark = any_dark || dark[j];
         }
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"  // GCC at -O1 cannot see that only rows < h are read
         lab4::shade_rows(*lit_, t.lit, x0, y0, lit, h, out, stride);
         if (any_dark) lab4::shade_rows(*unlit_, t.unlit, x0, y0, dark, h, out, stride);
+#pragma GCC diagnostic pop
     }
 
     glm::vec4 shade(const lab4::FragmentIn& f) const {
