@@ -226,6 +226,16 @@ void shade_rows(const Shader& shader, const RowTriangle& rt, int x0, int y0, con
     }
 }
 
+// One fragment through a row shader: its triangle set up at f and the single
+// pixel (f.x, f.y) shaded as a one-bit row (a row shader's shade()).
+template <class Shader>
+glm::vec4 shade_one_by_row(const Shader& shader, const FragmentIn& f) {
+    const auto t = shader.begin_triangle(f);
+    alignas(16) float px[4];
+    shader.shade_row(t, f.x, f.y, 1, px);
+    return {px[0], px[1], px[2], px[3]};
+}
+
 template <class Depth = NoDepth, class Shader = FlatShader>
 class SampleRenderer {
 public:

@@ -234,12 +234,7 @@ public:
     void use_avx2(bool on) noexcept { avx2_ = on && kWide && lanes8::available(); }
 
     // One fragment (the renderer calls it for per-sample shading with MSAA).
-    glm::vec4 shade(const lab4::FragmentIn& f) const {
-        const RowTriangle t = begin_triangle(f);
-        alignas(16) float px[4];
-        shade_row(t, f.x, f.y, 1, px);
-        return {px[0], px[1], px[2], px[3]};
-    }
+    glm::vec4 shade(const lab4::FragmentIn& f) const { return lab4::shade_one_by_row(*this, f); }
 
 private:
     using Light1 = fast_detail::Light1;

@@ -134,12 +134,7 @@ public:
 #pragma GCC diagnostic pop
     }
 
-    glm::vec4 shade(const lab4::FragmentIn& f) const {
-        const RowTriangle t = begin_triangle(f);
-        alignas(16) float px[4];
-        shade_row(t, f.x, f.y, 1, px);
-        return {px[0], px[1], px[2], px[3]};
-    }
+    glm::vec4 shade(const lab4::FragmentIn& f) const { return lab4::shade_one_by_row(*this, f); }
 
 private:
     // The visibility of the set bits of one row: fully lit pixels → `lit`, fully
