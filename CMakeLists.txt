@@ -25,6 +25,11 @@ option(RASTERLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(RASTERLAB_PCH "Precompiled headers for the student lab libraries" OFF)
 set(RASTERLAB_STUDENT_OPT "" CACHE STRING "Extra compile options of the student lab libraries (e.g. -O1)")
 set(RASTERLAB_LINKER "" CACHE STRING "Linker of every program (gold, lld; empty: the compiler's default)")
+# Each lab's test program is compiled as ONE translation unit (CMake's unity build):
+# its test files share their headers and, above all, their template instantiations
+# (the renderers, Catch2's matchers), which are otherwise compiled again in every
+# file at -O3. OFF compiles them file by file (quicker after editing a single test).
+option(RASTERLAB_UNITY_TESTS "Compile each lab's test files as one translation unit" ON)
 
 # ccache, when installed, lets the reference, starter and grader builds share
 # every object whose flags are the same (all but the lab libraries).

@@ -3,6 +3,10 @@
 # labelled with its lab ("lab01", "common", "tools").
 # main.cpp also holds the grader's test server (support/serve.cpp, see tests/grader/README.md).
 add_library(rasterlab_catch_main OBJECT main.cpp support/serve.cpp)
+# main.cpp is Catch2's whole implementation: -O1 compiles it in ~2/3 of the time of
+# -O3, and Catch's own code (command line, test selection, reporters) is not where
+# a test spends its time.
+set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -O1)
 target_include_directories(rasterlab_catch_main PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(rasterlab_catch_main PUBLIC Catch2::Catch2)
 
@@ -85,5 +89,8 @@ foreach(num IN LISTS lab_numbers)
   if(public_tests OR hidden_tests)
     rasterlab_add_test_exe(test_lab${num} lab${num} ${public_tests} ${hidden_tests})
     target_link_libraries(test_lab${num} PRIVATE lab${num})
+    if(RASTERLAB_UNITY_TESTS)  # one translation unit per lab (top CMakeLists.txt)
+      set_target_properties(test_lab${num} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    endif()
   endif()
 endforeach()

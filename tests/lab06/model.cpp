@@ -16,37 +16,37 @@ BlinnPhongMaterial hand_material() {
     return m;
 }
 const Surface kPoint{{0, 0, 0}, {0, 0, 1}};
-const glm::vec3 kEye(0, 0, 10);
+const glm::vec3 kHandEye(0, 0, 10);
 }  // namespace
 
 TEST_CASE("lab6.blinn_phong.sum_of_terms", "[lab06][points:4]") {
     const std::vector<PunctualLight> lights{point_light({3, 0, 4}, 50.0f)};
     // L_a = 0.1; L_d = 0.5 · 2 · 0.8 = 0.8; L_s = 0.25 · 2 · (3/√10)² = 0.25 · 2 · 0.9 = 0.45.
-    const glm::vec3 L = blinn_phong(kPoint, kEye, hand_material(), lights, glm::vec3(1.0f));
+    const glm::vec3 L = blinn_phong(kPoint, kHandEye, hand_material(), lights, glm::vec3(1.0f));
     CHECK(near(L, glm::vec3(1.35f), 2e-6f));
     // Without lights: ambient only (plus emissive).
     BlinnPhongMaterial m = hand_material();
     m.emissive = {0.0f, 0.0f, 0.5f};
-    CHECK(near(blinn_phong(kPoint, kEye, m, {}, glm::vec3(2.0f)), {0.2f, 0.2f, 0.7f}));
+    CHECK(near(blinn_phong(kPoint, kHandEye, m, {}, glm::vec3(2.0f)), {0.2f, 0.2f, 0.7f}));
     // Two lights add: the second, a 1-lux directional light straight down, gives
     // L_d = 0.5 · 1 · 1 and L_s = 0.25 · 1 · 1 (h = n).
     const std::vector<PunctualLight> two{point_light({3, 0, 4}, 50.0f), directional_light({0, 0, -1}, 1.0f)};
-    CHECK(near(blinn_phong(kPoint, kEye, hand_material(), two, glm::vec3(1.0f)), glm::vec3(2.1f), 3e-6f));
+    CHECK(near(blinn_phong(kPoint, kHandEye, hand_material(), two, glm::vec3(1.0f)), glm::vec3(2.1f), 3e-6f));
     // The colour of k_d and of the light multiply per channel: a red light on a
     // green diffuse surface gives no diffuse light (only the white specular).
     m = hand_material();
     m.k_d = {0.0f, 0.5f, 0.0f};
     const std::vector<PunctualLight> red{point_light({3, 0, 4}, 50.0f, {1, 0, 0})};
-    CHECK(near(blinn_phong(kPoint, kEye, m, red, glm::vec3(0.0f)), {0.45f, 0.0f, 0.0f}, 2e-6f));
+    CHECK(near(blinn_phong(kPoint, kHandEye, m, red, glm::vec3(0.0f)), {0.45f, 0.0f, 0.0f}, 2e-6f));
 }
 
 TEST_CASE("lab6.blinn_phong.original_phong_model", "[lab06][points:2]") {
     const std::vector<PunctualLight> lights{point_light({3, 0, 4}, 50.0f)};
     // r = (−0.6, 0, 0.8), r·v = 0.8, p = 2: L_s = 0.25 · 2 · 0.64 = 0.32; total 0.1 + 0.8 + 0.32.
-    CHECK(near(phong(kPoint, kEye, hand_material(), lights, glm::vec3(1.0f)), glm::vec3(1.22f), 2e-6f));
+    CHECK(near(phong(kPoint, kHandEye, hand_material(), lights, glm::vec3(1.0f)), glm::vec3(1.22f), 2e-6f));
     // Blinn-Phong's highlight is the larger one here (n·h = 0.949 > r·v = 0.8).
-    CHECK(blinn_phong(kPoint, kEye, hand_material(), lights, glm::vec3(1.0f)).x >
-          phong(kPoint, kEye, hand_material(), lights, glm::vec3(1.0f)).x);
+    CHECK(blinn_phong(kPoint, kHandEye, hand_material(), lights, glm::vec3(1.0f)).x >
+          phong(kPoint, kHandEye, hand_material(), lights, glm::vec3(1.0f)).x);
 }
 
 TEST_CASE("lab6.blinn_phong.eye_at_the_point", "[lab06][points:1][extreme]") {
@@ -57,7 +57,7 @@ TEST_CASE("lab6.blinn_phong.eye_at_the_point", "[lab06][points:1][extreme]") {
     // h = l: n·h = 0.8 → L_s = 0.25 · 2 · 0.64 = 0.32; total 0.1 + 0.8 + 0.32.
     CHECK(near(L, glm::vec3(1.22f), 2e-6f));
     // A zero normal: ambient only.
-    CHECK(near(blinn_phong({{0, 0, 0}, glm::vec3(0.0f)}, kEye, hand_material(), lights, glm::vec3(1.0f)),
+    CHECK(near(blinn_phong({{0, 0, 0}, glm::vec3(0.0f)}, kHandEye, hand_material(), lights, glm::vec3(1.0f)),
                glm::vec3(0.1f)));
 }
 
@@ -95,7 +95,7 @@ TEST_CASE("lab6.hdr.to_display", "[lab06][points:3][extreme]") {
         CHECK(to_display({-inf, -0.0f, 0.0f}, t) == glm::vec3(0.0f));
     }
     // The hand point of lab6.blinn_phong.sum_of_terms is HDR (1.35): displayed 1 or 1.35/2.35.
-    const glm::vec3 L = blinn_phong(kPoint, kEye, hand_material(), {point_light({3, 0, 4}, 50.0f)}, glm::vec3(1.0f));
+    const glm::vec3 L = blinn_phong(kPoint, kHandEye, hand_material(), {point_light({3, 0, 4}, 50.0f)}, glm::vec3(1.0f));
     CHECK(to_display(L, ToneMap::clamp) == glm::vec3(1.0f));
     CHECK(near(to_display(L, ToneMap::reinhard), glm::vec3(1.35f / 2.35f), 2e-6f));
 }
