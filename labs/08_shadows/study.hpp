@@ -249,6 +249,9 @@ public:
     }
 
     const LightShadow& shadow() const { return shadow_; }
+    // The maps for a caller that sets its own bias and filter (instead of copying
+    // six 2048² maps to change two numbers); visibility() sets them again per query.
+    LightShadow& shadow() { return shadow_; }
 
 private:
     ShadowPass pass_;

@@ -39,7 +39,7 @@ TEST_CASE("lab8.render_bias.terminator_acne", "[lab08][points:0][extreme]") {
     const std::vector<float> ref = st::reference_visibility(s, bvh, e);
     st::Lab8ShadowMaps maps(2);
     maps.build(s, 2048);
-    LightShadow shadow = maps.shadow();
+    LightShadow& shadow = maps.shadow();
     REQUIRE(shadow.maps.size() == 6);
 
     const ShadowBias constant_only{0.005f, 0.0f, 0.05f};
