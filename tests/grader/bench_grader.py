@@ -95,17 +95,14 @@ def run(cmd: list, env: dict | None = None) -> float:
 
 
 def phases(marks: list, total: float) -> dict:
-    """compile (student lab libraries, with configure), link (student test programs),
-    reference (the reference tree checked, its timings), tests (the test cases)."""
-    builds = [t for t, l in marks if l.startswith("grade: building test_lab")]
-    if not builds:
+    """build (configure, the student's lab libraries and test programs in one Ninja run; in a
+    warm root the reference tree's check runs beside it), reference (the reference tree built
+    after it in a cold root, and timed), tests (the test cases)."""
+    built = next((t for t, l in marks if l.startswith("grade: built the student's")), None)
+    if built is None:
         return {}
-    link = builds[0]  # the student tree's libraries are built; its test programs link
     tests = next((t for t, l in marks if l.startswith("grade: running ")), total)
-    # then the reference tree is checked (it logs its own "building test_lab…"; "configuring …/reference")
-    ref = next((t for t, l in marks if t > link and ("reference" in l or l.startswith("grade: building test_lab"))),
-               tests)
-    out = {"compile": link, "link": ref - link, "reference": tests - ref, "tests": total - tests}
+    out = {"build": built, "reference": tests - built, "tests": total - tests}
     servers = [l for _t, l in marks if " test servers (" in l]
     if servers:  # "grade: 367 tests in 17 test servers (9.1 s of start-up, 0 restarted)": the last is the student's
         out["servers"] = servers[-1].removeprefix("grade: ")
@@ -241,11 +238,11 @@ def report(rows: list, output: str | None = None) -> int:
     md = [f"Grading times ({time.strftime('%Y-%m-%d %H:%M', time.gmtime())} UTC, {os.cpu_count()} cores, {cpu}, "
           f"{platform.python_implementation()} {platform.python_version()}; "
           "`python3 tests/grader/bench_grader.py`):", "",
-          "| run | what | load at start | wall time (s) | CPU time (s) | compile / link / reference / tests (s) "
+          "| run | what | load at start | wall time (s) | CPU time (s) | build / reference / tests (s) "
           "| score |",
           "| --- | --- | ---: | ---: | ---: | --- | --- |"]
     md += [f"| {r} | {w} | {ld} | {t:.1f} | " + (f"{ph['cpu']:.1f}" if "cpu" in ph else "") + " | "
-           + (" / ".join(f"{ph[k]:.1f}" for k in ("compile", "link", "reference", "tests")) if "tests" in ph else "")
+           + (" / ".join(f"{ph[k]:.1f}" for k in ("build", "reference", "tests")) if "tests" in ph else "")
            + f" | {ph.get('score', '')} |" for r, w, t, ld, ph in rows]
     notes = [f"* {r}: {ph['servers']}; the slowest test against its limit: {ph['slowest']}"
              for r, _w, _t, _ld, ph in rows if ph.get("slowest") and ph.get("servers")]

@@ -122,13 +122,19 @@ def first_errors(log: str, max_lines: int = 25) -> str:
     """The first compiler errors with their context lines, without the ninja noise."""
     lines = log.splitlines()
     keep: list[str] = []
+    seen: set = set()  # a linker repeats one undefined reference for every use
     for i, line in enumerate(lines):
         if re.search(r"\b(error|undefined reference|fatal error)\b", line):
+            if line in seen:
+                continue
             start = i
             # include the "In function ..." line before the first error
             if not keep and i > 0 and re.search(r"In (member )?function|In instantiation", lines[i - 1]):
                 start = i - 1
-            keep.extend(lines[start:i + 4])
+            for ctx in lines[start:i + 4]:
+                if ctx not in seen or not ctx.strip():
+                    keep.append(ctx)
+                    seen.add(ctx)
         if len(keep) >= max_lines:
             break
     if not keep:
@@ -238,74 +244,73 @@ class Tree:
         return r.returncode == 0, r.stdout + r.stderr
 
     def build(self, graded: list[int], log) -> BuildResult:
-        """Every lab library (one broken lab cannot hide another's result), then test_labNN
-        for each graded lab whose libraries all built: two Ninja runs that keep going past
-        failures, so the libraries compile and the test programs link in parallel; each
-        failure is given to its lab from Ninja's FAILED lines."""
+        """Every lab library (one broken lab cannot hide another's result) and test_labNN for
+        each graded lab, in ONE Ninja run that keeps going past failures (-k 0), so the test
+        programs link while other libraries still compile; each failure is given to its lab
+        from Ninja's FAILED lines, a library's apart from a test program's."""
         res = BuildResult()
-        lib_ok: dict = {}
         top = max(graded)  # labs above the graded ones are not needed
         needed = [lab for lab in self.labs if lab.num <= top]
-        ok, out = self._build(*[f"lab{lab.nn}" for lab in needed])
-        failed = {} if ok else failures_by_lab(out)
-        if not ok and not failed:  # a failure Ninja did not attribute: one library at a time
-            for lab in needed:
-                one_ok, one_out = self._build(f"lab{lab.nn}")
-                if not one_ok:
-                    failed[lab.num] = one_out
-        for lab in needed:
-            lib_ok[lab.num] = lab.num not in failed
-            if lab.num in failed:
-                who = "your code" if lab.num in self.student_labs else "the reference"
-                res.errors[lab.num] = f"lab {lab.num} does not compile ({who}):\n" + first_errors(failed[lab.num])
-        targets = []
+        programs = []
         for n in graded:
             lab = next(l for l in self.labs if l.num == n)
-            broken = [m for m in range(1, n) if lib_ok.get(m) is False]
-            if n in res.errors:
-                continue
-            if broken:
-                res.errors[n] = (f"lab {n} not graded: it builds on lab {broken[0]}, which does not compile "
-                                 "(grade with --isolated to use the reference for earlier labs)")
-                continue
             exe = os.path.join(self.dir, "bin", f"test_lab{lab.nn}")
             if self.student_labs:  # (the reference tree holds no submission: Ninja decides)
                 try:
                     os.unlink(exe)  # never run a binary left from another submission
                 except FileNotFoundError:
                     pass
-            targets.append((n, lab, exe))
-        if not targets:
-            return res
-        log("building " + ", ".join(f"test_lab{lab.nn}" for _n, lab, _e in targets))
-        ok, out = self._build(*[f"test_lab{lab.nn}" for _n, lab, _e in targets])
-        failed = {} if ok else failures_by_lab(out)
-        for n, lab, exe in targets:
-            if os.path.exists(exe):
+            programs.append((n, lab, exe))
+        log(("building the reference: " if not self.student_labs else "building ") + ", ".join([f"lab{lab.nn}" for lab in needed] +
+                                    [f"test_lab{lab.nn}" for _n, lab, _e in programs]))
+        ok, out = self._build(*[f"lab{lab.nn}" for lab in needed], *[f"test_lab{lab.nn}" for _n, lab, _e in programs])
+        lib_failed, prog_failed = ({}, {}) if ok else failures_by_lab(out, split=True)
+        if not ok and not lib_failed and not prog_failed:
+            # a failure Ninja did not attribute: one library at a time
+            for lab in needed:
+                one_ok, one_out = self._build(f"lab{lab.nn}")
+                if not one_ok:
+                    lib_failed[lab.num] = one_out
+        for lab in needed:
+            if lab.num in lib_failed:
+                who = "your code" if lab.num in self.student_labs else "the reference"
+                res.errors[lab.num] = f"lab {lab.num} does not compile ({who}):\n" + first_errors(lib_failed[lab.num])
+        for n, lab, exe in programs:
+            broken = [m for m in range(1, n) if m in lib_failed]
+            if n in res.errors:
+                continue
+            if broken:
+                res.errors[n] = (f"lab {n} not graded: it builds on lab {broken[0]}, which does not compile "
+                                 "(grade with --isolated to use the reference for earlier labs)")
+            elif os.path.exists(exe):
                 res.ok[n] = exe
             else:
-                res.errors[n] = f"lab {n}: the tests do not link with your code:\n" + first_errors(failed.get(n, out))
+                res.errors[n] = f"lab {n}: the tests do not link with your code:\n" + first_errors(prog_failed.get(n, out))
         return res
 
 
-def failures_by_lab(log: str) -> dict:
+def failures_by_lab(log: str, split: bool = False):
     """{lab number: the Ninja output of its failed steps} from a `ninja -k 0` log: each
     "FAILED: <output>" line and what follows it up to the next step, given to the lab
-    its output belongs to (labNN.dir/…, liblabNN.a, test_labNN…)."""
-    out: dict = {}
+    its output belongs to (labNN.dir/…, liblabNN.a, test_labNN…). split: two such
+    dicts, the lab libraries' failures and the test programs' (test_labNN…)."""
+    libs: dict = {}
+    progs: dict = {}
     current = None
     for line in log.splitlines():
         if line.startswith("FAILED: "):
-            m = re.search(r"\b(?:lib)?(?:test_)?lab(\d\d)\b", line)
-            current = int(m.group(1)) if m else None
-            if current is not None:
-                out.setdefault(current, "")
+            m = re.search(r"\b(?:lib)?(test_)?lab(\d\d)\b", line)
+            current = None
+            if m:
+                current = (progs if m.group(1) and split else libs).setdefault(int(m.group(2)), [])
         elif re.match(r"^\[\d+/\d+\] ", line) or line.startswith("ninja: "):
             current = None
             continue
         if current is not None:
-            out[current] += line + "\n"
-    return out
+            current.append(line)
+    libs = {k: "\n".join(v) + "\n" for k, v in libs.items()}
+    progs = {k: "\n".join(v) + "\n" for k, v in progs.items()}
+    return (libs, progs) if split else libs
 
 
 # ---------------------------------------------------------------- the tests of a lab (from trusted sources)

@@ -40,7 +40,8 @@ LAB_COLUMNS = 8  # the gradebook has lab1 … lab8
 
 
 def log(msg: str) -> None:
-    print(f"grade: {msg}", file=sys.stderr, flush=True)
+    sys.stderr.write(f"grade: {msg}\n")  # one write: lines of two threads never interleave
+    sys.stderr.flush()
 
 
 def atomic_write(path: str, text: str) -> None:
@@ -162,6 +163,32 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
         variants = [([l.num for l in labs if l.num <= top], graded)]
     build_errors: dict = {}
     exes: dict = {}
+    # A warm root: the reference tree's check (a Ninja no-op) runs beside the student's build.
+    ref_build: dict = {}
+    ref_thread = None
+    if ref_times is None and not args.build_only and HAVE_SOLUTIONS and not args.no_reference \
+            and reference_built(args, labs, graded):
+        def check_reference():
+            try:
+                ref_build["res"] = build_reference(args, labs, graded)
+            except BaseException as e:  # noqa: BLE001 (raised again in this thread below)
+                ref_build["error"] = e
+        ref_thread = threading.Thread(target=check_reference, name="reference-build")
+        ref_thread.start()
+    try:
+        _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes)
+        log(f"built the student's test programs: {len(exes)} of {len(graded)} "
+            f"({time.monotonic() - t0:.1f} s)")
+    finally:
+        if ref_thread is not None:
+            ref_thread.join()
+    if "error" in ref_build:
+        raise ref_build["error"]
+    return _run_graded(args, labs, out_json, out_report, uids, njobs, build_jobs, ref_times, t0, graded, by_num,
+                       digest, build_errors, exes, ref_build.get("res"))
+
+
+def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes) -> None:
     for student_labs, these in variants:
         tree = B.Tree(REPO, args.build_root, student_labs, labs, build_jobs, slot=slot)
         trees.append(tree)
@@ -177,6 +204,9 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
                     msg = missing[n] + "\n" + msg
                 build_errors[n] = msg
 
+
+def _run_graded(args, labs, out_json, out_report, uids, njobs, build_jobs, ref_times, t0, graded, by_num,
+                digest, build_errors, exes, ref_res):
     limits_default = args.timeout
     tests_by_lab = select_tests(args, by_num, graded)
     if args.build_only:
@@ -188,7 +218,7 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
         log(f"built {len(exes)} test programs; --build-only: no tests run")
         return None, [], build_errors
     if ref_times is None:
-        ref_times = reference_times(args, labs, graded, tests_by_lab)
+        ref_times = reference_times(args, labs, graded, tests_by_lab, ref_res)
 
     journal = Journal(os.path.join(args.build_root, "journal",
                                    f"{digest}-{'iso' if args.isolated else 'cum'}-{'-'.join(map(str, graded))}.jsonl"),
@@ -318,22 +348,41 @@ def slot_uids(n: int, first: int = 64000) -> list:
     return uids
 
 
-def reference_times(args, labs: list, graded: list, tests_by_lab: dict) -> dict:
+def reference_built(args, labs: list, graded: list) -> bool:
+    """True when the reference tree already holds every graded lab's test program (a warm
+    build root): checking it again is then a Ninja no-op that can run beside the student's
+    build. In a cold root it is built after the student's tree, whose objects it then takes
+    from ccache instead of compiling them at the same time."""
+    by_num = {l.num: l for l in labs}
+    return all(os.path.exists(os.path.join(args.build_root, "reference", "bin", f"test_lab{by_num[n].nn}"))
+               for n in graded if n in by_num)
+
+
+def build_reference(args, labs: list, graded: list) -> B.BuildResult | None:
+    """The reference tree configured and built (None: no reference in this tree or --no-reference)."""
+    if not HAVE_SOLUTIONS or args.no_reference:
+        return None
+    tree = B.Tree(REPO, args.build_root, [], labs, args.build_jobs)
+    try:
+        tree.configure(log)
+        return tree.build(graded, log)
+    finally:
+        tree.close()
+
+
+def reference_times(args, labs: list, graded: list, tests_by_lab: dict, res: B.BuildResult | None = None) -> dict:
     """{test name: seconds} of the reference solution, run in the same sandbox; built in
-    the 'reference' tree and cached in <build-root>/reference-times.json by test binary."""
+    the 'reference' tree (res: already built by build_reference) and cached in
+    <build-root>/reference-times.json by test binary."""
     if not HAVE_SOLUTIONS or args.no_reference:
         return {}
-    tree = B.Tree(REPO, args.build_root, [], labs, args.build_jobs)
     cache_path = os.path.join(args.build_root, "reference-times.json")
     try:
         cache = json.loads(read_text(cache_path))
     except (OSError, ValueError):
         cache = {}
-    try:
-        tree.configure(log)
-        res = tree.build(graded, log)
-    finally:
-        tree.close()
+    if res is None:
+        res = build_reference(args, labs, graded)
     out, todo = {}, []
     for n in graded:
         exe = res.ok.get(n)

@@ -169,5 +169,42 @@ class GraderFixtures(unittest.TestCase):
         self.assertEqual(by["nan"][2], "")              # lab 2 not graded: empty
 
 
+class NinjaLogParsing(unittest.TestCase):
+    """One Ninja run builds the libraries and the test programs (build.Tree.build): its
+    failures must go to the right lab, a library's apart from a test program's."""
+
+    LOG = "\n".join([
+        "[3/20] Building CXX object CMakeFiles/lab01.dir/submission/01_transforms/transforms.cpp.o",
+        "FAILED: CMakeFiles/lab02.dir/submission/02_viewing/viewing.cpp.o",
+        "/x/submission/02_viewing/viewing.cpp:9:1: error: expected ';'",
+        "[7/20] Linking CXX executable bin/test_lab01",
+        "FAILED: bin/test_lab03",
+        "unity_0_cxx.cxx:function T(): error: undefined reference to 'lab3::f()'",
+        "unity_0_cxx.cxx:function U(): error: undefined reference to 'lab3::f()'",
+        "unity_0_cxx.cxx:function U(): error: undefined reference to 'lab3::f()'",
+        "collect2: error: ld returned 1 exit status",
+        "ninja: build stopped: subcommands failed.",
+    ])
+
+    def test_split(self):
+        sys.path.insert(0, HERE)
+        import build as B
+        libs, progs = B.failures_by_lab(self.LOG, split=True)
+        self.assertEqual(sorted(libs), [2])
+        self.assertIn("expected ';'", libs[2])
+        self.assertEqual(sorted(progs), [3])
+        self.assertIn("undefined reference", progs[3])
+        self.assertEqual(sorted(B.failures_by_lab(self.LOG)), [2, 3])  # unsplit: by lab only
+
+    def test_repeated_errors_once(self):
+        sys.path.insert(0, HERE)
+        import build as B
+        _libs, progs = B.failures_by_lab(self.LOG, split=True)
+        text = B.first_errors(progs[3])
+        self.assertEqual(text.count("function U(): error: undefined reference"), 1)
+        self.assertEqual(text.count("function T(): error: undefined reference"), 1)
+        self.assertIn("collect2", text)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
