@@ -261,9 +261,9 @@ class Tree:
                 except FileNotFoundError:
                     pass
             programs.append((n, lab, exe))
-        log(("building the reference: " if not self.student_labs else "building ") + ", ".join([f"lab{lab.nn}" for lab in needed] +
-                                    [f"test_lab{lab.nn}" for _n, lab, _e in programs]))
-        ok, out = self._build(*[f"lab{lab.nn}" for lab in needed], *[f"test_lab{lab.nn}" for _n, lab, _e in programs])
+        targets = [f"lab{lab.nn}" for lab in needed] + [f"test_lab{lab.nn}" for _n, lab, _e in programs]
+        log(("building " if self.student_labs else "building the reference: ") + ", ".join(targets))
+        ok, out = self._build(*targets)
         lib_failed, prog_failed = ({}, {}) if ok else failures_by_lab(out, split=True)
         if not ok and not lib_failed and not prog_failed:
             # a failure Ninja did not attribute: one library at a time

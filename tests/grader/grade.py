@@ -184,8 +184,8 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
             ref_thread.join()
     if "error" in ref_build:
         raise ref_build["error"]
-    return _run_graded(args, labs, out_json, out_report, uids, njobs, build_jobs, ref_times, t0, graded, by_num,
-                       digest, build_errors, exes, ref_build.get("res"))
+    return _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, graded, by_num, digest,
+                       build_errors, exes, ref_build.get("res"))
 
 
 def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes) -> None:
@@ -205,16 +205,12 @@ def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_e
                 build_errors[n] = msg
 
 
-def _run_graded(args, labs, out_json, out_report, uids, njobs, build_jobs, ref_times, t0, graded, by_num,
-                digest, build_errors, exes, ref_res):
+def _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, graded, by_num, digest,
+                build_errors, exes, ref_res):
     limits_default = args.timeout
     tests_by_lab = select_tests(args, by_num, graded)
     if args.build_only:
-        if HAVE_SOLUTIONS and not args.no_reference:
-            ref = B.Tree(REPO, args.build_root, [], labs, build_jobs)
-            ref.configure(log)
-            ref.build(graded, log)
-            ref.close()
+        build_reference(args, labs, graded)
         log(f"built {len(exes)} test programs; --build-only: no tests run")
         return None, [], build_errors
     if ref_times is None:
