@@ -7,12 +7,14 @@
 // Not a lab: tag [apps], no points.
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "07_textures/bump.hpp"
 #include "apps/scene_render.hpp"
 #include "rasterlab/gltf.hpp"
 #include "rasterlab/image_io.hpp"
@@ -406,17 +408,16 @@ TEST_CASE("apps.render.shadows_threads_bit_identical", "[apps]") {
 // ---------------------------------------------------------------- Lab 7 part 2: normal maps, --env
 namespace {
 
-// A flat normal map: every texel (128, 128, 255), i.e. the tangent-space normal
-// (2·128/255 − 1, same, 1) = (0.0039, 0.0039, 1): the vertex normal tilted by 0.0055 rad.
-int add_flat_normal_map(Scene& s) {
+// A constant normal map: every texel (r, g, b), the tangent-space normal (2·r/255 − 1, …).
+int add_normal_map(Scene& s, const char* name, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
     TextureImage img;
-    img.name = "flat_normal";
+    img.name = name;
     img.pixels = Image8(8, 8, 4);
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x) {
-            img.pixels.at(x, y, 0) = 128;
-            img.pixels.at(x, y, 1) = 128;
-            img.pixels.at(x, y, 2) = 255;
+            img.pixels.at(x, y, 0) = r;
+            img.pixels.at(x, y, 1) = g;
+            img.pixels.at(x, y, 2) = b;
             img.pixels.at(x, y, 3) = 255;
         }
     s.images.push_back(img);
@@ -425,6 +426,10 @@ int add_flat_normal_map(Scene& s) {
     s.textures.push_back(t);
     return static_cast<int>(s.textures.size()) - 1;
 }
+
+// A flat normal map: every texel (128, 128, 255), i.e. the tangent-space normal
+// (2·128/255 − 1, same, 1) = (0.0039, 0.0039, 1): the vertex normal tilted by 0.0055 rad.
+int add_flat_normal_map(Scene& s) { return add_normal_map(s, "flat_normal", 128, 128, 255); }
 
 Run render_with(const Scene& s, apps::Lighting lighting, const std::string& env = "") {
     apps::RenderRequest rq;
@@ -473,6 +478,46 @@ TEST_CASE("apps.plan.tangents_only_for_normal_mapped_materials", "[apps]") {
     for (std::size_t i = 0; i < with.r.image.size(); ++i)
         worst = std::max(worst, std::abs(with.r.image.data()[i] - without.r.image.data()[i]));
     CHECK(worst < 0.01f);
+}
+
+TEST_CASE("apps.plan.tangents_from_the_file", "[apps]") {
+    // A normal map tilted 45° toward +tangent: (217, 128, 217) is (0.70, 0.004, 0.70),
+    // so the picture depends on which way the tangent points.
+    const auto scene = [](int variant) {  // 0: no TANGENT; 1: TANGENT = Lab 7's own; 2: negated
+        Scene s = base_scene();
+        const int nt = add_normal_map(s, "tilted_normal", 217, 128, 217);
+        const int m = add_material(s, {0.8f, 0.8f, 0.8f, 1.0f});
+        s.materials[static_cast<std::size_t>(m)].normal_texture = nt;
+        add_cube(s, {0.0f, 0.0f, 0.0f}, m);
+        Primitive& p = s.meshes.back().primitives[0];
+        if (variant > 0) {
+            // In the cube's own space; the renderer takes them to world space by the node's
+            // rotation, as it does the computed ones' positions and normals.
+            p.tangents = lab7::vertex_tangents(p.positions, p.normals, p.uvs, p.indices);
+            if (variant == 2)
+                for (glm::vec4& t : p.tangents) t = glm::vec4(-glm::vec3(t), t.w);
+        }
+        return round_trip(s, "tangents" + std::to_string(variant));
+    };
+    const Scene computed = scene(0), from_file = scene(1), negated = scene(2);
+    REQUIRE(from_file.meshes[0].primitives[0].tangents.size() == 24);  // written and read back
+    const Run c = render_with(computed, apps::Lighting::phong);
+    const Run f = render_with(from_file, apps::Lighting::phong);
+    const Run n = render_with(negated, apps::Lighting::phong);
+    CHECK(c["tangents computed (vertices)"] == 24);
+    CHECK(c["tangents from the file (vertices)"] == 0);
+    CHECK(f["tangents from the file (vertices)"] == 24);
+    CHECK(f["tangents computed (vertices)"] == 0);
+    // The file's tangents are Lab 7's rotated by the node: the same picture but for the
+    // rounding of the two paths; negated, the normal tilts the other way on every face.
+    float same = 0.0f, flipped = 0.0f;
+    for (std::size_t i = 0; i < c.r.image.size(); ++i) {
+        same = std::max(same, std::abs(f.r.image.data()[i] - c.r.image.data()[i]));
+        flipped = std::max(flipped, std::abs(n.r.image.data()[i] - c.r.image.data()[i]));
+    }
+    INFO("largest difference: from the file " << same << ", negated " << flipped);
+    CHECK(same < 1e-5f);
+    CHECK(flipped > 0.1f);
 }
 
 TEST_CASE("apps.render.env_background", "[apps]") {
