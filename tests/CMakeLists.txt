@@ -42,6 +42,9 @@ if(RASTERLAB_COMMON_TESTS)
   if(common_tests)
     rasterlab_add_test_exe(test_common common ${common_tests})
     target_link_libraries(test_common PRIVATE ${OpenCV_LIBS})
+    if(RASTERLAB_UNITY_TESTS)  # one translation unit, as each lab's (top CMakeLists.txt)
+      set_target_properties(test_common PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+    endif()
   endif()
   # The skeleton generator: its own unit tests, and "labs/ is up to date"
   # (instructor-side: a student release has neither the generator nor solutions/).

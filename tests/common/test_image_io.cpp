@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path scratch(const std::string& name) { return test::scratch_dir("common/image_io") / name; }
+fs::path image_scratch(const std::string& name) { return test::scratch_dir("common/image_io") / name; }
 
 // sRGB code of a linear value, from the standard's formula (not color.cpp).
 int ref_srgb8(double l) {
@@ -36,7 +36,7 @@ int ref_srgb8(double l) {
 
 // Runs f with stderr redirected to a file; returns what was printed.
 std::string capture_stderr(const std::function<void()>& f) {
-    const fs::path log = scratch("stderr.log");
+    const fs::path log = image_scratch("stderr.log");
     std::fflush(stderr);
     const int saved = dup(2);
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -99,7 +99,7 @@ TEST_CASE("common.image_io.png8.srgb_roundtrip", "[common]") {
         for (int x = 0; x < 16; ++x)
             for (int c = 0; c < 3; ++c)
                 img.at(x, y, c) = srgb8_to_linear(static_cast<std::uint8_t>((y * 16 + x + 85 * c) % 256));
-    const fs::path p = scratch("rt8.png");
+    const fs::path p = image_scratch("rt8.png");
     write_png(p, img);
     const ImageF back = read_image(p);
     CHECK(back == img);
@@ -121,7 +121,7 @@ TEST_CASE("common.image_io.png8.quantisation_error", "[common]") {
     // Arbitrary linear values come back within half an 8-bit sRGB step.
     ImageF img(64, 1, 1);
     for (int x = 0; x < 64; ++x) img.at(x, 0) = static_cast<float>(x) / 63.0f;
-    const fs::path p = scratch("q8.png");
+    const fs::path p = image_scratch("q8.png");
     write_png(p, img);
     const Image8 codes = read_image8(p);
     for (int x = 0; x < 64; ++x) CHECK(codes.at(x, 0) == ref_srgb8(x / 63.0));
@@ -131,7 +131,7 @@ TEST_CASE("common.image_io.png16.linear_roundtrip", "[common]") {
     ImageF img(32, 8, 4);
     for (std::size_t i = 0; i < img.size(); ++i)
         img.data()[i] = static_cast<float>((i * 2654435761u) % 65536u) / 65535.0f;
-    const fs::path p = scratch("rt16.png");
+    const fs::path p = image_scratch("rt16.png");
     write_png(p, img, PngOptions{16, Encoding::linear});
     const ImageF back = read_image(p, Encoding::linear);
     CHECK(back == img);  // codes / 65535 are reproduced exactly
@@ -154,7 +154,7 @@ TEST_CASE("common.image_io.png16.srgb_roundtrip", "[common]") {
     ImageF img(256, 1, 3);
     for (std::size_t i = 0; i < img.size(); ++i)
         img.data()[i] = srgb16_to_linear(static_cast<std::uint16_t>(i * 85));
-    const fs::path p = scratch("rt16s.png");
+    const fs::path p = image_scratch("rt16s.png");
     write_png(p, img, PngOptions{16, Encoding::srgb});
     CHECK(read_image(p) == img);
 }
@@ -163,7 +163,7 @@ TEST_CASE("common.image_io.png8.linear_data", "[common]") {
     // Normal/height maps: codes / 255, no curve.
     Image8 codes(3, 2, 3);
     for (std::size_t i = 0; i < codes.size(); ++i) codes.data()[i] = static_cast<std::uint8_t>(i * 40);
-    const fs::path p = scratch("data8.png");
+    const fs::path p = image_scratch("data8.png");
     write_png8(p, codes);
     CHECK(read_image8(p) == codes);
     const ImageF lin = read_image(p, Encoding::linear);
@@ -181,7 +181,7 @@ TEST_CASE("common.image_io.png.alpha_unassociated", "[common]") {
         img.at(0, 0, c) = px0[c];
         img.at(1, 0, c) = px1[c];
     }
-    const fs::path p = scratch("alpha.png");
+    const fs::path p = image_scratch("alpha.png");
     write_png(p, img);
     const cv::Mat m = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
     REQUIRE(m.type() == CV_8UC4);
@@ -215,7 +215,7 @@ TEST_CASE("common.image_io.exr.float_bit_exact", "[common]") {
         img.data()[1] = -1e-30f;
         img.data()[2] = 3.4e38f;
         img.data()[3] = 1.0f / 3.0f;
-        const fs::path p = scratch("float" + std::to_string(ch) + ".exr");
+        const fs::path p = image_scratch("float" + std::to_string(ch) + ".exr");
         write_exr(p, img);
         const ImageF back = read_image(p, Encoding::srgb);  // float files ignore the encoding
         REQUIRE(back.width() == 9);
@@ -232,7 +232,7 @@ TEST_CASE("common.image_io.orientation.write_flips_once", "[common]") {
         img.at(x, 0, 0) = 1.0f;  // bottom row red
         img.at(x, 2, 2) = 1.0f;  // top row blue
     }
-    const fs::path p = scratch("orient.png");
+    const fs::path p = image_scratch("orient.png");
     write_png(p, img);
     const cv::Mat m = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
     REQUIRE(m.rows == 3);
@@ -248,7 +248,7 @@ TEST_CASE("common.image_io.orientation.read_flips_once", "[common]") {
     // A file written by OpenCV with a green FIRST scanline reads as a green TOP row.
     cv::Mat m(5, 2, CV_8UC3, cv::Scalar(0, 0, 0));
     m.row(0).setTo(cv::Scalar(0, 255, 0));
-    const fs::path p = scratch("orient_cv.png");
+    const fs::path p = image_scratch("orient_cv.png");
     REQUIRE(cv::imwrite(p.string(), m));
     const Image8 img = read_image8(p);
     REQUIRE(img.height() == 5);
@@ -260,13 +260,13 @@ TEST_CASE("common.image_io.orientation.read_flips_once", "[common]") {
     ImageF e(1, 2, 1);
     e.at(0, 0) = -2.0f;
     e.at(0, 1) = 5.0f;
-    write_exr(scratch("orient.exr"), e);
-    CHECK(read_image(scratch("orient.exr")) == e);
+    write_exr(image_scratch("orient.exr"), e);
+    CHECK(read_image(image_scratch("orient.exr")) == e);
 }
 
 TEST_CASE("common.image_io.jpeg.reads", "[common]") {
     cv::Mat m(8, 8, CV_8UC3, cv::Scalar(200, 100, 50));
-    const fs::path p = scratch("flat.jpg");
+    const fs::path p = image_scratch("flat.jpg");
     REQUIRE(cv::imwrite(p.string(), m));
     const ImageF img = read_image(p);
     REQUIRE(img.channels() == 3);
@@ -277,7 +277,7 @@ TEST_CASE("common.image_io.jpeg.reads", "[common]") {
 }
 
 TEST_CASE("common.image_io.bad.missing_file", "[common][extreme]") {
-    const fs::path p = scratch("does_not_exist.png");
+    const fs::path p = image_scratch("does_not_exist.png");
     fs::remove(p);
     require_input_error([&] { (void)read_image(p); }, p);
     require_input_error([&] { (void)read_image8(p); }, p);
@@ -289,7 +289,7 @@ TEST_CASE("common.image_io.bad.directory_as_file", "[common][extreme]") {
 }
 
 TEST_CASE("common.image_io.bad.garbage_png", "[common][extreme]") {
-    const fs::path p = scratch("garbage.png");
+    const fs::path p = image_scratch("garbage.png");
     std::string junk(300, '\0');
     for (std::size_t i = 0; i < junk.size(); ++i) junk[i] = static_cast<char>((i * 37 + 11) & 0xff);
     write_bytes(p, junk);
@@ -297,7 +297,7 @@ TEST_CASE("common.image_io.bad.garbage_png", "[common][extreme]") {
 }
 
 TEST_CASE("common.image_io.bad.text_renamed_png", "[common][extreme]") {
-    const fs::path p = scratch("text.png");
+    const fs::path p = image_scratch("text.png");
     write_bytes(p, "this is a text file, not a picture\n");
     require_input_error([&] { (void)read_image(p); }, p);
 }
@@ -306,11 +306,11 @@ TEST_CASE("common.image_io.bad.truncated_png", "[common][extreme]") {
     ImageF img(64, 64, 3);
     for (std::size_t i = 0; i < img.size(); ++i)
         img.data()[i] = static_cast<float>((i * 7919) % 1000) / 1000.0f;  // incompressible-ish
-    const fs::path good = scratch("whole.png");
+    const fs::path good = image_scratch("whole.png");
     write_png(good, img);
     const std::string bytes = read_bytes(good);
     REQUIRE(bytes.size() > 200);
-    const fs::path p = scratch("truncated.png");
+    const fs::path p = image_scratch("truncated.png");
     write_bytes(p, bytes.substr(0, bytes.size() / 2));
     require_input_error([&] { (void)read_image(p); }, p);
     // Only the signature and part of the header.
@@ -321,11 +321,11 @@ TEST_CASE("common.image_io.bad.truncated_png", "[common][extreme]") {
 }
 
 TEST_CASE("common.image_io.bad.damaged_png", "[common][extreme]") {
-    const fs::path good = scratch("whole2.png");
+    const fs::path good = image_scratch("whole2.png");
     write_png(good, ImageF(32, 32, 3, 0.3f));
     std::string bytes = read_bytes(good);
     REQUIRE(bytes.size() > 100);
-    const fs::path p = scratch("damaged.png");
+    const fs::path p = image_scratch("damaged.png");
     bytes[bytes.size() - 20] = static_cast<char>(bytes[bytes.size() - 20] ^ 0x5a);  // inside IDAT
     write_bytes(p, bytes);
     require_input_error([&] { (void)read_image(p); }, p);
@@ -337,22 +337,22 @@ TEST_CASE("common.image_io.bad.damaged_png", "[common][extreme]") {
 TEST_CASE("common.image_io.bad.truncated_jpeg", "[common][extreme]") {
     cv::Mat m(64, 64, CV_8UC3);
     cv::randu(m, 0, 255);
-    const fs::path good = scratch("whole.jpg");
+    const fs::path good = image_scratch("whole.jpg");
     REQUIRE(cv::imwrite(good.string(), m));
     const std::string bytes = read_bytes(good);
-    const fs::path p = scratch("truncated.jpg");
+    const fs::path p = image_scratch("truncated.jpg");
     write_bytes(p, bytes.substr(0, 100));
     require_input_error([&] { (void)read_image(p); }, p);
 }
 
 TEST_CASE("common.image_io.bad.read_image8_on_16bit", "[common][extreme]") {
-    const fs::path p = scratch("sixteen.png");
+    const fs::path p = image_scratch("sixteen.png");
     write_png(p, ImageF(2, 2, 1, 0.5f), PngOptions{16, Encoding::linear});
     require_input_error([&] { (void)read_image8(p); }, p);
 }
 
 TEST_CASE("common.image_io.bad.write_missing_directory", "[common][extreme]") {
-    const fs::path dir = scratch("no_such_dir");
+    const fs::path dir = image_scratch("no_such_dir");
     fs::remove_all(dir);
     const fs::path p = dir / "out.png";
     require_input_error([&] { write_png(p, ImageF(2, 2, 3)); }, p);
@@ -363,12 +363,12 @@ TEST_CASE("common.image_io.bad.write_missing_directory", "[common][extreme]") {
 }
 
 TEST_CASE("common.image_io.bad.unwritable_images", "[common][extreme]") {
-    const fs::path p = scratch("bad_write.png");
+    const fs::path p = image_scratch("bad_write.png");
     require_input_error([&] { write_png(p, ImageF(2, 2, 5)); }, p);    // 5 channels
     require_input_error([&] { write_png(p, ImageF()); }, p);           // empty
     require_input_error([&] { write_png(p, ImageF(0, 3, 3)); }, p);    // 0 wide
     require_input_error([&] { write_png(p, ImageF(1, 1, 3), PngOptions{12, Encoding::srgb}); }, p);
-    require_input_error([&] { write_exr(scratch("bad.exr"), ImageF(3, 3, 6)); }, scratch("bad.exr"));
+    require_input_error([&] { write_exr(image_scratch("bad.exr"), ImageF(3, 3, 6)); }, image_scratch("bad.exr"));
 }
 
 TEST_CASE("common.image_io.extreme.one_pixel_and_non_finite", "[common][extreme]") {
@@ -379,7 +379,7 @@ TEST_CASE("common.image_io.extreme.one_pixel_and_non_finite", "[common][extreme]
     img.at(0, 0, 1) = inf;   // clamps to 1
     img.at(0, 0, 2) = -inf;  // clamps to 0
     img.at(0, 0, 3) = nan;   // alpha NaN -> 0
-    const fs::path p = scratch("nonfinite.png");
+    const fs::path p = image_scratch("nonfinite.png");
     write_png(p, img);
     const Image8 q = read_image8(p);
     CHECK(q.at(0, 0, 0) == 0);
@@ -387,7 +387,7 @@ TEST_CASE("common.image_io.extreme.one_pixel_and_non_finite", "[common][extreme]
     CHECK(q.at(0, 0, 2) == 0);
     CHECK(q.at(0, 0, 3) == 0);
     // EXR stores non-finite floats as they are.
-    const fs::path e = scratch("nonfinite.exr");
+    const fs::path e = image_scratch("nonfinite.exr");
     write_exr(e, img);
     const ImageF back = read_image(e);
     CHECK(std::isnan(back.at(0, 0, 0)));
