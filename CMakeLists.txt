@@ -24,6 +24,9 @@ option(RASTERLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 # student lab libraries (the grader: -O1). RASTERLAB_LINKER: -fuse-ld= for every program.
 option(RASTERLAB_PCH "Precompiled headers for the student lab libraries" OFF)
 set(RASTERLAB_STUDENT_OPT "" CACHE STRING "Extra compile options of the student lab libraries (e.g. -O1)")
+# The same for the reference's lab libraries: the grader sets both alike, so that the
+# reference's run time shown beside the student's is measured with the same options.
+set(RASTERLAB_REFERENCE_OPT "" CACHE STRING "Extra compile options of the reference lab libraries")
 set(RASTERLAB_LINKER "" CACHE STRING "Linker of every program (gold, lld; empty: the compiler's default)")
 # Each lab's test program is compiled as ONE translation unit (CMake's unity build):
 # its test files share their headers and, above all, their template instantiations

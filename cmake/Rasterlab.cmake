@@ -132,7 +132,7 @@ function(rasterlab_add_lab NUM TOPIC)
       set_target_properties(lab${NUM} PROPERTIES CXX_COMPILER_LAUNCHER "")
     endif()
   else()
-    target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+    target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STRICT_WARNINGS} ${RASTERLAB_REFERENCE_OPT})
   endif()
   message(STATUS "rasterlab: lab ${NUM} ${TOPIC}: ${variant} (${root})")
 

@@ -147,7 +147,8 @@ def fast_build_options() -> dict:
     (see tests/grader/README.md, "Build speed"): a precompiled header per student lab
     library, -O1 for the student lab libraries (results are the same: no fast-math,
     -ffp-contract=off everywhere; the tests' time is mostly the tests' own code and
-    common/, at -O3) and gold for linking. RASTERLAB_GRADER_CMAKE="K=V;K=V"
+    common/, at -O3; the reference's lab libraries get the same -O1, so that the
+    reference's run times compare like with like) and gold for linking. RASTERLAB_GRADER_CMAKE="K=V;K=V"
     overrides them (benchmarks: e.g. "RASTERLAB_PCH=OFF;RASTERLAB_STUDENT_OPT=")."""
     opts = {"RASTERLAB_PCH": "ON", "RASTERLAB_STUDENT_OPT": "-O1",
             "RASTERLAB_LINKER": "gold" if shutil.which("ld.gold") else ""}
@@ -157,6 +158,9 @@ def fast_build_options() -> dict:
             raise SystemExit(f"grade: RASTERLAB_GRADER_CMAKE: {k!r} is not one of RASTERLAB_PCH, "
                              "RASTERLAB_STUDENT_OPT, RASTERLAB_LINKER")
         opts[k.strip()] = v.strip()
+    # The reference's lab libraries (the reference tree, and lower labs with --isolated) are
+    # compiled with the student's options, so their run times compare like with like.
+    opts["RASTERLAB_REFERENCE_OPT"] = opts["RASTERLAB_STUDENT_OPT"]
     return opts
 
 
