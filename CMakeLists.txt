@@ -28,7 +28,7 @@ set(RASTERLAB_STUDENT_OPT "" CACHE STRING "Extra compile options of the student 
 # reference's run time shown beside the student's is measured with the same options.
 set(RASTERLAB_REFERENCE_OPT "" CACHE STRING "Extra compile options of the reference lab libraries")
 set(RASTERLAB_LINKER "" CACHE STRING "Linker of every program (gold, lld; empty: the compiler's default)")
-# Each lab's test program is compiled as ONE translation unit (CMake's unity build):
+# Each test program (test_labNN, test_common) is compiled as ONE translation unit (unity build):
 # its test files share their headers and, above all, their template instantiations
 # (the renderers, Catch2's matchers), which are otherwise compiled again in every
 # file at -O3. OFF compiles them file by file (quicker after editing a single test).
