@@ -18,6 +18,7 @@
 #include "apps/scene_render.hpp"
 #include "rasterlab/gltf.hpp"
 #include "rasterlab/image_io.hpp"
+#include "rasterlab/metrics.hpp"
 #include "rasterlab/procedural.hpp"
 #include "support/support.hpp"
 
@@ -510,11 +511,7 @@ TEST_CASE("apps.plan.tangents_from_the_file", "[apps]") {
     CHECK(f["tangents computed (vertices)"] == 0);
     // The file's tangents are Lab 7's rotated by the node: the same picture but for the
     // rounding of the two paths; negated, the normal tilts the other way on every face.
-    float same = 0.0f, flipped = 0.0f;
-    for (std::size_t i = 0; i < c.r.image.size(); ++i) {
-        same = std::max(same, std::abs(f.r.image.data()[i] - c.r.image.data()[i]));
-        flipped = std::max(flipped, std::abs(n.r.image.data()[i] - c.r.image.data()[i]));
-    }
+    const double same = max_abs_error(f.r.image, c.r.image), flipped = max_abs_error(n.r.image, c.r.image);
     INFO("largest difference: from the file " << same << ", negated " << flipped);
     CHECK(same < 1e-5f);
     CHECK(flipped > 0.1f);
