@@ -19,17 +19,31 @@ the markers is copied unchanged. Errors name file:line and exit 1:
   * a marker outside a function body (at namespace, class or file scope);
   * a STUDENT line that does not follow an END marker or another STUDENT line.
 
+Nothing written by hand is lost. Every skeleton it writes is recorded, by SHA-256,
+in the manifest DIR/.skelgen.sha256 (committed with labs/). A skeleton that
+differs from what the manifest says was last written there was edited by hand:
+it is never overwritten, unless --force, which first keeps a copy next to it
+(NAME.cpp.edited-YYYYmmdd-HHMMSS). So --check tells two cases apart:
+
+  * stale: the skeleton is what sync last wrote, but solutions/ changed since
+    (run ./lab sync);
+  * edited: the skeleton is not what sync last wrote (a hand edit).
+
 Usage:
-  skelgen.py --solutions DIR --labs DIR          write every skeleton
-  skelgen.py --check --solutions DIR --labs DIR  exit 1 when a skeleton is stale
-  skelgen.py --file SOLUTION.cpp                 print one file's skeleton to stdout
+  skelgen.py --solutions DIR --labs DIR [--force]  write every skeleton that is stale
+  skelgen.py --check --solutions DIR --labs DIR    exit 1 when a skeleton is stale or
+                                                   edited; write nothing
+  skelgen.py --file SOLUTION.cpp                   print one file's skeleton to stdout
 """
 from __future__ import annotations
 
 import argparse
 import difflib
+import hashlib
 import re
+import shutil
 import sys
+import time
 from pathlib import Path
 
 BEGIN = re.compile(r"^\s*//\s*BEGIN SOLUTION\s*$")
@@ -176,11 +190,122 @@ def pairs(solutions: Path, labs: Path):
         yield sol, labs / sol.parent.name / sol.name
 
 
+MANIFEST = ".skelgen.sha256"
+MANIFEST_HEADER = (
+    "# The SHA-256 of every skeleton `./lab sync` (tools/skelgen.py) last wrote into labs/.\n"
+    "# A skeleton whose bytes differ from its line here was edited by hand; sync never\n"
+    "# overwrites it without --force. Generated: do not edit.\n"
+)
+
+
+def sha256(data: str) -> str:
+    return hashlib.sha256(data.encode("utf-8")).hexdigest()
+
+
+def read_manifest(labs: Path) -> dict[str, str]:
+    """{'NN_topic/file.cpp': sha256} of what sync last wrote (empty when there is none)."""
+    p = labs / MANIFEST
+    if not p.exists():
+        return {}
+    out = {}
+    for lineno, line in enumerate(p.read_text(encoding="utf-8").splitlines(), start=1):
+        if not line.strip() or line.startswith("#"):
+            continue
+        parts = line.split()
+        if len(parts) != 2 or not re.fullmatch(r"[0-9a-f]{64}", parts[0]):
+            raise MarkerError(f"{p}:{lineno}: not a '<sha256> <path>' line")
+        out[parts[1]] = parts[0]
+    return out
+
+
+def write_manifest(labs: Path, entries: dict[str, str]) -> None:
+    text = MANIFEST_HEADER + "".join(f"{h} {rel}\n" for rel, h in sorted(entries.items()))
+    p = labs / MANIFEST
+    if p.exists() and p.read_text(encoding="utf-8") == text:
+        return
+    labs.mkdir(parents=True, exist_ok=True)
+    tmp = p.with_name(p.name + ".tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(p)
+
+
+def state(have: str | None, want: str, recorded: str | None) -> str:
+    """current | missing | stale (what sync wrote, solutions/ changed) | edited (by hand)."""
+    if have is None:
+        return "missing"
+    if have == want:
+        return "current"
+    return "stale" if recorded is not None and sha256(have) == recorded else "edited"
+
+
+def edited_message(lab: Path, sol: Path) -> str:
+    return (f"skelgen: {lab} was edited by hand (it is not what ./lab sync last wrote there); "
+            f"kept as it is.\n"
+            f"  In this course repository labs/ is generated from solutions/. Instructors: make the "
+            f"change in {sol}, then `./lab sync --force` (it saves a copy of the edited file first). "
+            f"Students: work in a student release (`./lab export student -o DIR`), where labs/ is yours.")
+
+
+def sync(solutions: Path, labs: Path, check: bool, force: bool) -> int:
+    recorded = read_manifest(labs)
+    manifest = dict(recorded)
+    stale, edited = [], []
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    for sol, lab in pairs(solutions, labs):
+        rel = f"{sol.parent.name}/{sol.name}"
+        want = skeleton_for(sol, solutions)
+        have = lab.read_text(encoding="utf-8") if lab.exists() else None
+        st = state(have, want, recorded.get(rel))
+        if st == "current":
+            manifest[rel] = sha256(want)
+            if check and recorded.get(rel) != manifest[rel]:
+                stale.append(lab)
+                print(f"skelgen: {labs / MANIFEST}: does not record {lab} (run ./lab sync)", file=sys.stderr)
+            continue
+        if check:
+            if st == "missing":
+                stale.append(lab)
+                print(f"skelgen: {lab}: missing (generate it with ./lab sync)", file=sys.stderr)
+            elif st == "stale":
+                stale.append(lab)
+                diff = difflib.unified_diff(have.splitlines(), want.splitlines(), str(lab), "expected",
+                                            lineterm="", n=1)
+                print("\n".join(list(diff)[:20]), file=sys.stderr)
+                print(f"skelgen: {lab} is stale: {sol} changed since the last ./lab sync "
+                      f"(run ./lab sync)", file=sys.stderr)
+            else:
+                edited.append(lab)
+                print(edited_message(lab, sol), file=sys.stderr)
+            continue
+        if st == "edited":
+            if not force:
+                edited.append(lab)
+                print(edited_message(lab, sol), file=sys.stderr)
+                continue
+            keep = lab.with_name(f"{lab.name}.edited-{stamp}")
+            shutil.copy2(lab, keep)
+            print(f"skelgen: kept the edited {lab} as {keep}")
+        lab.parent.mkdir(parents=True, exist_ok=True)
+        lab.write_text(want, encoding="utf-8")
+        manifest[rel] = sha256(want)
+        print(f"skelgen: wrote {lab}")
+    if not check:
+        write_manifest(labs, manifest)
+    if stale and not edited:
+        print(f"skelgen: {len(stale)} skeleton(s) in {labs} are stale: run ./lab sync", file=sys.stderr)
+    if edited:
+        print(f"skelgen: {len(edited)} skeleton(s) in {labs} were edited by hand and kept"
+              + (f"; {len(stale)} more are stale" if stale else ""), file=sys.stderr)
+    return 1 if stale or edited else 0
+
+
 def main(argv: list[str]) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--solutions", type=Path)
     ap.add_argument("--labs", type=Path)
-    ap.add_argument("--check", action="store_true", help="exit 1 when labs/ is stale; write nothing")
+    ap.add_argument("--check", action="store_true", help="exit 1 when labs/ is stale or edited; write nothing")
+    ap.add_argument("--force", action="store_true",
+                    help="also overwrite skeletons edited by hand, after saving a copy of each")
     ap.add_argument("--file", type=Path, help="print the skeleton of one solution file")
     args = ap.parse_args(argv)
 
@@ -190,30 +315,12 @@ def main(argv: list[str]) -> int:
             return 0
         if not args.solutions or not args.labs:
             ap.error("--solutions and --labs are required")
+        if args.check and args.force:
+            ap.error("--check writes nothing: it takes no --force")
         if not args.solutions.is_dir():
             print(f"skelgen: {args.solutions}: no solutions folder", file=sys.stderr)
             return 1
-        stale = []
-        for sol, lab in pairs(args.solutions, args.labs):
-            want = skeleton_for(sol, args.solutions)
-            have = lab.read_text(encoding="utf-8") if lab.exists() else None
-            if have == want:
-                continue
-            if args.check:
-                stale.append(lab)
-                if have is None:
-                    print(f"skelgen: {lab}: missing (generate it with ./lab sync)", file=sys.stderr)
-                else:
-                    diff = difflib.unified_diff(have.splitlines(), want.splitlines(), str(lab), "expected", lineterm="", n=1)
-                    print("\n".join(list(diff)[:20]), file=sys.stderr)
-            else:
-                lab.parent.mkdir(parents=True, exist_ok=True)
-                lab.write_text(want, encoding="utf-8")
-                print(f"skelgen: wrote {lab}")
-        if stale:
-            print(f"skelgen: {len(stale)} skeleton(s) in {args.labs} are stale: run ./lab sync", file=sys.stderr)
-            return 1
-        return 0
+        return sync(args.solutions, args.labs, args.check, args.force)
     except MarkerError as e:
         print(f"skelgen: {e}", file=sys.stderr)
         return 1

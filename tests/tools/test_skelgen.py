@@ -140,12 +140,70 @@ class CommandLine(unittest.TestCase):
             self.assertEqual(r.returncode, 0, r.stderr)
             r = self.run_tool("--check", "--solutions", str(sol.parent), "--labs", str(labs))
             self.assertEqual(r.returncode, 0, r.stderr)
-            # A hand edit of the skeleton makes it stale.
-            f = labs / "09_x" / "x.cpp"
-            f.write_text(f.read_text() + "// edited\n")
+            self.assertTrue((labs / skelgen.MANIFEST).exists())
+            # A change of the solution makes the skeleton stale; sync rewrites it.
+            (sol / "x.cpp").write_text(GOOD.replace('"lab 9: helper"', '"lab 9: helper()"'))
             r = self.run_tool("--check", "--solutions", str(sol.parent), "--labs", str(labs))
             self.assertEqual(r.returncode, 1)
-            self.assertIn("stale", r.stderr)
+            self.assertIn("is stale: ", r.stderr)
+            self.assertIn("changed since the last ./lab sync", r.stderr)
+            self.assertNotIn("edited by hand", r.stderr)
+            r = self.run_tool("--solutions", str(sol.parent), "--labs", str(labs))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            self.assertIn("wrote", r.stdout)
+
+    def setup_tree(self, d):
+        sol = Path(d, "solutions", "09_x")
+        sol.mkdir(parents=True)
+        (sol / "x.cpp").write_text(GOOD)
+        labs = Path(d, "labs")
+        r = self.run_tool("--solutions", str(sol.parent), "--labs", str(labs))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        return sol, labs, labs / "09_x" / "x.cpp"
+
+    def test_hand_edit_is_never_overwritten(self):
+        with tempfile.TemporaryDirectory() as d:
+            sol, labs, f = self.setup_tree(d)
+            edited = f.read_text().replace('throw rasterlab::NotImplemented("lab 9: helper");', "return a + 1;")
+            f.write_text(edited)
+            # --check names the file as edited by hand, not as stale.
+            r = self.run_tool("--check", "--solutions", str(sol.parent), "--labs", str(labs))
+            self.assertEqual(r.returncode, 1)
+            self.assertIn(f"{f} was edited by hand", r.stderr)
+            self.assertNotIn("is stale", r.stderr)
+            # Even when solutions/ changed too, sync refuses and keeps the edit.
+            (sol / "x.cpp").write_text(GOOD.replace('"lab 9: S::f"', '"lab 9: S::f()"'))
+            r = self.run_tool("--solutions", str(sol.parent), "--labs", str(labs))
+            self.assertEqual(r.returncode, 1)
+            self.assertIn(f"{f} was edited by hand", r.stderr)
+            self.assertEqual(f.read_text(), edited)
+            self.assertEqual(list(f.parent.glob("x.cpp.edited-*")), [])
+            # --force saves a copy first, then writes the skeleton.
+            r = self.run_tool("--force", "--solutions", str(sol.parent), "--labs", str(labs))
+            self.assertEqual(r.returncode, 0, r.stderr)
+            copies = list(f.parent.glob("x.cpp.edited-*"))
+            self.assertEqual(len(copies), 1)
+            self.assertEqual(copies[0].read_text(), edited)
+            self.assertNotEqual(f.read_text(), edited)
+            r = self.run_tool("--check", "--solutions", str(sol.parent), "--labs", str(labs))
+            self.assertEqual(r.returncode, 0, r.stderr)
+
+    def test_without_a_manifest_a_different_file_counts_as_edited(self):
+        with tempfile.TemporaryDirectory() as d:
+            sol, labs, f = self.setup_tree(d)
+            (labs / skelgen.MANIFEST).unlink()
+            f.write_text(f.read_text() + "// mine\n")
+            r = self.run_tool("--solutions", str(sol.parent), "--labs", str(labs))
+            self.assertEqual(r.returncode, 1)
+            self.assertTrue(f.read_text().endswith("// mine\n"))
+
+    def test_bad_manifest_line_names_the_file(self):
+        with tempfile.TemporaryDirectory() as d:
+            sol, labs, f = self.setup_tree(d)
+            (labs / skelgen.MANIFEST).write_text("not a hash line\n")
+            r = self.run_tool("--check", "--solutions", str(sol.parent), "--labs", str(labs))
+            self.assertEqual(r.returncode, 1)
+            self.assertIn(f"{labs / skelgen.MANIFEST}:1: ", r.stderr)
 
     def test_malformed_exits_1_with_location(self):
         with tempfile.TemporaryDirectory() as d:
