@@ -183,6 +183,10 @@ class Tree:
         self._lock = open(os.path.join(self.dir, ".lock"), "w")
         fcntl.flock(self._lock, fcntl.LOCK_EX)  # one grader at a time per tree
 
+    def keeps_binaries(self) -> bool:
+        """False: a binary left from another submission is deleted before each build."""
+        return False
+
     def close(self) -> None:
         """Releases the tree's lock."""
         if not self._lock.closed:
@@ -226,11 +230,17 @@ class Tree:
             **fast_build_options(),
         }
         cache = os.path.join(self.dir, "CMakeCache.txt")
+        fresh = []
         if os.path.exists(cache):
             text = open(cache, encoding="utf-8", errors="replace").read()
-            if all(re.search(rf"^{k}:\w+={re.escape(v)}$", text, re.M) for k, v in want.items()):
+            home = re.search(r"^CMAKE_HOME_DIRECTORY:INTERNAL=(.*)$", text, re.M)
+            if home and os.path.realpath(home.group(1)) != os.path.realpath(self.repo):
+                # configured for another checkout (this one was moved or copied): from scratch
+                fresh = ["--fresh"]
+            elif all(re.search(rf"^{k}:\w+={re.escape(v)}$", text, re.M) for k, v in want.items()):
                 return  # configured; Ninja re-runs CMake itself if a CMakeLists changed
-        args = ["cmake", "-S", self.repo, "-B", self.dir, "-G", "Ninja"] + [f"-D{k}={v}" for k, v in want.items()]
+        args = ["cmake", *fresh, "-S", self.repo, "-B", self.dir, "-G", "Ninja"] + \
+            [f"-D{k}={v}" for k, v in want.items()]
         if shutil.which("ccache"):
             args.append("-DCMAKE_CXX_COMPILER_LAUNCHER=ccache")
         log(f"configuring {os.path.relpath(self.dir, self.repo) if self.dir.startswith(self.repo) else self.dir}")
@@ -259,7 +269,8 @@ class Tree:
         for n in graded:
             lab = next(l for l in self.labs if l.num == n)
             exe = os.path.join(self.dir, "bin", f"test_lab{lab.nn}")
-            if self.student_labs:  # (the reference tree holds no submission: Ninja decides)
+            if self.student_labs and not self.keeps_binaries():
+                # (the reference tree holds no submission: Ninja decides)
                 try:
                     os.unlink(exe)  # never run a binary left from another submission
                 except FileNotFoundError:
@@ -285,12 +296,44 @@ class Tree:
                 continue
             if broken:
                 res.errors[n] = (f"lab {n} not graded: it builds on lab {broken[0]}, which does not compile "
-                                 "(grade with --isolated to use the reference for earlier labs)")
+                                 "(graded --cumulative; without it the reference's earlier labs are used)")
             elif os.path.exists(exe):
                 res.ok[n] = exe
             else:
                 res.errors[n] = f"lab {n}: the tests do not link with your code:\n" + first_errors(prog_failed.get(n, out))
         return res
+
+
+class PresetTree(Tree):
+    """A student release's own build tree (build/student, configured by ./lab with the
+    `student` preset): `./lab grade` there builds and grades the student's labs/ in
+    place, in the same tree as `./lab test`, `demo`, `figures` and `render`. Nothing is
+    copied: the submission is labs/ itself, and Ninja decides what to rebuild."""
+
+    def __init__(self, repo: str, tree: str, labs: list[Lab], jobs: int):
+        self.repo, self.labs, self.jobs = repo, labs, jobs
+        self.dir = os.path.abspath(tree)
+        self.src = os.path.join(repo, "labs")
+        self.student_labs = [lab.num for lab in labs]
+        if not os.path.isfile(os.path.join(self.dir, "CMakeCache.txt")):
+            raise SystemExit(f"grade: {self.dir} is not a configured build tree (./lab build configures it)")
+        self._lock = open(os.path.join(self.dir, ".grade.lock"), "w")
+        fcntl.flock(self._lock, fcntl.LOCK_EX)
+
+    def place(self, files: dict) -> dict:
+        """Nothing to write (the files are labs/ itself); names the missing ones."""
+        missing: dict = {}
+        for lab in self.labs:
+            for f in lab.files:
+                if (lab.dir, f) not in files:
+                    missing.setdefault(lab.num, []).append(f"{lab.dir}/{f}")
+        return {n: "missing: " + ", ".join(v) for n, v in missing.items()}
+
+    def configure(self, log) -> None:
+        return None  # ./lab configured the preset
+
+    def keeps_binaries(self) -> bool:
+        return True
 
 
 def failures_by_lab(log: str, split: bool = False):

@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """rasterlab's autograder (python3 stdlib only). See tests/grader/README.md.
 
-  grade.py [N ...] [--submission DIR|ARCHIVE] [--isolated] [--json results.json]
+  grade.py [N ...] [--submission DIR|ARCHIVE] [--cumulative] [--json results.json]
            [--report DIR] [--build-root DIR] [--jobs N] [--timeout S] [--only NAME ...]
   grade.py [N ...] --batch DIR --out DIR [--csv grades.csv] ...
 
-Without --submission it grades labs/ of this tree. Cumulative (default): every
-graded lab and all labs below it come from the submission. --isolated: each lab
-N is graded with the labs below it taken from the reference.
+Without --submission it grades labs/ of this tree. Isolated (the default): each lab
+N is graded with the labs below it taken from the reference, so one bug in an early
+lab costs points only there. --cumulative: every graded lab and all labs below it
+come from the submission. A student release has no reference: it always grades
+cumulatively.
 """
 from __future__ import annotations
 
@@ -152,8 +154,6 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
         log(n)
     # Variants: cumulative = one tree with every lab <= max from the student;
     # isolated = one tree per lab with only that lab from the student.
-    if args.isolated and not HAVE_SOLUTIONS:
-        raise SystemExit("grade: --isolated needs the reference (solutions/); this is a student release")
     if args.isolated:
         variants = [([n], [n]) for n in graded]
     elif not HAVE_SOLUTIONS:  # a student release builds every lab from the student folder
@@ -190,7 +190,8 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
 
 def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes) -> None:
     for student_labs, these in variants:
-        tree = B.Tree(REPO, args.build_root, student_labs, labs, build_jobs, slot=slot)
+        tree = (B.PresetTree(REPO, args.tree, labs, build_jobs) if args.tree else
+                B.Tree(REPO, args.build_root, student_labs, labs, build_jobs, slot=slot))
         trees.append(tree)
         missing = tree.place(files)
         tree.configure(log)
@@ -575,10 +576,15 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="grade.py", description="rasterlab autograder")
     ap.add_argument("labs", nargs="*", type=int, help="lab numbers (default: all)")
     ap.add_argument("--submission", default=None, help="folder or .zip/.tar.gz (default: this tree's labs/)")
-    ap.add_argument("--isolated", action="store_true", help="earlier labs from the reference")
+    mode = ap.add_mutually_exclusive_group()
+    mode.add_argument("--isolated", action="store_true",
+                      help="earlier labs from the reference (the default where there is one)")
+    mode.add_argument("--cumulative", action="store_true", help="earlier labs from the submission too")
     ap.add_argument("--json", default=None, help="write Gradescope results.json here")
     ap.add_argument("--report", default=None, help="write an HTML report (index.html) into this folder")
     ap.add_argument("--build-root", default=os.path.join(REPO, "build", "grade"))
+    ap.add_argument("--tree", default=None,
+                    help="a student release: grade labs/ in this configured build tree (./lab's build/student)")
     ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
                     help="tests run at a time; with --batch: submissions graded at a time")
     ap.add_argument("--build-jobs", type=int, default=os.cpu_count() or 2)
@@ -595,6 +601,11 @@ def main(argv=None) -> int:
                     help="start the test program once per test case, not once per lab (slower; for comparison)")
     ap.add_argument("-v", "--verbose", action="store_true")
     args = ap.parse_args(argv)
+    if args.isolated and not HAVE_SOLUTIONS:
+        raise SystemExit("grade: --isolated needs the reference (solutions/); this is a student release")
+    if args.tree and (HAVE_SOLUTIONS or args.submission or args.batch):
+        raise SystemExit("grade: --tree grades a student release's own labs/ (no --submission, no --batch)")
+    args.isolated = HAVE_SOLUTIONS and not args.cumulative
     args.build_root = os.path.abspath(args.build_root)
     os.makedirs(args.build_root, exist_ok=True)
     labs = B.reference_labs(REPO)
