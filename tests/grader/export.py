@@ -7,7 +7,7 @@
                                               hidden tests or data, no grader fixtures)
 
   export.py gradescope -o ZIP [--packages "p1 p2 ..."]
-  export.py student -o DIR
+  export.py student -o DIR [--force]
 
 The Debian package list is ./lab's (`./lab deps --list`): setup.sh installs exactly
 what ./lab installs. See tests/grader/README.md, "Exports".
@@ -15,6 +15,7 @@ what ./lab installs. See tests/grader/README.md, "Exports".
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import re
 import shutil
@@ -42,7 +43,14 @@ STUDENT_EXCLUDE = [
     re.compile(r"^tests/grader/(make_fixtures|test_\w+|bench_grader|export)\.py$"),
     re.compile(r"^tools/skelgen\.py$"),                  # makes skeletons from solutions/
     re.compile(r"^tests/tools/test_skelgen\.py$"),
+    re.compile(r"^labs/\.skelgen\.sha256$"),              # what sync wrote (course repository)
+    re.compile(r"^tests/grader/release(/|$)"),           # the release's own README and .gitignore
+    re.compile(r"^\.ci(/|$)"),                           # the course repository's CI
 ]
+# The student release's README.md and .gitignore (instead of the course repository's).
+RELEASE_FILES = {"README.md": os.path.join(HERE, "release", "README.md"),
+                 ".gitignore": os.path.join(HERE, "release", "gitignore")}
+# What the last export wrote into a release folder: {"files": {relative path: sha256}}.
 MARKER = ".rasterlab-export"
 
 RUN_AUTOGRADER = r"""#!/usr/bin/env bash
@@ -204,50 +212,168 @@ def export_gradescope(out: str, packages: str | None) -> None:
         f"({os.path.getsize(out) // 1024} KiB)")
 
 
-def same_bytes(a: str, b: str) -> bool:
-    with open(a, "rb") as fa, open(b, "rb") as fb:
-        return fa.read() == fb.read()
+def sha256_bytes(data: bytes) -> str:
+    import hashlib
+    return hashlib.sha256(data).hexdigest()
 
 
-def export_student(out: str) -> None:
+def release_contents() -> dict:
+    """{relative path: bytes} of the student release."""
+    out = {}
+    for rel in tree_files(student=True):
+        if rel in RELEASE_FILES:
+            continue
+        with open(os.path.join(REPO, rel), "rb") as f:
+            out[rel] = f.read()
+    for rel, src in RELEASE_FILES.items():
+        with open(src, "rb") as f:
+            out[rel] = f.read()
+    return out
+
+
+def read_marker(out: str) -> dict | None:
+    """What the last export wrote ({rel: sha256}); {} for an export made before the
+    marker listed its files; None when `out` is not an earlier export."""
+    path = os.path.join(out, MARKER)
+    if not os.path.isfile(path):
+        return None
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = json.load(f)
+        files = data.get("files", {}) if isinstance(data, dict) else {}
+        return {k: v for k, v in files.items() if isinstance(k, str) and isinstance(v, str)}
+    except (ValueError, OSError):
+        return {}
+
+
+def file_sha(path: str) -> str | None:
+    try:
+        with open(path, "rb") as f:
+            return sha256_bytes(f.read())
+    except OSError:
+        return None
+
+
+def git(out: str, *args: str) -> subprocess.CompletedProcess:
+    # An identity for the export's own commits when the user has none configured.
+    ident = []
+    for key, value in (("user.name", "rasterlab export"), ("user.email", "rasterlab-export@localhost")):
+        r = subprocess.run(["git", "-C", out, "config", key], capture_output=True, text=True)
+        if r.returncode != 0 or not r.stdout.strip():
+            ident += ["-c", f"{key}={value}"]
+    return subprocess.run(["git", *ident, "-C", out, *args], capture_output=True, text=True)
+
+
+def export_student(out: str, force: bool = False) -> None:
+    """The student release in `out`: a git repository (one commit per export) holding
+    the public tree, the student README and a .gitignore. A second export into the
+    same folder updates it in place, but never overwrites or deletes a file that was
+    changed since the last export (or that the export did not write): it stops and
+    names them; --force first keeps a copy of each (NAME.orig-YYYYmmdd-HHMMSS)."""
     if not os.path.isdir(os.path.join(REPO, "solutions")):
         raise SystemExit("export: this already is a student release")
     out = os.path.abspath(out)
     if os.path.realpath(out) == os.path.realpath(REPO) or out.startswith(os.path.realpath(REPO) + "/") and \
             not out.startswith(os.path.join(os.path.realpath(REPO), "build") + "/"):
         raise SystemExit("export: the student release must go outside this tree (or under build/)")
-    if os.path.exists(out) and os.listdir(out) and not os.path.exists(os.path.join(out, MARKER)):
+    previous = read_marker(out) if os.path.isdir(out) else None
+    if os.path.exists(out) and (not os.path.isdir(out) or os.listdir(out)) and previous is None:
         raise SystemExit(f"export: {out} exists and is not an earlier student export; give a new folder")
-    files = tree_files(student=True)
-    wanted = set(files)
+    previous = previous or {}
+    wanted = release_contents()
+    # What would be lost: a file in the way that is not what the last export wrote there.
+    conflicts, writes, removes = [], [], []
+    kept = []
+    for rel, data in sorted(wanted.items()):
+        dst = os.path.join(out, rel)
+        have, new = file_sha(dst), sha256_bytes(data)
+        if have is None and not os.path.lexists(dst):
+            writes.append(rel)
+        elif have == new:
+            continue
+        elif have is not None and previous.get(rel) == have:
+            writes.append(rel)          # what the last export wrote: safe to update
+        elif previous.get(rel) == new:
+            kept.append(rel)            # changed there, and the export has nothing new for it
+        else:
+            conflicts.append(rel)
+            writes.append(rel)
+    for rel in kept:
+        log(f"kept {os.path.join(out, rel)}: changed since the last export (the release has no change for it)")
+    for rel, sha in sorted(previous.items()):
+        if rel in wanted:
+            continue
+        dst = os.path.join(out, rel)
+        if not os.path.lexists(dst):
+            continue
+        if file_sha(dst) == sha:
+            removes.append(rel)
+        else:
+            log(f"kept {dst}: the release no longer has it, but it was changed since the last export")
+    if conflicts and not force:
+        for rel in conflicts:
+            log(f"{os.path.join(out, rel)}: changed since the last export (or not written by it): kept")
+        raise SystemExit(f"export: {len(conflicts)} file(s) in {out} would be overwritten and were changed by "
+                         f"someone; nothing was written. Commit or move them, or use --force (it keeps a copy "
+                         f"of each as NAME.orig-<time> first)")
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    for rel in conflicts:
+        dst = os.path.join(out, rel)
+        if os.path.isfile(dst) and not os.path.islink(dst):
+            shutil.copy2(dst, f"{dst}.orig-{stamp}")
+            log(f"kept a copy of {dst} as {dst}.orig-{stamp}")
     os.makedirs(out, exist_ok=True)
-    # Update in place: unchanged files keep their time stamps, so a build in DIR stays warm.
-    for root, dirs, fs in os.walk(out, topdown=True):
-        rel_root = os.path.relpath(root, out).replace(os.sep, "/")
-        rel_root = "" if rel_root == "." else rel_root
-        if not rel_root:
-            dirs[:] = [d for d in dirs if d not in ("build", "out")]
-        for f in fs:
-            rel = f"{rel_root}/{f}" if rel_root else f
-            if rel != MARKER and rel not in wanted:
-                os.unlink(os.path.join(root, f))
-    copied = 0
-    for rel in files:
-        src, dst = os.path.join(REPO, rel), os.path.join(out, rel)
-        try:
-            if os.path.getsize(src) == os.path.getsize(dst) and same_bytes(src, dst):
-                continue
-        except OSError:
-            pass
+    for rel in writes:
+        dst = os.path.join(out, rel)
         os.makedirs(os.path.dirname(dst), exist_ok=True)
-        shutil.copy2(src, dst)
-        copied += 1
-    for root, dirs, fs in os.walk(out, topdown=False):  # folders left empty
-        if root != out and not os.listdir(root):
-            os.rmdir(root)
-    with open(os.path.join(out, MARKER), "w") as f:
-        f.write("rasterlab student release: made by ./lab export student\n")
-    log(f"wrote {out}: {len(files)} files ({copied} changed); no solutions/, hidden tests or grader fixtures")
+        if os.path.lexists(dst) and (os.path.islink(dst) or not os.path.isfile(dst)):
+            raise SystemExit(f"export: {dst} is in the way (not a regular file)")
+        tmp = dst + ".export-tmp"
+        with open(tmp, "wb") as f:
+            f.write(wanted[rel])
+        src = os.path.join(REPO, rel)
+        if rel not in RELEASE_FILES and os.path.exists(src):
+            shutil.copystat(src, tmp)   # the source's mode and time: a build in `out` stays warm
+        os.replace(tmp, dst)
+    for rel in removes:
+        os.unlink(os.path.join(out, rel))
+        d = os.path.dirname(os.path.join(out, rel))
+        while d != out and os.path.isdir(d) and not os.listdir(d):
+            os.rmdir(d)
+            d = os.path.dirname(d)
+    with open(os.path.join(out, MARKER), "w", encoding="utf-8") as f:
+        json.dump({"made_by": "./lab export student", "files": {rel: sha256_bytes(d) for rel, d in wanted.items()}},
+                  f, indent=0, sort_keys=True)
+        f.write("\n")
+    # The first commit holds the release; an update only what this export wrote or removed.
+    changed = sorted(writes) + removes + [MARKER] if os.path.isdir(os.path.join(out, ".git")) else sorted(wanted) + [MARKER]
+    commit = commit_release(out, changed, bool(previous))
+    log(f"wrote {out}: {len(wanted)} files ({len(writes)} written, {len(removes)} removed); "
+        f"no solutions/, hidden tests or grader fixtures; {commit}")
+
+
+def commit_release(out: str, paths: list, update: bool) -> str:
+    """Commits `paths` (and nothing else a user may have staged) in `out`'s git
+    repository, made when there is none."""
+    if shutil.which("git") is None:
+        return "git is not installed: the folder is not a git repository"
+    if not os.path.isdir(os.path.join(out, ".git")):
+        r = git(out, "init", "-q", "-b", "main")
+        if r.returncode != 0:
+            return f"git init failed: {r.stderr.strip()}"
+    # Only the export's own paths: nothing else in the folder is added.
+    for i in range(0, len(paths), 200):
+        r = git(out, "add", "-A", "--", *paths[i:i + 200])
+        if r.returncode != 0:
+            return f"git add failed: {r.stderr.strip()[:300]}"
+    if git(out, "diff", "--cached", "--quiet", "--", *paths).returncode == 0:
+        return "git: nothing new to commit"
+    msg = "rasterlab student release: update" if update else "rasterlab student release"
+    r = git(out, "commit", "-q", "-m", msg, "--", *paths)
+    if r.returncode != 0:
+        return f"git commit failed: {r.stderr.strip()[:300]}"
+    head = git(out, "rev-parse", "--short", "HEAD").stdout.strip()
+    return f"git commit {head} ({msg})"
 
 
 def main(argv=None) -> int:
@@ -255,11 +381,13 @@ def main(argv=None) -> int:
     ap.add_argument("what", choices=["gradescope", "student"])
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--packages", default=None, help="Debian packages for setup.sh (default: ./lab deps --list)")
+    ap.add_argument("--force", action="store_true",
+                    help="student: overwrite files changed since the last export, after keeping a copy of each")
     a = ap.parse_args(argv)
     if a.what == "gradescope":
         export_gradescope(a.output, a.packages)
     else:
-        export_student(a.output)
+        export_student(a.output, a.force)
     return 0
 
 

@@ -194,7 +194,7 @@ class Student(unittest.TestCase):
     def files(self):
         for root, dirs, files in os.walk(self.dir):
             if root == self.dir:
-                dirs[:] = [d for d in dirs if d not in ("build", "out")]
+                dirs[:] = [d for d in dirs if d not in ("build", "out", ".git")]
             for f in files:
                 yield os.path.relpath(os.path.join(root, f), self.dir).replace(os.sep, "/")
 
@@ -202,8 +202,8 @@ class Student(unittest.TestCase):
         rels = list(self.files())
         self.assertTrue(rels)
         forbidden = [re.compile(p) for p in (r"^solutions/", r"^tests/lab\d\d/hidden/", r"^tests/grader/fixtures/",
-                                             r"^\.git(/|$)", r"^tests/grader/(make_fixtures|test_grader)\.py$",
-                                             r"^tests/golden/.*hidden")]
+                                             r"^tests/grader/(make_fixtures|test_grader)\.py$",
+                                             r"^tests/golden/.*hidden", r"^labs/\.skelgen", r"^\.ci/")]
         bad = [r for r in rels if any(p.search(r) for p in forbidden)]
         self.assertEqual(bad, [])
         for must in ("lab", "CMakeLists.txt", "labs/01_transforms/transforms.cpp", "tests/grader/grade.py"):
@@ -223,6 +223,75 @@ class Student(unittest.TestCase):
                 if line.strip() in body:
                     leaks.append(f"{r}: {line.strip()[:80]}")
         self.assertEqual(leaks, [])
+
+    def test_1_a_students_repository(self):
+        """A git repository whose one commit holds exactly the release, with the
+        student README (the student's commands, no instructor-only ones) and a
+        .gitignore for the build outputs."""
+        r = subprocess.run(["git", "-C", self.dir, "ls-files"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        tracked = set(r.stdout.split())
+        self.assertEqual(tracked, set(self.files()) - {p for p in self.files() if ".orig-" in p})
+        log = subprocess.run(["git", "-C", self.dir, "log", "--format=%s"], capture_output=True, text=True).stdout
+        self.assertTrue(log.startswith("rasterlab student release"), log)
+        with open(os.path.join(self.dir, "README.md"), encoding="utf-8") as f:
+            readme = f.read()
+        self.assertIn("./lab test 1", readme)
+        for instructor_only in ("./lab sync", "./lab export", "./lab golden", "./lab bench", "solutions/",
+                                "reference solutions", "AddressSanitizer"):
+            self.assertNotIn(instructor_only, readme)
+        with open(os.path.join(self.dir, ".gitignore"), encoding="utf-8") as f:
+            ignore = f.read().split()
+        for out in ("build/", "out/"):
+            self.assertIn(out, ignore)
+        # ./lab help of the release lists only what the release can do.
+        h = subprocess.run(["bash", os.path.join(self.dir, "lab"), "help"], capture_output=True, text=True)
+        self.assertEqual(h.returncode, 0, h.stderr)
+        for cmd in ("  test ", "  grade ", "  demo ", "  figures ", "  render "):
+            self.assertIn(cmd, h.stdout)
+        for cmd in ("  sync ", "  export ", "  golden ", "  bench "):
+            self.assertNotIn(cmd, h.stdout)
+
+    def test_1_reexport_keeps_a_students_edit(self):
+        """Exporting again never overwrites a file changed in the release since."""
+        work = os.path.join(WORK, "reexport")
+        shutil.rmtree(work, ignore_errors=True)
+        run = lambda *a: subprocess.run([sys.executable, os.path.join(HERE, "export.py"), "student", "-o", work, *a],
+                                        capture_output=True, text=True)
+        self.assertEqual(run().returncode, 0)
+        body = os.path.join(work, "labs", "01_transforms", "transforms.cpp")
+        readme = os.path.join(work, "README.md")
+        with open(body, "a", encoding="utf-8") as f:
+            f.write("// the student's line\n")
+        # The release has nothing new for the edited body: it is kept, and not committed.
+        r = run()
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(body, encoding="utf-8") as f:
+            self.assertTrue(f.read().endswith("// the student's line\n"))
+        status = subprocess.run(["git", "-C", work, "status", "--porcelain"], capture_output=True, text=True).stdout
+        self.assertIn("labs/01_transforms/transforms.cpp", status)
+        # A file the export would change, edited there: it stops and writes nothing ...
+        with open(readme, "a", encoding="utf-8") as f:
+            f.write("instructor's note\n")
+        marker = os.path.join(work, ".rasterlab-export")
+        with open(marker, encoding="utf-8") as f:
+            data = json.load(f)
+        data["files"]["README.md"] = "0" * 64   # as if the export had written another README
+        with open(marker, "w", encoding="utf-8") as f:
+            json.dump(data, f)
+        r = run()
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("README.md", r.stderr)
+        with open(readme, encoding="utf-8") as f:
+            self.assertTrue(f.read().endswith("instructor's note\n"))
+        # ... and --force keeps a copy first.
+        r = run("--force")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        copies = [f for f in os.listdir(work) if f.startswith("README.md.orig-")]
+        self.assertEqual(len(copies), 1)
+        with open(os.path.join(work, copies[0]), encoding="utf-8") as f:
+            self.assertTrue(f.read().endswith("instructor's note\n"))
+        shutil.rmtree(work, ignore_errors=True)
 
     def test_2_starter_builds_and_fails(self):
         t0 = time.monotonic()
