@@ -62,7 +62,16 @@ std::string save_pictures(const ImageF& actual, const ImageF& expected, float th
 
 fs::path image_report_dir() {
     const char* env = std::getenv("RASTERLAB_IMAGE_REPORT_DIR");
-    return env && *env ? fs::path(env) : fs::path();
+    if (env && *env) return fs::path(env);
+    // ./lab test runs many test cases at once: one folder per test case under the root.
+    const char* root = std::getenv("RASTERLAB_IMAGE_REPORT_ROOT");
+    if (!root || !*root) return fs::path();
+    std::string test;
+    try {
+        test = Catch::getResultCapture().getCurrentTestName();
+    } catch (...) {
+    }
+    return fs::path(root) / file_safe(test);
 }
 
 namespace {

@@ -39,7 +39,9 @@ ImageMatch images_match(const ImageF& actual, const ImageF& expected, float thre
 // the threshold (or non-finite) are drawn red. Linear RGB, same size as the inputs.
 ImageF diff_image(const ImageF& actual, const ImageF& expected, float threshold);
 
-// The folder named by $RASTERLAB_IMAGE_REPORT_DIR, or empty when it is not set.
+// The folder named by $RASTERLAB_IMAGE_REPORT_DIR (the grader's, one per test process);
+// else $RASTERLAB_IMAGE_REPORT_ROOT/<test name> (./lab test's, one per test case);
+// empty when neither is set.
 std::filesystem::path image_report_dir();
 
 // What the grader shows beside a failed image comparison.
