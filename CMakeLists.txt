@@ -77,16 +77,10 @@ include(cmake/Rasterlab.cmake)
 add_subdirectory(common)
 
 # ---------------------------------------------------------------- labs, in the notes' order
-# rasterlab_add_lab(NUMBER TOPIC [DEPENDS lower labs] [LINK third-party targets])
-# A lab with no sources yet is skipped with a warning.
-rasterlab_add_lab(01 transforms)
-rasterlab_add_lab(02 viewing DEPENDS 01)
-rasterlab_add_lab(03 rasterization DEPENDS 02)
-rasterlab_add_lab(04 antialiasing DEPENDS 03 LINK ${OpenCV_LIBS})
-rasterlab_add_lab(05 visibility DEPENDS 04)
-rasterlab_add_lab(06 shading DEPENDS 05)
-rasterlab_add_lab(07 textures DEPENDS 06)
-rasterlab_add_lab(08 shadows DEPENDS 07)
+# labs.toml lists them: number, topic, the lower labs each uses, its libraries.
+# rasterlab_add_lab (cmake/Rasterlab.cmake) skips a lab with no sources yet.
+include(cmake/Registry.cmake)
+rasterlab_add_registered_labs("${CMAKE_SOURCE_DIR}/labs.toml")
 
 if(EXISTS "${CMAKE_SOURCE_DIR}/labs/apps/CMakeLists.txt")
   add_subdirectory(labs/apps)

@@ -12,7 +12,7 @@ target_compile_options(rasterlab_render PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
 # rasterlab_bench [--threads N --frames N --warmup N] : times the standard benchmark scene (variant a: Lab 5 depth test).
 add_executable(rasterlab_bench bench.cpp)
-target_link_libraries(rasterlab_bench PRIVATE lab08 rasterlab_common)  # variant d: Lab 8 (brings lab07..lab01)
+target_link_libraries(rasterlab_bench PRIVATE lab08 lab07 rasterlab_common)  # (c) Lab 7 textures, (d) Lab 8 shadows (and the labs they use)
 target_compile_options(rasterlab_bench PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
 # (rasterlab_figures is defined in the top CMakeLists.txt: it links every lab.)

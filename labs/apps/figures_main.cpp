@@ -103,8 +103,12 @@ int main(int argc, char** argv) {
         } else if (a == "--lab" && i + 1 < argc) {
             char* end = nullptr;
             long n = std::strtol(argv[++i], &end, 10);
-            if (*end != '\0' || n < 1 || n > 8) {
-                std::cerr << "rasterlab figures: --lab " << argv[i] << ": not a lab number (1-8)\n";
+            std::set<int> with_figures;
+            for (const Figure& f : registered_figures()) with_figures.insert(f.lab);
+            if (*end != '\0' || !with_figures.count(static_cast<int>(n))) {
+                std::string known;
+                for (int k : with_figures) known += (known.empty() ? "" : " ") + std::to_string(k);
+                std::cerr << "rasterlab figures: --lab " << argv[i] << ": not a lab with figures (" << known << ")\n";
                 return 2;
             }
             labs.insert(static_cast<int>(n));

@@ -10,9 +10,13 @@ import os
 import re
 import shutil
 import subprocess
+import sys
 import tarfile
 import zipfile
 from dataclasses import dataclass, field
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "tools"))
+import registry  # noqa: E402  (tools/registry.py: labs.toml)
 
 MAX_SOURCE_BYTES = 2 * 1024 * 1024  # one body file; a real one is a few tens of KiB
 
@@ -22,6 +26,7 @@ class Lab:
     num: int        # 1
     dir: str        # "01_transforms"
     files: list     # body file names the reference has: ["transforms.cpp"]
+    uses: tuple = ()  # the lower labs it uses (labs.toml): its library links those only
 
     @property
     def nn(self) -> str:
@@ -29,21 +34,37 @@ class Lab:
 
 
 def reference_labs(repo: str) -> list[Lab]:
-    """The labs of this tree: named by solutions/ (or labs/ in a student release)."""
+    """The labs of the registry (labs.toml) that have body files: named by solutions/
+    (or labs/ in a student release)."""
     base = os.path.join(repo, "solutions")
     student_release = not os.path.isdir(base)
     if student_release:
         base = os.path.join(repo, "labs")
+    try:
+        entries = registry.load(registry.Path(repo) / "labs.toml")
+    except registry.RegistryError as e:
+        raise SystemExit(f"grade: {e}")
     labs = []
-    for d in sorted(os.listdir(base)):
-        m = re.fullmatch(r"(\d\d)_[a-z0-9_]+", d)
-        if not m or not os.path.isdir(os.path.join(base, d)):
+    for e in entries:
+        folder = os.path.join(base, e.dir)
+        if not os.path.isdir(folder):
             continue
-        files = sorted(f for f in os.listdir(os.path.join(base, d)) if f.endswith(".cpp")
+        files = sorted(f for f in os.listdir(folder) if f.endswith(".cpp")
                        and not (student_release and re.match(r"(demo|figures)", f)))
         if files:
-            labs.append(Lab(int(m.group(1)), d, files))
+            labs.append(Lab(e.number, e.dir, files, e.uses))
     return labs
+
+
+def used_labs(labs: list[Lab], nums) -> list[int]:
+    """The labs `nums` use, directly or through others, and `nums` themselves."""
+    by, out, todo = {l.num: l for l in labs}, set(), list(nums)
+    while todo:
+        n = todo.pop()
+        if n not in out and n in by:
+            out.add(n)
+            todo.extend(by[n].uses)
+    return sorted(out)
 
 
 # ---------------------------------------------------------------- submissions
@@ -263,8 +284,8 @@ class Tree:
         programs link while other libraries still compile; each failure is given to its lab
         from Ninja's FAILED lines, a library's apart from a test program's."""
         res = BuildResult()
-        top = max(graded)  # labs above the graded ones are not needed
-        needed = [lab for lab in self.labs if lab.num <= top]
+        use = used_labs(self.labs, graded)  # the labs the graded ones use, and they
+        needed = [lab for lab in self.labs if lab.num in use]
         programs = []
         for n in graded:
             lab = next(l for l in self.labs if l.num == n)
@@ -291,7 +312,7 @@ class Tree:
                 who = "your code" if lab.num in self.student_labs else "the reference"
                 res.errors[lab.num] = f"lab {lab.num} does not compile ({who}):\n" + first_errors(lib_failed[lab.num])
         for n, lab, exe in programs:
-            broken = [m for m in range(1, n) if m in lib_failed]
+            broken = [m for m in used_labs(self.labs, [n]) if m != n and m in lib_failed]
             if n in res.errors:
                 continue
             if broken:

@@ -38,7 +38,8 @@ import session as S  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(HERE))
 HAVE_SOLUTIONS = os.path.isdir(os.path.join(REPO, "solutions"))  # False in a student release
-LAB_COLUMNS = 8  # the gradebook has lab1 … lab8
+# The gradebook has a column per lab of the registry (lab1 … lab8).
+LAB_COLUMNS = max(e.number for e in B.registry.load(B.registry.Path(REPO) / "labs.toml"))
 
 
 def log(msg: str) -> None:
@@ -159,8 +160,7 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
     elif not HAVE_SOLUTIONS:  # a student release builds every lab from the student folder
         variants = [([l.num for l in labs], graded)]
     else:
-        top = max(graded)
-        variants = [([l.num for l in labs if l.num <= top], graded)]
+        variants = [(B.used_labs(labs, graded), graded)]
     build_errors: dict = {}
     exes: dict = {}
     # A warm root: the reference tree's check (a Ninja no-op) runs beside the student's build.
