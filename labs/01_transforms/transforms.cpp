@@ -42,7 +42,7 @@ Decomposition decompose(const Vec3& b, const Vec3& a) {
     throw rasterlab::NotImplemented("lab 1: decompose");
 }
 
-Facing facing(const Vec3& forward, const Vec3& b) {
+Facing facing(const Vec3& b, const Vec3& forward) {
     // TODO(Lab1.T3): 向量与线性代数 › Determine forward or backward (sign of a dot product).
     throw rasterlab::NotImplemented("lab 1: facing");
 }

@@ -36,6 +36,16 @@ using Quat = glm::dquat;
 // ============================================================================
 // Part A — vectors (向量与线性代数)
 // ============================================================================
+// Argument order (the notes' names): the notes call the vector being asked
+// about b and the vector it is measured against a — "projection of b onto a",
+// "给定前向向量a, 与向量b的点乘" (the forward vector a, the vector b),
+// "判断向量a与向量b的关系". Every query below takes the vector asked about
+// FIRST and the reference SECOND, and reads like its sentence:
+//   project_onto(b, a)   "b projected onto a"
+//   decompose(b, a)      "b split along a and across a"
+//   facing(b, forward)   "is b forward or backward of forward?"
+//   side_of(b, a)        "on which side of a is b?"
+//   point_in_triangle(p, a, b, c)   "is p inside (a, b, c)?"
 
 // Lab1.T1 — angle between two vectors, robustly.
 // 「向量与线性代数 › Dot Product in Graphics › Find angle between two vectors」
@@ -82,20 +92,21 @@ struct Decomposition {
 };
 Decomposition decompose(const Vec3& b, const Vec3& a);
 
-// Lab1.T3 — forward or backward.
-// 「向量与线性代数 › Determine forward or backward」
-// With `forward` the facing direction: b·forward > 0 ⇒ forward, < 0 ⇒ backward,
-// exactly 0 (including a zero vector) ⇒ perpendicular. No tolerance: the sign
-// of the dot product is the whole test.
+// Lab1.T3 — is b forward or backward of the direction `forward`?
+// 「向量与线性代数 › Determine forward or backward」 (the notes' a is `forward`)
+// b·forward > 0 ⇒ forward, < 0 ⇒ backward, exactly 0 (including a zero vector)
+// ⇒ perpendicular. No tolerance: the sign of the dot product is the whole test.
+// Tests: the camera's gaze (0, 0, −1) against vectors in front, behind and
+// across; a zero vector; only the sign matters, not the lengths.
 enum class Facing { forward, backward, perpendicular };
-Facing facing(const Vec3& forward, const Vec3& b);
+Facing facing(const Vec3& b, const Vec3& forward);
 
 // Lab1.T4 — the z component of the 2D cross product, a.x·b.y − a.y·b.x
 // (the cross product of (a, 0) and (b, 0) is (0, 0, cross2d(a, b))).
 // 「向量与线性代数 › Cross Product in Graphics」
 double cross2d(const Vec2& a, const Vec2& b);
 
-// Lab1.T4 — on which side of a does b lie?
+// Lab1.T4 — on which side of a does b lie? (b first, a second: see Part A.)
 // 「向量与线性代数 › Cross Product in Graphics › Determine left/right」
 // In the plane with z out of the screen: cross2d(a, b) > 0 ⇒ b is LEFT of a
 // (a counter-clockwise turn takes a to b); < 0 ⇒ right; 0 ⇒ collinear (parallel,
@@ -269,8 +280,18 @@ EulerDecomposition matrix_to_euler(const Mat3& r);
 // about n. q and −q are the SAME rotation (a double cover), which is why slerp
 // must pick the shorter of the two arcs. Unlike Euler angles a quaternion has no
 // gimbal lock, and unlike a matrix it is cheap to renormalise and interpolate.
-// Every function below accepts any non-zero quaternion and normalises it first;
-// the zero quaternion throws rasterlab::InputError (where() = the function).
+// Input policy, function by function:
+//   * quat_to_axis_angle, quat_to_matrix, quat_rotate, nlerp, slerp take their
+//     quaternions as ROTATIONS: any non-zero q stands for the rotation q/‖q‖
+//     (quat_to_matrix gets there through s = 2/‖q‖², the others normalise
+//     first), and the zero quaternion throws rasterlab::InputError whose
+//     where() is the function's name. Their results are unit (nlerp, slerp) or
+//     exact rotations.
+//   * quat_multiply is the algebra's product: it uses its inputs AS GIVEN (no
+//     normalisation, no throw — the product of unit quaternions is unit up to
+//     rounding, and a zero factor gives zero).
+//   * quat_from_axis_angle takes an axis (a zero axis throws) and
+//     matrix_to_quat a rotation matrix (not checked).
 
 // Lab1.T12 — axis-angle → quaternion: (cos(α/2), sin(α/2)·axis/‖axis‖).
 // A zero axis throws rasterlab::InputError ("quat_from_axis_angle", …).
@@ -288,7 +309,7 @@ AxisAngle quat_to_axis_angle(const Quat& q);
 
 // Lab1.T13 — quaternion → rotation matrix (compare glm::mat3_cast).
 // With s = 2/‖q‖² the formula is a rotation for any non-zero q, no separate
-// normalisation needed:
+// normalisation needed; the zero quaternion throws ("quat_to_matrix", …):
 //   [1 − s(y²+z²)   s(xy − wz)     s(xz + wy)  ]
 //   [s(xy + wz)     1 − s(x²+z²)   s(yz − wx)  ]
 //   [s(xz − wy)     s(yz + wx)     1 − s(x²+y²)]
@@ -296,10 +317,15 @@ Mat3 quat_to_matrix(const Quat& q);
 
 // Lab1.T13 — rotation matrix → quaternion, numerically stable (Shepperd 1978).
 // The naive w = √(1 + trace)/2, x = (R_21 − R_12)/(4w)… divides by ~0 when the
-// angle is near π (trace → −1): 0/0 = NaN at exactly π. Instead compute the
-// largest of 4w², 4x², 4y², 4z² (= 1 + trace, 1 + 2R_00 − trace, …), take the
-// square root of THAT one and get the other three from sums/differences of
-// off-diagonal pairs divided by it — the divisor is then ≥ 1/2.
+// angle is near π (trace → −1): 0/0 = NaN at exactly π. Instead find the
+// largest of 4w², 4x², 4y², 4z² (= 1 + trace, 1 + 2R_00 − trace,
+// 1 + 2R_11 − trace, 1 + 2R_22 − trace), take that component from it,
+// c = ½·√(4c²), and get the other three from the off-diagonal pairs, each of
+// which is 4c times one of them: R_21 − R_12 = 4wx, R_02 − R_20 = 4wy,
+// R_10 − R_01 = 4wz, R_01 + R_10 = 4xy, R_02 + R_20 = 4xz, R_12 + R_21 = 4yz.
+// So divide the pair by 4c (not by the square root 2c, which gives twice the
+// answer). The four squares sum to 4, so the largest is ≥ 1: c ≥ ½ and the
+// divisor 4c ≥ 2.
 // Sign policy: the result has w ≥ 0 (at w = 0 either sign is the same rotation).
 // R must be a rotation; it is not checked.
 // Tests: mat3_cast of the result equals R; vs glm::quat_cast up to sign; the
@@ -308,40 +334,50 @@ Quat matrix_to_quat(const Mat3& r);
 
 // Lab1.T14 — the Hamilton product a·b = (w_a w_b − v_a·v_b, w_a v_b + w_b v_a + v_a×v_b).
 // As rotations: first b, then a (like matrices). Not commutative.
-// Inputs are used as given (the product of unit quaternions is unit).
+// Inputs are used as given: no normalisation, no throw (see the policy above).
 // Tests: vs glm's operator*; mat(a·b) == mat(a)·mat(b).
 Quat quat_multiply(const Quat& a, const Quat& b);
 
-// Lab1.T14 — rotate v by q: the vector part of q·(0, v)·q*, q normalised first.
-// Tests: vs glm's q * v and vs quat_to_matrix(q) * v.
+// Lab1.T14 — rotate v by q: the vector part of q·(0, v)·q*, q normalised first;
+// the zero quaternion throws ("quat_rotate", …).
+// Tests: vs glm's q * v and vs quat_to_matrix(q) * v; a non-unit q; zero q throws.
 Vec3 quat_rotate(const Quat& q, const Vec3& v);
 
 // Lab1.T15 — normalised linear interpolation along the shorter arc:
-// normalise((1 − t)·a + t·b'), b' = b or −b, whichever has a·b' ≥ 0.
+// normalise((1 − t)·a + t·b'), with a and b normalised first and b' = b or −b,
+// whichever has a·b' ≥ 0. A zero a or b throws ("nlerp", …).
 // Cheap and never NaN, but its angular speed is not constant (fast in the middle).
-// Tests: endpoints; shortest path.
+// Tests: endpoints; unit result; shortest path; non-unit inputs give the same
+// result as unit ones; a zero input throws.
 Quat nlerp(const Quat& a, const Quat& b, double t);
 
 // Lab1.T15 — spherical linear interpolation along the shorter arc.
 //   slerp = sin((1 − t)Ω)/sin Ω · a + sin(tΩ)/sin Ω · b',
-// Ω the angle between the unit 4-vectors a and b' (b' as for nlerp); constant
+// a and b normalised first (a zero one throws ("slerp", …)), Ω the angle
+// between the unit 4-vectors a and b' (b' as for nlerp); constant
 // angular speed, and t ∈ [0, 1] gives the rotation a·(fraction t of a⁻¹b').
 // Stability: compute Ω as 2·atan2(‖b' − a‖, ‖b' + a‖), not acos(a·b') (the T1
 // lesson, once more). Below Ω < kSlerpNlerpBelow use nlerp: sin Ω → 0 makes the
 // formula 0/0, and there nlerp's deviation from slerp, O(Ω³), is below rounding.
 // slerp(q, −q, t) is q for every t (same rotation; no NaN).
-// Tests: vs glm::slerp; constant angular speed; q vs −q [extreme]; Ω = 1e-9
-// [extreme].
+// Tests: vs glm::slerp; constant angular speed; non-unit inputs; a zero input
+// throws; q vs −q [extreme]; Ω = 1e-9 [extreme].
 inline constexpr double kSlerpNlerpBelow = 1e-6;
 Quat slerp(const Quat& a, const Quat& b, double t);
 
-// Lab1.T16 — the nearest rotation by Gram–Schmidt, for matrices that drifted.
+// Lab1.T16 — back to a rotation by Gram–Schmidt, for matrices that drifted.
 // Multiplying many rotations accumulates rounding error: RᵀR drifts from I and
 // the "rotation" starts to scale and shear. Repair it:
 //   c0 = normalise(R column 0)
 //   c1 = normalise(column 1 − (column 1 · c0) c0)
 //   c2 = c0 × c1                                  (so det = +1 always)
 // Column 0 keeps its direction; column 1 stays in the plane of columns 0 and 1.
+// This is A nearby rotation, not THE nearest one: the rotation nearest to R in
+// the Frobenius norm is the orthogonal polar factor of R (U·Vᵀ from the SVD
+// R = U·Σ·Vᵀ, when det R > 0), which spreads the correction over all three
+// columns instead of leaving column 0 untouched. For R within δ of a rotation
+// both results are within O(δ) of R (and of each other); after rounding drift
+// (δ ~ 1e-13) the difference does not matter, and Gram–Schmidt is cheaper.
 // Throws rasterlab::InputError ("reorthonormalize", …) if column 0 is zero or
 // column 1's part perpendicular to c0 has norm ≤ 1e-12·‖column 1‖ (rank < 2).
 // Tests: after 10⁶ composed rotations by 1e-3 rad (re-orthonormalised every

@@ -60,9 +60,9 @@ Decomposition decompose(const Vec3& b, const Vec3& a) {
     // STUDENT: throw rasterlab::NotImplemented("lab 1: decompose");
 }
 
-Facing facing(const Vec3& forward, const Vec3& b) {
+Facing facing(const Vec3& b, const Vec3& forward) {
     // BEGIN SOLUTION
-    const double d = glm::dot(forward, b);
+    const double d = glm::dot(b, forward);
     if (d > 0.0) return Facing::forward;
     if (d < 0.0) return Facing::backward;
     return Facing::perpendicular;

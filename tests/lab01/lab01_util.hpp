@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
+#include <string>
 
 namespace lab1test {
 
@@ -37,6 +39,21 @@ inline double orthonormality_error(const glm::dmat3& r) {
 inline double quat_distance(const glm::dquat& a, const glm::dquat& b) {
     const glm::dquat d = a - b, s = a + b;
     return std::min(std::sqrt(glm::dot(d, d)), std::sqrt(glm::dot(s, s)));
+}
+
+// Inputs printed for a failing check's INFO: "(x, y, z)" with every digit, so a
+// student can paste the case into a test of their own.
+template <int N>
+std::string show(const glm::vec<N, double>& v) {
+    std::ostringstream o;
+    o.precision(17);
+    o << '(';
+    for (int i = 0; i < N; ++i) o << (i ? ", " : "") << v[i];
+    o << ')';
+    return o.str();
+}
+inline std::string show(const glm::dquat& q) {  // (w, x, y, z), the constructor's order
+    return show(glm::dvec4(q.w, q.x, q.y, q.z));
 }
 
 inline bool all_finite(const glm::dquat& q) {

@@ -115,6 +115,9 @@ TEST_CASE("lab1.quat.multiply_rotate", "[lab01][points:2]") {
     CHECK(max_abs_diff(quat_rotate(a, v), a * v) <= 1e-14);
     CHECK(max_abs_diff(quat_rotate(b, v), glm::mat3_cast(b) * v) <= 1e-14);
     CHECK(max_abs_diff(quat_rotate(4.0 * b, v), b * v) <= 1e-14);  // normalised first
+    CHECK_THROWS_AS(quat_rotate(Quat(0, 0, 0, 0), v), rasterlab::InputError);
+    // quat_multiply uses its inputs as given: no normalisation.
+    CHECK(component_diff(quat_multiply(2.0 * a, 3.0 * b), 6.0 * (a * b)) <= 1e-14);
     // A quarter turn about z takes x̂ to ŷ.
     CHECK(max_abs_diff(quat_rotate(aa(pi / 2, Vec3(0, 0, 1)), Vec3(1, 0, 0)), Vec3(0, 1, 0)) <= 1e-15);
 }
@@ -139,6 +142,14 @@ TEST_CASE("lab1.quat.slerp", "[lab01][points:2]") {
     // Shortest path: −b is the same rotation and must give the same path.
     CHECK(quat_distance(slerp(a, -b, 0.3), slerp(a, b, 0.3)) <= 1e-15);
     CHECK(quat_distance(nlerp(a, -b, 0.3), nlerp(a, b, 0.3)) <= 1e-15);
+    // Input policy: non-unit quaternions stand for the same rotations (both are
+    // normalised first); a zero quaternion has no rotation and throws.
+    CHECK(quat_distance(slerp(2.0 * a, 0.5 * b, 0.3), slerp(a, b, 0.3)) <= 1e-15);
+    CHECK(quat_distance(nlerp(2.0 * a, 0.5 * b, 0.3), nlerp(a, b, 0.3)) <= 1e-15);
+    CHECK_THROWS_AS(slerp(Quat(0, 0, 0, 0), b, 0.5), rasterlab::InputError);
+    CHECK_THROWS_AS(slerp(a, Quat(0, 0, 0, 0), 0.5), rasterlab::InputError);
+    CHECK_THROWS_AS(nlerp(Quat(0, 0, 0, 0), b, 0.5), rasterlab::InputError);
+    CHECK_THROWS_AS(nlerp(a, Quat(0, 0, 0, 0), 0.5), rasterlab::InputError);
     // A long arc: 170° + 170° about z meet the long way (340°) unless the sign is fixed.
     const Quat c = aa(-170 * pi / 180, Vec3(0, 0, 1)), d = aa(170 * pi / 180, Vec3(0, 0, 1));
     const Quat mid = slerp(c, d, 0.5);  // the short way passes through 180°, not 0°

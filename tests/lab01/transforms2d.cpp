@@ -2,7 +2,10 @@
 // of points are hand-derived.
 #include <catch2/catch.hpp>
 
+#include <glm/gtx/matrix_transform_2d.hpp>
+
 #include <cmath>
+#include <utility>
 
 #include "01_transforms/transforms.hpp"
 #include "lab01_util.hpp"
@@ -35,8 +38,16 @@ TEST_CASE("lab1.transform2d.scale_shear_reflect", "[lab01][points:4]") {
     const Mat3 t = translate2d(Vec2(5, -1));
     CHECK(apply(t, Vec2(1, 1)) == Vec2(6, 0));
     CHECK(Vec2(t * Vec3(1, 1, 0)) == Vec2(1, 1));
-    for (const Mat3& m : {s, shear2d_x(0.5), shear2d_y(-2), reflect2d_x(), reflect2d_y(), t})
+    const std::pair<const char*, Mat3> affine[] = {{"scale2d", s},
+                                                   {"shear2d_x(0.5)", shear2d_x(0.5)},
+                                                   {"shear2d_y(-2)", shear2d_y(-2)},
+                                                   {"reflect2d_x()", reflect2d_x()},
+                                                   {"reflect2d_y()", reflect2d_y()},
+                                                   {"translate2d((5, -1))", t}};
+    for (const auto& [name, m] : affine) {
+        INFO(name << ": the last row of a 2D affine matrix must be (0, 0, 1)");
         CHECK(affine_last_row(m));
+    }
     // Linear transforms fix the origin.
     CHECK(apply(shear2d_x(7), Vec2(0, 0)) == Vec2(0, 0));
 }
@@ -133,6 +144,23 @@ TEST_CASE("lab1.transform2d.order_matters", "[lab01][points:3]") {
     const Mat3 TR = T * R;
     CHECK(max_abs_diff(Mat3(glm::dmat2(TR)), Mat3(glm::dmat2(R))) <= 1e-15);
     CHECK(max_abs_diff(TR[2], Vec3(3, 0, 1)) <= 1e-15);
+}
+
+TEST_CASE("lab1.errata.rotate_about_point_order", "[lab01][points:0]") {
+    // The notes (变换的分解): "绕任一点P旋转: T(−c), R(α), T(c)" names the point P,
+    // then uses c; and the list is the order of APPLICATION. As one matrix the
+    // order reverses: rotation about c is T(c)·R(α)·T(−c), read right to left.
+    // Multiplying in the listed order, T(−c)·R(α)·T(c), rotates about −c.
+    // Expected values: GLM's gtx/matrix_transform_2d, and the fixed point.
+    const Vec2 c(3, -1);
+    const double a = 1.1;
+    const Mat3 I(1.0);
+    const Mat3 glm_about = glm::translate(glm::rotate(glm::translate(I, c), a), -c);  // T(c)·R·T(−c)
+    CHECK(max_abs_diff(rotate2d_about(c, a), glm_about) <= 1e-14);
+    CHECK(max_abs_diff(apply(rotate2d_about(c, a), c), c) <= 1e-14);  // c is fixed
+    const Mat3 listed_order = translate2d(-c) * rotate2d(a) * translate2d(c);
+    CHECK(max_abs_diff(apply(listed_order, -c), -c) <= 1e-14);  // that one fixes −c ...
+    CHECK(glm::length(apply(listed_order, c) - c) > 1.0);      // ... and moves c
 }
 
 TEST_CASE("lab1.transform2d.rotate_about_point", "[lab01][points:3]") {

@@ -36,6 +36,33 @@ TEST_CASE("lab1.transform3d.rotate_xyz", "[lab01][points:3]") {
     CHECK(rotate_y(0.5)[0][2] == Approx(-std::sin(0.5)).epsilon(1e-15));
 }
 
+TEST_CASE("lab1.errata.rotate_y_differs_from_x_and_z", "[lab01][points:0]") {
+    // The notes: "所以对于绕y轴旋绕与绕x轴与y轴是相反的" — R_y compared with itself.
+    // Meant: R_y's signs are the reverse of R_x's AND R_z's. In the maths
+    // (row i, column j = GLM's m[j][i]) R_x has −sin at (1, 2) and +sin at
+    // (2, 1), R_z has −sin at (0, 1) and +sin at (1, 0): −sin above the
+    // diagonal. R_y has +sin at (0, 2) and −sin at (2, 0): below. Checked
+    // against glm::rotate (the expected values) and the notes' matrices.
+    const double a = 0.4, s = std::sin(a);
+    const Mat4 gx = glm_rotate(a, Vec3(1, 0, 0)), gy = glm_rotate(a, Vec3(0, 1, 0)), gz = glm_rotate(a, Vec3(0, 0, 1));
+    // GLM agrees with the notes' three matrices ...
+    CHECK(gx[2][1] == Approx(-s).epsilon(1e-15));
+    CHECK(gz[1][0] == Approx(-s).epsilon(1e-15));
+    CHECK(gy[0][2] == Approx(-s).epsilon(1e-15));
+    // ... and so must the lab's: −sin above the diagonal for x and z, below for y.
+    CHECK(rotate_x(a)[2][1] == Approx(-s).epsilon(1e-15));  // maths (1, 2)
+    CHECK(rotate_x(a)[1][2] == Approx(s).epsilon(1e-15));   // maths (2, 1)
+    CHECK(rotate_z(a)[1][0] == Approx(-s).epsilon(1e-15));  // maths (0, 1)
+    CHECK(rotate_z(a)[0][1] == Approx(s).epsilon(1e-15));   // maths (1, 0)
+    CHECK(rotate_y(a)[2][0] == Approx(s).epsilon(1e-15));   // maths (0, 2): +sin ABOVE
+    CHECK(rotate_y(a)[0][2] == Approx(-s).epsilon(1e-15));  // maths (2, 0): −sin BELOW
+    // The reason (z×x = y): each turns the next axis of the cycle x→y→z→x
+    // towards the one after it.
+    CHECK(max_abs_diff(apply(rotate_x(pi / 2), Vec3(0, 1, 0)), Vec3(0, 0, 1)) <= 1e-15);
+    CHECK(max_abs_diff(apply(rotate_y(pi / 2), Vec3(0, 0, 1)), Vec3(1, 0, 0)) <= 1e-15);
+    CHECK(max_abs_diff(apply(rotate_z(pi / 2), Vec3(1, 0, 0)), Vec3(0, 1, 0)) <= 1e-15);
+}
+
 TEST_CASE("lab1.transform3d.rodrigues.matches_glm", "[lab01][points:4]") {
     const Vec3 axes[] = {Vec3(1, 2, 3), Vec3(-1, 0.5, 2), Vec3(0, 0, 1), Vec3(0.3, -0.9, 0.1)};
     for (const Vec3& axis : axes) {

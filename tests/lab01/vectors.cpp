@@ -11,6 +11,7 @@
 using namespace rasterlab::lab1;
 using lab1test::max_abs_diff;
 using lab1test::pi;
+using lab1test::show;
 
 TEST_CASE("lab1.vectors.angle.basic", "[lab01][points:2]") {
     CHECK(std::abs(angle_between(Vec3(1, 0, 0), Vec3(0, 1, 0)) - pi / 2) <= 1e-15);
@@ -103,13 +104,15 @@ TEST_CASE("lab1.vectors.decompose", "[lab01][points:2]") {
 }
 
 TEST_CASE("lab1.vectors.facing", "[lab01][points:2]") {
+    // facing(b, forward): the vector asked about first, the reference second
+    // (the notes' b and a; the header's Part A).
     const Vec3 forward(0, 0, -1);  // the camera's gaze in this course
-    CHECK(facing(forward, Vec3(1, 0, -2)) == Facing::forward);
-    CHECK(facing(forward, Vec3(0, 5, 0.5)) == Facing::backward);
-    CHECK(facing(forward, Vec3(1, 1, 0)) == Facing::perpendicular);
-    CHECK(facing(forward, Vec3(0.0)) == Facing::perpendicular);
+    CHECK(facing(Vec3(1, 0, -2), forward) == Facing::forward);
+    CHECK(facing(Vec3(0, 5, 0.5), forward) == Facing::backward);
+    CHECK(facing(Vec3(1, 1, 0), forward) == Facing::perpendicular);
+    CHECK(facing(Vec3(0.0), forward) == Facing::perpendicular);
     // Only the sign matters, not the lengths.
-    CHECK(facing(Vec3(1e-9, 0, 0), Vec3(1e6, -1e6, 3)) == Facing::forward);
+    CHECK(facing(Vec3(1e6, -1e6, 3), Vec3(1e-9, 0, 0)) == Facing::forward);
 }
 
 TEST_CASE("lab1.vectors.side_of", "[lab01][points:2]") {
@@ -145,13 +148,19 @@ TEST_CASE("lab1.vectors.inside_triangle.both_windings", "[lab01][points:3]") {
                             Vec2(100, 100)};
     // All six vertex orders: three counter-clockwise, three clockwise.
     const Vec2 orders[6][3] = {{A, B, C}, {B, C, A}, {C, A, B}, {A, C, B}, {C, B, A}, {B, A, C}};
-    for (const auto& t : orders) {
+    const char* names[6] = {"A, B, C (counter-clockwise)", "B, C, A (counter-clockwise)",
+                            "C, A, B (counter-clockwise)", "A, C, B (clockwise)",
+                            "C, B, A (clockwise)",         "B, A, C (clockwise)"};
+    for (int o = 0; o < 6; ++o) {
+        const auto& t = orders[o];
+        INFO("vertex order " << names[o] << " with A = (0, 0), B = (4, 0), C = (0, 4): point_in_triangle(p, "
+                             << show(t[0]) << ", " << show(t[1]) << ", " << show(t[2]) << ")");
         for (const Vec2& p : inside) {
-            INFO("p = (" << p.x << ", " << p.y << ")");
+            INFO("p = " << show(p) << ", expected inside");
             CHECK(point_in_triangle(p, t[0], t[1], t[2]) == Coverage::inside);
         }
         for (const Vec2& p : outside) {
-            INFO("p = (" << p.x << ", " << p.y << ")");
+            INFO("p = " << show(p) << ", expected outside");
             CHECK(point_in_triangle(p, t[0], t[1], t[2]) == Coverage::outside);
         }
     }
@@ -164,6 +173,8 @@ TEST_CASE("lab1.vectors.inside_triangle.on_edge", "[lab01][points:3][extreme]") 
     const Vec2 extensions[] = {Vec2(5, 0.25), Vec2(0.5, -1), Vec2(-0.5, 5.25) /* BC extended */};
     for (int winding = 0; winding < 2; ++winding) {
         const Vec2 b = winding ? C : B, c = winding ? B : C;
+        INFO((winding ? "clockwise" : "counter-clockwise") << " triangle " << show(A) << ", " << show(b) << ", "
+                                                            << show(c));
         for (const Vec2& p : edges) {
             INFO("winding " << winding << ", p = (" << p.x << ", " << p.y << ")");
             CHECK(point_in_triangle(p, A, b, c) == Coverage::on_edge);

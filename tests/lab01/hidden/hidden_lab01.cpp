@@ -19,6 +19,7 @@ using namespace rasterlab::lab1;
 using lab1test::max_abs_diff;
 using lab1test::pi;
 using lab1test::quat_distance;
+using lab1test::show;
 
 namespace {
 struct Rng {
@@ -44,6 +45,7 @@ TEST_CASE("lab1.hidden.vectors.random", "[lab01][hidden][points:3]") {
     Rng rng(101);
     for (int i = 0; i < 200; ++i) {
         const Vec3 a = rng.vec3(10), b = rng.vec3(10);
+        INFO("case " << i << ": a = " << show(a) << ", b = " << show(b));
         const double glm_angle = glm::angle(glm::normalize(a), glm::normalize(b));
         CHECK(std::abs(angle_between(a, b) - glm_angle) <= 1e-9);
         CHECK(std::abs(angle_between_acos(a, b) - glm_angle) <= 1e-9);
@@ -53,7 +55,7 @@ TEST_CASE("lab1.hidden.vectors.random", "[lab01][hidden][points:3]") {
         CHECK(max_abs_diff(d.parallel + d.perpendicular, b) <= 1e-12);
         CHECK(std::abs(glm::dot(d.perpendicular, a)) <= 1e-11);
         const double dt = glm::dot(a, b);
-        CHECK(facing(a, b) == (dt > 0 ? Facing::forward : dt < 0 ? Facing::backward : Facing::perpendicular));
+        CHECK(facing(b, a) == (dt > 0 ? Facing::forward : dt < 0 ? Facing::backward : Facing::perpendicular));
         const double z = glm::cross(Vec3(a.x, a.y, 0), Vec3(b.x, b.y, 0)).z;
         CHECK(side_of(Vec2(b), Vec2(a)) == (z > 0 ? Side::left : z < 0 ? Side::right : Side::collinear));
     }
@@ -61,6 +63,7 @@ TEST_CASE("lab1.hidden.vectors.random", "[lab01][hidden][points:3]") {
     for (int k = 20; k <= 40; ++k) {
         const double t = std::ldexp(1.0, -k);
         const double s = rng.integer(1, 8);
+        INFO("angle_between((s, 0, 0), (s, 0, s·t)) with s = " << s << ", t = 2^-" << k);
         CHECK(std::abs(angle_between(Vec3(s, 0, 0), Vec3(s, 0, s * t)) - std::atan(t)) <= 4e-16 * t);
     }
 }
@@ -97,6 +100,8 @@ TEST_CASE("lab1.hidden.transform2d.glm", "[lab01][hidden][points:3]") {
     for (int i = 0; i < 100; ++i) {
         const double a = rng.uniform(-7, 7), k = rng.uniform(-3, 3);
         const Vec2 t(rng.uniform(-5, 5), rng.uniform(-5, 5)), c(rng.uniform(-5, 5), rng.uniform(-5, 5));
+        INFO("case " << i << ": angle " << a << ", shear k " << k << ", translation/scale " << show(t)
+                     << ", rotation centre " << show(c));
         CHECK(max_abs_diff(rotate2d(a), glm::rotate(I, a)) <= 1e-15);
         CHECK(max_abs_diff(translate2d(t), glm::translate(I, t)) == 0.0);
         CHECK(max_abs_diff(scale2d(t.x, t.y), glm::scale(I, t)) == 0.0);
@@ -115,11 +120,13 @@ TEST_CASE("lab1.hidden.rodrigues.random", "[lab01][hidden][points:3]") {
         const Vec3 axis = rng.vec3(3);
         if (glm::length(axis) < 1e-3) continue;
         const double a = rng.uniform(-10, 10);
+        INFO("case " << i << ": rodrigues(" << show(axis) << ", " << a << ")");
         const Mat3 expect(glm::rotate(Mat4(1.0), a, glm::normalize(axis)));
         CHECK(max_abs_diff(rodrigues(axis, a), expect) <= 2e-15);
     }
     // The axes: Rodrigues agrees with R_x, R_y, R_z.
     for (double a : {0.123, -2.5}) {
+        INFO("alpha = " << a << " about the x, y and z axes");
         CHECK(max_abs_diff(rodrigues(Vec3(2, 0, 0), a), Mat3(rotate_x(a))) <= 1e-15);
         CHECK(max_abs_diff(rodrigues(Vec3(0, 3, 0), a), Mat3(rotate_y(a))) <= 1e-15);
         CHECK(max_abs_diff(rodrigues(Vec3(0, 0, 0.5), a), Mat3(rotate_z(a))) <= 1e-15);
@@ -131,9 +138,11 @@ TEST_CASE("lab1.hidden.rodrigues.random", "[lab01][hidden][points:3]") {
         const Mat3 N(Vec3(0, n.z, -n.y), Vec3(-n.z, 0, n.x), Vec3(n.y, -n.x, 0));
         const Mat3 nnT = glm::outerProduct(n, n);
         const Mat3 r = rodrigues(n, a);
+        INFO("tiny angle " << a << " about n = " << show(n));
         for (int c = 0; c < 3; ++c)
             for (int row = 0; row < 3; ++row)
                 if (c != row) {
+                    INFO("entry [" << c << "][" << row << "] (column, row)");
                     const double expect = a * N[c][row] + 0.5 * a * a * nnT[c][row];
                     CHECK(std::abs(r[c][row] - expect) <= 1e-12 * std::abs(expect) + 1e-30);
                 }
@@ -144,6 +153,7 @@ TEST_CASE("lab1.hidden.euler.random", "[lab01][hidden][points:3]") {
     Rng rng(505);
     for (int i = 0; i < 300; ++i) {
         const double roll = rng.uniform(-3.1, 3.1), pitch = rng.uniform(-1.55, 1.55), yaw = rng.uniform(-3.1, 3.1);
+        INFO("case " << i << ": roll " << roll << ", pitch " << pitch << ", yaw " << yaw);
         const Mat3 m(glm::eulerAngleZYX(yaw, pitch, roll));
         CHECK(max_abs_diff(euler_to_matrix({roll, pitch, yaw}), m) <= 2e-15);
         const EulerDecomposition d = matrix_to_euler(m);
@@ -156,6 +166,7 @@ TEST_CASE("lab1.hidden.euler.random", "[lab01][hidden][points:3]") {
     for (int i = 0; i < 50; ++i) {
         const double roll = rng.uniform(-3, 3), yaw = rng.uniform(-3, 3);
         const double pitch = (i % 2 ? 1 : -1) * pi / 2;
+        INFO("locked case " << i << ": roll " << roll << ", pitch " << pitch << ", yaw " << yaw);
         const Mat3 m(glm::eulerAngleZYX(yaw, pitch, roll));
         const EulerDecomposition d = matrix_to_euler(m);
         CHECK(d.gimbal_lock);
@@ -172,6 +183,7 @@ TEST_CASE("lab1.hidden.quat.random", "[lab01][hidden][points:3]") {
         // Include angles right at and next to π, where the naive trace formula fails.
         const double a = i % 3 == 0 ? pi - std::pow(10.0, -rng.uniform(0, 12)) : rng.uniform(-6, 6);
         const Quat q = glm::angleAxis(a, n);
+        INFO("case " << i << ": angle " << a << " about n = " << show(n) << ", q = " << show(q));
         CHECK(quat_distance(quat_from_axis_angle(n * 2.0, a), q) <= 1e-15);
         CHECK(max_abs_diff(quat_to_matrix(q), glm::mat3_cast(q)) <= 1e-15);
         const Quat back = matrix_to_quat(glm::mat3_cast(q));
@@ -182,8 +194,10 @@ TEST_CASE("lab1.hidden.quat.random", "[lab01][hidden][points:3]") {
         CHECK(r.angle >= 0.0);
         CHECK(r.angle <= pi);
         const Quat p = glm::angleAxis(rng.uniform(-3, 3), rng.unit());
+        INFO("quat_multiply(p, q) with p = " << show(p));
         CHECK(quat_distance(quat_multiply(p, q), p * q) <= 1e-15);
         const Vec3 v = rng.vec3(5);
+        INFO("quat_rotate(q, v) with v = " << show(v));
         CHECK(max_abs_diff(quat_rotate(q, v), q * v) <= 1e-14);
     }
 }
@@ -195,6 +209,7 @@ TEST_CASE("lab1.hidden.slerp.random", "[lab01][hidden][points:2]") {
         Quat b = glm::angleAxis(rng.uniform(-3, 3), rng.unit());
         if (i % 2) b = -b;  // half of them need the sign flip
         const double t = rng.uniform(0, 1);
+        INFO("case " << i << ": a = " << show(a) << ", b = " << show(b) << ", t = " << t);
         const Quat s = slerp(a, b, t);
         CHECK(quat_distance(s, glm::slerp(a, b, t)) <= 1e-12);
         CHECK(std::abs(glm::length(s) - 1.0) <= 1e-15);
