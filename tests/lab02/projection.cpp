@@ -41,6 +41,8 @@ TEST_CASE("lab2.ortho.hand_values", "[lab02][points:3]") {
 TEST_CASE("lab2.ortho.corners", "[lab02][points:3]") {
     const double boxes[][6] = {{-2, 6, -1, 3, -1, -5}, {0, 1920, 0, 1080, 0, -100}, {-0.5, 0.5, -4, -3, 10, 2}};
     for (const auto& bx : boxes) {
+        INFO("m_ortho(l " << bx[0] << ", r " << bx[1] << ", b " << bx[2] << ", t " << bx[3] << ", n " << bx[4] << ", f "
+                          << bx[5] << ")");
         const glm::mat4 m = m_ortho(float(bx[0]), float(bx[1]), float(bx[2]), float(bx[3]), float(bx[4]), float(bx[5]));
         for (const Corner& c : box_corners(bx[0], bx[1], bx[2], bx[3], bx[4], bx[5])) {
             INFO("corner (" << c.point.x << ", " << c.point.y << ", " << c.point.z << ")");
@@ -53,6 +55,8 @@ TEST_CASE("lab2.ortho.corners", "[lab02][points:3]") {
 TEST_CASE("lab2.ortho.vs_glm", "[lab02][points:2]") {
     const double boxes[][6] = {{-2, 6, -1, 3, -1, -5}, {-3.5, 1.25, 2, 7, -0.1, -100}};
     for (const auto& b : boxes) {
+        INFO("m_ortho(l " << b[0] << ", r " << b[1] << ", b " << b[2] << ", t " << b[3] << ", n " << b[4] << ", f " << b[5]
+                          << ") against glm::orthoRH_NO");
         const glm::dmat4 gl = glm::orthoRH_NO(b[0], b[1], b[2], b[3], -b[4], -b[5]);
         CHECK(close(m_ortho(float(b[0]), float(b[1]), float(b[2]), float(b[3]), float(b[4]), float(b[5])),
                     flip_z() * gl));
@@ -78,11 +82,15 @@ TEST_CASE("lab2.squish.rules", "[lab02][points:4]") {
     const double e[4][4] = {{n, 0, 0, 0}, {0, n, 0, 0}, {0, 0, n + f, -n * f}, {0, 0, 1, 0}};
     CHECK(close(m, rows(e), 1e-7));
     // (1) the near plane is unchanged.
-    for (const glm::dvec3 p : {glm::dvec3(0, 0, n), glm::dvec3(0.5, -0.25, n), glm::dvec3(-2, 3, n)})
+    for (const glm::dvec3 p : {glm::dvec3(0, 0, n), glm::dvec3(0.5, -0.25, n), glm::dvec3(-2, 3, n)}) {
+        INFO("rule (1), near-plane point (" << p.x << ", " << p.y << ", " << p.z << ") must stay put");
         CHECK(max_abs_diff(project(m, p), p) <= 1e-6);
+    }
     // (2) the far plane keeps z = f, and x, y shrink by n/f (相似三角形).
-    for (const glm::dvec3 p : {glm::dvec3(3, 0, f), glm::dvec3(-1.5, 6, f)})
+    for (const glm::dvec3 p : {glm::dvec3(3, 0, f), glm::dvec3(-1.5, 6, f)}) {
+        INFO("rule (2), far-plane point (" << p.x << ", " << p.y << ", " << p.z << ")");
         CHECK(max_abs_diff(project(m, p), {p.x * n / f, p.y * n / f, f}) <= 1e-6);
+    }
     // (3) the far plane's centre is fixed.
     CHECK(max_abs_diff(project(m, {0, 0, f}), {0, 0, f}) <= 1e-6);
 }
@@ -122,6 +130,8 @@ TEST_CASE("lab2.persp.corners", "[lab02][points:4]") {
     const double frusta[][6] = {
         {-1, 1, -1, 1, -1, -3}, {-0.2, 0.2, -0.1, 0.1, -0.1, -100}, {0, 2, -1, 3, -2, -6}, {-3, -1, 1, 2, -0.5, -5}};
     for (const auto& q : frusta) {
+        INFO("m_persp(l " << q[0] << ", r " << q[1] << ", b " << q[2] << ", t " << q[3] << ", n " << q[4] << ", f " << q[5]
+                          << ")");
         const glm::mat4 m = m_persp(float(q[0]), float(q[1]), float(q[2]), float(q[3]), float(q[4]), float(q[5]));
         for (const Corner& c : frustum_corners(q[0], q[1], q[2], q[3], q[4], q[5])) {
             INFO("corner (" << c.point.x << ", " << c.point.y << ", " << c.point.z << ")");
@@ -135,6 +145,8 @@ TEST_CASE("lab2.persp.corners", "[lab02][points:4]") {
 TEST_CASE("lab2.persp.vs_glm_frustum", "[lab02][points:3]") {
     const double frusta[][6] = {{-1, 1, -1, 1, -1, -3}, {0, 2, -1, 3, -2, -6}, {-0.3, 0.1, -0.2, 0.25, -0.1, -50}};
     for (const auto& q : frusta) {
+        INFO("m_persp(l " << q[0] << ", r " << q[1] << ", b " << q[2] << ", t " << q[3] << ", n " << q[4] << ", f " << q[5]
+                          << ") against glm::frustumRH_NO");
         const glm::dmat4 gl = glm::frustumRH_NO(q[0], q[1], q[2], q[3], -q[4], -q[5]);
         CHECK(close(m_persp(float(q[0]), float(q[1]), float(q[2]), float(q[3]), float(q[4]), float(q[5])),
                     diag(-1, -1, 1, -1) * gl));
@@ -161,11 +173,14 @@ TEST_CASE("lab2.fovy.frustum", "[lab02][points:3]") {
 TEST_CASE("lab2.fovy.persp_vs_glm_perspective", "[lab02][points:3]") {
     const double cams[][4] = {{pi / 4, 1920.0 / 1080.0, -0.1, -100}, {pi / 2, 1, -1, -10}, {1.2, 0.75, -0.5, -20}};
     for (const auto& c : cams) {
+        INFO("m_persp(fovy " << c[0] << ", aspect " << c[1] << ", n " << c[2] << ", f " << c[3]
+                             << ") against glm::perspectiveRH_NO");
         const glm::mat4 m = m_persp(float(c[0]), float(c[1]), float(c[2]), float(c[3]));
         const glm::dmat4 gl = glm::perspectiveRH_NO(c[0], c[1], -c[2], -c[3]);
         CHECK(close(m, diag(-1, -1, 1, -1) * gl));
         // In words: the same NDC x and y as GLM, and the negated NDC z.
         for (const glm::dvec3 p : {glm::dvec3(0.01, 0.02, -0.5), glm::dvec3(-3, 2, -9), glm::dvec3(1, -1, -1.5)}) {
+            INFO("view-space point (" << p.x << ", " << p.y << ", " << p.z << ")");
             const glm::dvec3 ours = project(m, p), theirs = project(gl, p);
             CHECK(std::abs(ours.x - theirs.x) <= 1e-5);
             CHECK(std::abs(ours.y - theirs.y) <= 1e-5);
@@ -192,6 +207,7 @@ TEST_CASE("lab2.clip.sign_convention", "[lab02][points:4]") {
     // GLM's clip x, y, w exactly; its clip z negated.
     CHECK(close(c, flip_z() * gl));
     for (const glm::dvec3 p : {glm::dvec3(0, 0, -1), glm::dvec3(2, -1, -30), glm::dvec3(0.01, 0.05, -0.1)}) {
+        INFO("view-space point (" << p.x << ", " << p.y << ", " << p.z << ")");
         const glm::dvec4 h = apply(c, p);
         CHECK(h.w == Approx(-p.z).epsilon(1e-6));  // w = −z: the distance in front
         CHECK(h.w > 0);
@@ -216,12 +232,31 @@ TEST_CASE("lab2.clip.inside_test", "[lab02][points:2]") {
     const double z = -4, half_h = -z * std::tan(fovy / 2), half_w = aspect * half_h;
     for (double k : {0.99, 1.01}) {
         const bool want = k < 1;
-        CHECK(inside({k * half_w, 0, z}) == want);
-        CHECK(inside({-k * half_w, 0, z}) == want);
-        CHECK(inside({0, k * half_h, z}) == want);
-        CHECK(inside({0, -k * half_h, z}) == want);
-        CHECK(inside({0, 0, n * (want ? 1.01 : 0.99)}) == want);  // near plane
-        CHECK(inside({0, 0, f * (want ? 0.99 : 1.01)}) == want);  // far plane
+        INFO("points " << (want ? "1 % inside" : "1 % outside") << " the plane named below");
+        {
+            INFO("right plane x = w");
+            CHECK(inside({k * half_w, 0, z}) == want);
+        }
+        {
+            INFO("left plane x = −w");
+            CHECK(inside({-k * half_w, 0, z}) == want);
+        }
+        {
+            INFO("top plane y = w");
+            CHECK(inside({0, k * half_h, z}) == want);
+        }
+        {
+            INFO("bottom plane y = −w");
+            CHECK(inside({0, -k * half_h, z}) == want);
+        }
+        {
+            INFO("near plane");
+            CHECK(inside({0, 0, n * (want ? 1.01 : 0.99)}) == want);
+        }
+        {
+            INFO("far plane");
+            CHECK(inside({0, 0, f * (want ? 0.99 : 1.01)}) == want);
+        }
     }
     CHECK_FALSE(inside({0, 0, 4}));  // behind the eye: w < 0
 }

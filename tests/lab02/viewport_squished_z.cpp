@@ -31,6 +31,7 @@ TEST_CASE("lab2.viewport.hand_values", "[lab02][points:4]") {
     CHECK(max_abs_diff(project(m, {0, 0, 0}), {320, 240, 0}) == 0.0);
     // Pixel (x, y)'s centre (x + 0.5, y + 0.5) is NDC ((2x + 1)/w − 1, (2y + 1)/h − 1).
     for (const auto& px : {glm::ivec2(0, 0), glm::ivec2(10, 20), glm::ivec2(639, 479)}) {
+        INFO("the centre of pixel (" << px.x << ", " << px.y << ")");
         const glm::dvec3 ndc((2.0 * px.x + 1) / w - 1, (2.0 * px.y + 1) / h - 1, 0);
         CHECK(max_abs_diff(project(m, ndc), {px.x + 0.5, px.y + 0.5, 0}) <= 1e-9);
     }
@@ -38,7 +39,10 @@ TEST_CASE("lab2.viewport.hand_values", "[lab02][points:4]") {
 
 TEST_CASE("lab2.viewport.z_passes_through", "[lab02][points:1]") {
     const glm::mat4 m = m_viewport(1920, 1080);
-    for (double z : {-1.0, -0.25, 0.0, 0.7, 1.0}) CHECK(project(m, {0.5, -0.5, z}).z == z);
+    for (double z : {-1.0, -0.25, 0.0, 0.7, 1.0}) {
+        INFO("NDC z = " << z);
+        CHECK(project(m, {0.5, -0.5, z}).z == z);
+    }
     REQUIRE_THROWS_AS(m_viewport(0, 10), InputError);
     REQUIRE_THROWS_AS(m_viewport(10, -1), InputError);
 }
@@ -60,6 +64,7 @@ TEST_CASE("lab2.squished_z.toward_far_plane", "[lab02][points:4]") {
         for (int k = 1; k < steps; ++k) {
             const double z = n + (f - n) * k / steps;  // strictly between the planes
             const double zp = squished_z(z, n, f);
+            INFO("z = " << z << " → squished_z = " << zp);
             CHECK(zp == Approx(n + f - n * f / z).epsilon(1e-14));
             if (zp < z && zp > f) ++moved_toward_far;  // moved toward far, but not past it
         }

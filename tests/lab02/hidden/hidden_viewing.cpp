@@ -32,6 +32,8 @@ TEST_CASE("lab2.hidden.model.scene_nodes", "[lab02][hidden][points:3]") {
         const glm::dvec3 axis = rng.vec(-1, 1) + glm::dvec3(0, 0, 1e-3);
         const glm::quat q(glm::angleAxis(rng.uniform(-pi, pi), glm::normalize(axis)));
         const glm::vec3 s(rng.vec(0.1, 4));
+        INFO("case " << i << ": t = (" << t.x << ", " << t.y << ", " << t.z << "), q = (" << q.w << ", " << q.x << ", "
+                     << q.y << ", " << q.z << "), s = (" << s.x << ", " << s.y << ", " << s.z << ")");
         rasterlab::Node node;
         node.translation = t;
         node.rotation = q;
@@ -51,6 +53,8 @@ TEST_CASE("lab2.hidden.view.random_cameras", "[lab02][hidden][points:3]") {
     for (int i = 0; i < 50; ++i) {
         const glm::dvec3 e = rng.vec(-20, 20), g = rng.vec(-1, 1), t = rng.vec(-1, 1);
         if (glm::length(glm::cross(glm::normalize(g), glm::normalize(t))) < 0.05) continue;  // keep well-posed
+        INFO("case " << i << ": eye (" << e.x << ", " << e.y << ", " << e.z << "), gaze (" << g.x << ", " << g.y << ", "
+                     << g.z << "), up (" << t.x << ", " << t.y << ", " << t.z << ")");
         const glm::mat4 v = view_matrix(glm::vec3(e), glm::vec3(g), glm::vec3(t));
         const glm::dvec3 ef{glm::vec3(e)}, gf{glm::vec3(g)}, tf{glm::vec3(t)};  // what was passed
         CHECK(close(v, glm::lookAtRH(ef, ef + gf, tf), 2e-6));
@@ -70,6 +74,7 @@ TEST_CASE("lab2.hidden.ortho.random_boxes", "[lab02][hidden][points:1]") {
         const double b = rng.uniform(-10, 0), t = b + rng.uniform(0.5, 10);
         const double n = rng.uniform(-5, 5), f = n - rng.uniform(0.5, 50);
         const float lf = float(l), rf = float(r), bf = float(b), tf = float(t), nf = float(n), ff = float(f);
+        INFO("case " << i << ": m_ortho(" << lf << ", " << rf << ", " << bf << ", " << tf << ", " << nf << ", " << ff << ")");
         const glm::mat4 m = m_ortho(lf, rf, bf, tf, nf, ff);
         CHECK(close(m, flip_z() * glm::orthoRH_NO(double(lf), double(rf), double(bf), double(tf), -double(nf),
                                                  -double(ff))));
@@ -84,6 +89,7 @@ TEST_CASE("lab2.hidden.persp.random_frusta", "[lab02][hidden][points:2]") {
         const double l = rng.uniform(-1, 0.5), r = l + rng.uniform(0.1, 2);
         const double b = rng.uniform(-1, 0.5), t = b + rng.uniform(0.1, 2);
         const float lf = float(l), rf = float(r), bf = float(b), tf = float(t), nf = float(n), ff = float(f);
+        INFO("case " << i << ": m_persp(" << lf << ", " << rf << ", " << bf << ", " << tf << ", " << nf << ", " << ff << ")");
         const glm::mat4 m = m_persp(lf, rf, bf, tf, nf, ff);
         CHECK(close(m, diag(-1, -1, 1, -1) * glm::frustumRH_NO(double(lf), double(rf), double(bf), double(tf),
                                                               -double(nf), -double(ff))));
@@ -131,6 +137,7 @@ TEST_CASE("lab2.hidden.squished_z.monotone_and_max", "[lab02][hidden][points:2]"
     for (int k = 0; k <= 20000; ++k) {
         const double z = f + (n - f) * k / 20000;
         const double zp = squished_z(z, n, f);
+        INFO("squished_z(" << z << ", n = -0.3, f = -70) = " << zp << ", the previous z' was " << prev);
         CHECK(zp >= prev);
         prev = zp;
         if (z - zp > best) best = z - zp, best_z = z;
