@@ -26,7 +26,10 @@ TEST_CASE("lab3.barycentric.reproduces_attributes", "[lab03][points:3]") {
     for (int k = 0; k < 200; ++k) {
         const Vec2 a(u(rng), u(rng)), b(u(rng), u(rng)), c(u(rng), u(rng)), p(u(rng), u(rng));
         if (std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)) < 1.0) continue;
+        INFO("case " << k << ": barycentric(p = (" << p.x << ", " << p.y << "), a = (" << a.x << ", " << a.y
+                     << "), b = (" << b.x << ", " << b.y << "), c = (" << c.x << ", " << c.y << "))");
         const Vec3 w = barycentric(p, a, b, c);
+        INFO("returned (" << w.x << ", " << w.y << ", " << w.z << ")");
         CHECK(w.x + w.y + w.z == Approx(1.0).margin(1e-12));
         const Vec2 q = w.x * a + w.y * b + w.z * c;
         CHECK(q.x == Approx(p.x).margin(1e-9));

@@ -47,6 +47,8 @@ TEST_CASE("lab3.clip.one_vertex_past_near", "[lab03][points:4]") {
     int on_plane = 0;
     for (int i = 0; i < p.count; ++i) {
         const Vec4& v = p.v[static_cast<std::size_t>(i)].clip;
+        INFO("output vertex " << i << " of " << p.count << ": clip (" << v.x << ", " << v.y << ", " << v.z << ", " << v.w
+                              << ")");
         CHECK(inside_volume(v, 2.0, 1e-12));
         if (std::abs(v.w - v.z) < 1e-12) ++on_plane;
     }
@@ -83,6 +85,8 @@ TEST_CASE("lab3.clip.crossing_w0", "[lab03][points:4][extreme]") {
     REQUIRE(p.count >= 3);
     for (int i = 0; i < p.count; ++i) {
         const Vec4& v = p.v[static_cast<std::size_t>(i)].clip;
+        INFO("output vertex " << i << " of " << p.count << ": clip (" << v.x << ", " << v.y << ", " << v.z << ", " << v.w
+                              << ")");
         CHECK(std::isfinite(v.x));
         CHECK(v.w > 0);
         CHECK(inside_volume(v, 4.0, 1e-12));
@@ -98,6 +102,8 @@ TEST_CASE("lab3.clip.guard_band", "[lab03][points:3]") {
     double max_x = -1e300;
     for (int i = 0; i < p.count; ++i) {
         const Vec4& v = p.v[static_cast<std::size_t>(i)].clip;
+        INFO("output vertex " << i << " of " << p.count << ": clip (" << v.x << ", " << v.y << ", " << v.z << ", " << v.w
+                              << ")");
         CHECK(inside_volume(v, 10.0, 1e-12));
         max_x = std::max(max_x, v.x / v.w);
     }

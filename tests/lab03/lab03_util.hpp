@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdint>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "03_rasterization/rasterization.hpp"
@@ -101,6 +103,48 @@ inline std::vector<Tri> grid_mesh(int w, int h, int cols, int rows, double jitte
             }
         }
     return tris;
+}
+
+// For the INFO of a failing check: a fixed-point position in pixels
+// ("(12.5, 3.25)"), a triangle as its three vertices in the order given.
+inline std::string show(const FixedVec2& p) {
+    std::ostringstream o;
+    o.precision(12);
+    o << '(' << static_cast<double>(p.x) / 256.0 << ", " << static_cast<double>(p.y) / 256.0 << ')';
+    return o.str();
+}
+inline std::string show(const Tri& t) {
+    return "triangle " + show(t[0]) + " " + show(t[1]) + " " + show(t[2]) + " (pixels)";
+}
+
+// The first few pixels of a w-wide screen whose count is not `expected`, e.g.
+// "pixel (12, 7) covered 2 times, expected 1; …; 40 pixels wrong in all".
+// Empty when every pixel is right. An empty `counts` is coverage_counts'
+// signal that cover_tile's returned count disagreed with its mask.
+inline std::string count_mismatches(const std::vector<int>& counts, int w, int expected) {
+    if (counts.empty()) return "cover_tile returned a count that disagrees with the bits it set";
+    std::ostringstream o;
+    int wrong = 0;
+    for (std::size_t i = 0; i < counts.size(); ++i)
+        if (counts[i] != expected && ++wrong <= 3)
+            o << "pixel (" << static_cast<int>(i) % w << ", " << static_cast<int>(i) / w << ") covered " << counts[i]
+              << " times, expected " << expected << "; ";
+    if (wrong) o << wrong << " pixels wrong in all";
+    return o.str();
+}
+
+// The first few pixels where two per-pixel vectors (counts or owners) differ.
+inline std::string first_differences(const std::vector<int>& got, const std::vector<int>& want, int w,
+                                     const char* what) {
+    if (got.size() != want.size()) return "cover_tile returned a count that disagrees with the bits it set";
+    std::ostringstream o;
+    int wrong = 0;
+    for (std::size_t i = 0; i < got.size(); ++i)
+        if (got[i] != want[i] && ++wrong <= 3)
+            o << "pixel (" << static_cast<int>(i) % w << ", " << static_cast<int>(i) / w << "): " << what << ' '
+              << got[i] << " instead of " << want[i] << "; ";
+    if (wrong) o << wrong << " pixels differ in all";
+    return o.str();
 }
 
 inline bool all_equal(const std::vector<int>& v, int value) {

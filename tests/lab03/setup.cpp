@@ -19,6 +19,8 @@ TEST_CASE("lab3.setup.area_and_edges", "[lab03][points:4]") {
     CHECK(s.v == t);
     for (std::size_t i = 0; i < 3; ++i) {
         // edge i is opposite vertex i: 0 on its two endpoints, area2 at vertex i.
+        INFO("edge " << i << " (from vertex " << (i + 1) % 3 << " to vertex " << (i + 2) % 3 << ", opposite vertex " << i
+                     << ") of " << show(t));
         CHECK(eval(s.edge[i], t[i]) == s.area2);
         CHECK(eval(s.edge[i], t[(i + 1) % 3]) == 0);
         CHECK(eval(s.edge[i], t[(i + 2) % 3]) == 0);
@@ -38,6 +40,7 @@ TEST_CASE("lab3.setup.culling", "[lab03][points:3]") {
     // Edges are flipped so that the inside is positive: the centroid is inside.
     const FixedVec2 g{(cw[0].x + cw[1].x + cw[2].x) / 3, (cw[0].y + cw[1].y + cw[2].y) / 3};
     for (std::size_t i = 0; i < 3; ++i) {
+        INFO("edge " << i << " (opposite vertex " << i << ") of the clockwise " << show(cw));
         CHECK(eval(s.edge[i], g) > 0);
         CHECK(eval(s.edge[i], cw[i]) == s.area2);
     }

@@ -55,11 +55,18 @@ TEST_CASE("lab3.clip.watertight_through_near_plane", "[lab03][points:3][hidden][
     const std::vector<int> c = coverage_counts(screen, w, h, CullMode::back);
     REQUIRE(!c.empty());
     int over = 0;
-    for (int v : c) over += v > 1;
+    std::ostringstream first_over, first_hole;
+    for (std::size_t k = 0; k < c.size(); ++k)
+        if (c[k] > 1 && ++over <= 3) first_over << "pixel (" << k % w << ", " << k / w << ") covered " << c[k] << " times; ";
+    INFO("the floor through the near plane: " << first_over.str());
     CHECK(over == 0);
     // The bottom rows see only floor (the floor reaches past the view on every side).
     int holes = 0;
     for (int y = 0; y < 20; ++y)
-        for (int x = 0; x < w; ++x) holes += c[static_cast<std::size_t>(y) * w + x] != 1;
+        for (int x = 0; x < w; ++x)
+            if (c[static_cast<std::size_t>(y) * w + x] != 1 && ++holes <= 3)
+                first_hole << "pixel (" << x << ", " << y << ") covered " << c[static_cast<std::size_t>(y) * w + x]
+                           << " times; ";
+    INFO("the bottom 20 rows: " << first_hole.str());
     CHECK(holes == 0);
 }

@@ -15,8 +15,12 @@ TEST_CASE("lab3.coverage.random_triangulations", "[lab03][points:4][hidden]") {
     // multiples of 64.
     for (unsigned seed : {21u, 22u}) {
         INFO("seed " << seed);
-        CHECK(all_equal(coverage_counts(grid_mesh(257, 131, 40, 21, 0.0, seed), 257, 131, CullMode::back), 1));
-        CHECK(all_equal(coverage_counts(grid_mesh(150, 90, 30, 18, 0.49, seed + 100), 150, 90, CullMode::back), 1));
+        const std::vector<int> on_centres = coverage_counts(grid_mesh(257, 131, 40, 21, 0.0, seed), 257, 131, CullMode::back);
+        INFO("grid_mesh(257, 131, 40, 21, jitter 0, seed " << seed << "): " << count_mismatches(on_centres, 257, 1));
+        CHECK(all_equal(on_centres, 1));
+        const std::vector<int> jittered = coverage_counts(grid_mesh(150, 90, 30, 18, 0.49, seed + 100), 150, 90, CullMode::back);
+        INFO("grid_mesh(150, 90, 30, 18, jitter 0.49, seed " << seed + 100 << "): " << count_mismatches(jittered, 150, 1));
+        CHECK(all_equal(jittered, 1));
     }
 }
 
@@ -31,10 +35,16 @@ TEST_CASE("lab3.coverage.draw_order", "[lab03][points:3][hidden]") {
     std::vector<Tri> shuffled;
     for (int i : perm) shuffled.push_back(mesh[static_cast<std::size_t>(i)]);
     const std::vector<int> counts = coverage_counts(shuffled, 120, 80, CullMode::back, &owner_b);
+    INFO("grid_mesh(120, 80, 9, 6, 0.4, seed 7) drawn in the order of std::shuffle with mt19937(3): "
+         << count_mismatches(counts, 120, 1));
     CHECK(all_equal(counts, 1));
     int differ = 0;
+    std::ostringstream first;
     for (std::size_t p = 0; p < owner_b.size(); ++p)
-        if (owner_b[p] < 0 || perm[static_cast<std::size_t>(owner_b[p])] != owner_a[p]) ++differ;
+        if ((owner_b[p] < 0 || perm[static_cast<std::size_t>(owner_b[p])] != owner_a[p]) && ++differ <= 3)
+            first << "pixel (" << p % 120 << ", " << p / 120 << ") owned by mesh triangle "
+                  << (owner_b[p] < 0 ? -1 : perm[static_cast<std::size_t>(owner_b[p])]) << " instead of " << owner_a[p] << "; ";
+    INFO(first.str());
     CHECK(differ == 0);
 }
 
@@ -44,8 +54,13 @@ TEST_CASE("lab3.coverage.slivers", "[lab03][points:2][hidden][extreme]") {
     int wrong = 0;
     const std::vector<int> c = coverage_counts({needle}, 100, 50, CullMode::none);
     REQUIRE(!c.empty());
+    std::ostringstream first;
     for (int y = 0; y < 50; ++y)
-        for (int x = 0; x < 100; ++x) wrong += (c[static_cast<std::size_t>(y) * 100 + x] == 1) != reference_inside(needle, x, y);
+        for (int x = 0; x < 100; ++x)
+            if ((c[static_cast<std::size_t>(y) * 100 + x] == 1) != reference_inside(needle, x, y) && ++wrong <= 3)
+                first << "pixel (" << x << ", " << y << ") " << (reference_inside(needle, x, y) ? "not covered" : "covered")
+                      << "; ";
+    INFO("the needle " << show(needle) << ": " << first.str());
     CHECK(wrong == 0);
     // 400 slivers fanning from one centre to a rim outside the screen.
     const FixedVec2 centre = px(31.5, 17.5);
@@ -62,7 +77,9 @@ TEST_CASE("lab3.coverage.slivers", "[lab03][points:2][hidden][extreme]") {
         rim.push_back(px(x, y));
     }
     for (int i = 0; i < n; ++i) fan.push_back({centre, rim[static_cast<std::size_t>(i)], rim[static_cast<std::size_t>((i + 1) % n)]});
-    CHECK(all_equal(coverage_counts(fan, 64, 40, CullMode::back), 1));
+    const std::vector<int> slivers = coverage_counts(fan, 64, 40, CullMode::back);
+    INFO("400 slivers around " << show(centre) << ": " << count_mismatches(slivers, 64, 1));
+    CHECK(all_equal(slivers, 1));
 }
 
 TEST_CASE("lab3.coverage.huge_coordinates", "[lab03][points:2][hidden][extreme]") {
@@ -71,6 +88,7 @@ TEST_CASE("lab3.coverage.huge_coordinates", "[lab03][points:2][hidden][extreme]"
     const FixedVec2 a = px(-1000000, -1000000), b = px(1000000, -999000), c = px(999000, 1000000), d = px(-1000000, 1000000);
     const std::vector<Tri> quad{{a, b, c}, {a, c, d}};
     const std::vector<int> counts = coverage_counts(quad, 100, 70, CullMode::back);
+    INFO("the quad " << show(quad[0]) << " + " << show(quad[1]) << ": " << count_mismatches(counts, 100, 1));
     CHECK(all_equal(counts, 1));
     std::vector<int> owner;
     coverage_counts(quad, 100, 70, CullMode::back, &owner);
