@@ -128,7 +128,9 @@ struct DepthTarget {
 //   its depth, evaluated per ROW in double and along the row in float (so
 //   the row loop is cheap, and exact enough: within ~2 float ulps):
 //     R  = (p.d0 + p.b·(sy − p.y0)) + p.a·((tile.x0 + 0.5 + off.x/256) − p.x0)
-//          (double, in this order: R is the depth of the row's pixel i = 0),
+//          (double, in this order: R is the depth of the row's pixel i = 0;
+//          sy = y + 0.5 + off.y/256 is the row's sample y in pixels, the y of
+//          the sample position above),
 //     dz = float(R) + float(p.a)·float(i)   (float, i = x − tile.x0),
 //   clamped to [0, 1] (window depth is clamped, as in OpenGL; a sample inside
 //   the triangle is within [0, 1] up to snapping);

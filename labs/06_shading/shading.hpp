@@ -27,7 +27,7 @@
 //     l toward the light, v toward the eye, n the surface normal.
 //   * Colours are linear RGB (glm::vec3), one value per channel; products of
 //     colours are per channel.
-//   * A value can exceed 1 (HDR): nothing clamps before T13.
+//   * A value can exceed 1 (HDR): nothing clamps before T15 (to_display).
 //   * No function returns NaN or inf for finite input: every degenerate case
 //     below states what it gives instead. The zero vector is the "undefined
 //     direction" value: a zero normal, a zero l or a zero h contributes no
@@ -234,7 +234,7 @@ struct Surface {
 // 「Blinn-Phong Reflection Model」:
 //   L = K_a I_a + k_d (I/r²) max(0, n·l) + k_s (I/r²) max(0, n·h)^p.
 // `phong` is the same sum with T5's original Phong specular (r·v) instead of n·h.
-// No clamping: L may exceed 1 (T13 maps it for display).
+// No clamping: L may exceed 1 (T15 to_display maps it for display).
 // Tests: each light separately and summed; the sum equals T1 + T2 + T4 on hand
 // values; no lights → ambient; the eye at P (v = 0) stays finite [extreme].
 Color blinn_phong(const Surface& s, const Vec3& eye, const BlinnPhongMaterial& m,
@@ -272,10 +272,18 @@ enum class NormalWeighting {
 // normal per position.
 // Throws rasterlab::InputError("vertex_normals", reason) when indices.size()
 // is not a multiple of 3 or an index is out of range.
-// Tests: a cube corner (area and angle both give (1,1,1)/√3 for the shared
-// corner of three faces); a UV sphere vs the analytic normal; a fan where the
-// two weightings differ by a hand-computed amount; zero-area faces ignored;
-// an isolated vertex → 0.
+// Tests: the corner (1, 1, 1) of a 2×2×2 cube whose +x and +y faces are split
+// along diagonals through it and whose +z face is split along the other
+// diagonal — a fan of 5 triangles, 2 + 2 + 1, each of area 2: area weighting
+// sums the cross products (8, 8, 4) → (2, 2, 1)/3 (it depends on the
+// split), angle weighting sums 45° + 45°, 45° + 45°, 90° → (1, 1, 1)/√3 (only a
+// split that gives every face the same number of triangles at the corner
+// makes area weighting give (1, 1, 1)/√3 too — the opposite corner, in both
+// triangles of each of its faces, gets −(1, 1, 1)/√3 from both); a UV sphere
+// vs the analytic normal; zero-area faces ignored and an isolated vertex → 0
+// [extreme]; hidden: planar meshes give the plane's normal, and splitting a
+// face into three triangles at an interior point leaves the angle-weighted
+// normal unchanged and moves the area-weighted one to (8, 8, 6)/√164.
 std::vector<Vec3> vertex_normals(const std::vector<Vec3>& positions, const std::vector<std::uint32_t>& indices,
                                  NormalWeighting weighting);
 

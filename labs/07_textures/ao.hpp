@@ -32,11 +32,24 @@ namespace rasterlab::lab7 {
 // Tests: unit length, z ≥ 0; the mean of cos θ over the strata centres → 2/3.
 glm::dvec3 cosine_hemisphere(double u1, double u2);
 
-// Lab7.T31 — ray / triangle intersection (Möller–Trumbore): the t > t_min of
-// the hit of o + t·d with triangle (a, b, c), or −1 when there is none (parallel
-// ray: |det| ≤ 1e-12·|d|·|e1|·|e2|, outside the triangle, t ≤ t_min).
-// Both sides of the triangle count (occluders are not culled).
-// Tests: a hit at the centroid by hand; misses outside each edge; parallel ray.
+// Lab7.T31 — ray / triangle intersection (Möller & Trumbore 1997; the notes give
+// no formula): the t > t_min of the hit of o + t·d with triangle (a, b, c), or
+// −1 when there is none. Write the hit as o + t·d = (1 − u − v)·a + u·b + v·c
+// (u, v: barycentric coordinates, 重心坐标, as in Lab 3) and solve the 3×3
+// system by Cramer's rule with scalar triple products. With
+//     e1 = b − a,  e2 = c − a,  p = d × e2,  det = e1·p,  s = o − a,  q = s × e1:
+//     u = (s·p)/det,   v = (d·q)/det,   t = (e2·q)/det.
+// A hit needs
+//   * |det| > 1e-12·|d|·|e1 × e2|: det = −d·(e1 × e2), so this says the ray's
+//     direction makes an angle above ~1e-12 rad with the triangle's plane,
+//     whatever the triangle's size and shape (a zero-area triangle, where the
+//     bound and det are 0, never hits). This is the same test, with the same
+//     1e-12, as Lab 8's intersect_triangle (kParallel in 08_shadows/raycast.hpp);
+//   * u ≥ 0, v ≥ 0, u + v ≤ 1 (on an edge counts as a hit) and t > t_min.
+// Both sides of the triangle count (occluders are not culled). A NaN anywhere
+// makes a comparison false: no hit.
+// Tests: a hit at the centroid by hand, from the front and from the back;
+// misses outside each edge and behind the origin; a parallel ray.
 double ray_triangle(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& a, const glm::dvec3& b,
                     const glm::dvec3& c, double t_min = 0.0);
 

@@ -45,7 +45,8 @@ struct RayHit {
 
 // |det| at or below kParallel·|dir|·|(b−a)×(c−a)| is treated as parallel: the
 // ray's direction makes an angle below ~1e-12 rad with the triangle's plane
-// (or the triangle has zero area, where the bound is 0 and det is 0).
+// (or the triangle has zero area, where the bound is 0 and det is 0). Lab 7's
+// ray_triangle (Lab7.T31, 07_textures/ao.hpp) uses the same bound.
 inline constexpr double kParallel = 1e-12;
 
 // Lab8.T9 — ray–triangle intersection, Möller–Trumbore.

@@ -322,7 +322,8 @@ inline StudyMesh mesh_of(const Mesh& m, const glm::mat4& model = glm::mat4(1.0f)
     return s;
 }
 
-// The benchmark scene of shared/bench/llvmpipe/README.md (sphere 256×128 on
+// The standard benchmark scene, make_benchmark_scene() (rasterlab/procedural.hpp;
+// docs/performance.md) (sphere 256×128 on
 // the 64×64-cell ground, point light at (3, 5, 2), the spec's camera) at
 // width × height (the spec's 1920×1080 scaled down; the aspect is the spec's
 // only when 16:9).

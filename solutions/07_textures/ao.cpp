@@ -28,15 +28,16 @@ double ray_triangle(const glm::dvec3& o, const glm::dvec3& d, const glm::dvec3& 
     const glm::dvec3 e1 = b - a, e2 = c - a;
     const glm::dvec3 pv = glm::cross(d, e2);
     const double det = glm::dot(e1, pv);
-    if (!(std::abs(det) > 1e-12 * glm::length(d) * glm::length(e1) * glm::length(e2))) return -1.0;
-    const double inv = 1.0 / det;
+    // The ray's angle with the plane: |det| = |d|·|e1 × e2|·sin(angle). The same
+    // bound as Lab 8's kParallel; false for NaN, so NaN input misses.
+    if (!(std::abs(det) > 1e-12 * glm::length(d) * glm::length(glm::cross(e1, e2)))) return -1.0;
     const glm::dvec3 tv = o - a;
-    const double u = glm::dot(tv, pv) * inv;
-    if (u < 0.0 || u > 1.0) return -1.0;
+    const double u = glm::dot(tv, pv) / det;
+    if (!(u >= 0.0 && u <= 1.0)) return -1.0;
     const glm::dvec3 qv = glm::cross(tv, e1);
-    const double v = glm::dot(d, qv) * inv;
-    if (v < 0.0 || u + v > 1.0) return -1.0;
-    const double t = glm::dot(e2, qv) * inv;
+    const double v = glm::dot(d, qv) / det;
+    if (!(v >= 0.0 && u + v <= 1.0)) return -1.0;
+    const double t = glm::dot(e2, qv) / det;
     return t > t_min ? t : -1.0;
     // END SOLUTION
     // STUDENT: // TODO(Lab7.T31): Möller–Trumbore: det, u, v, t; −1 for no hit.

@@ -3,6 +3,8 @@
 // own every sample exactly once.
 #include <catch2/catch.hpp>
 
+#include <sstream>
+
 #include <cmath>
 
 #include "aa_util.hpp"
@@ -103,16 +105,26 @@ TEST_CASE("lab4.aa.coverage.shared_edges_through_samples", "[lab04][points:3][ex
     // Vertices exactly on the samples of every pattern, edges through whole
     // rows of samples: every sample of every pixel is owned exactly once.
     const int w = 72, h = 30;  // two tiles side by side
-    for (const SamplePattern& p : {ordered_grid(2), ordered_grid(4), rotated_grid_4(), msaa4_pattern()})
+    const SamplePattern patterns[] = {ordered_grid(2), ordered_grid(4), rotated_grid_4(), msaa4_pattern()};
+    const char* names[] = {"ordered_grid(2)", "ordered_grid(4)", "rotated_grid_4()", "msaa4_pattern()"};
+    for (int pat = 0; pat < 4; ++pat) {
+        const SamplePattern& p = patterns[pat];
         for (int s = 0; s < p.count; ++s) {
             const FixedVec2 off = p.offset[static_cast<std::size_t>(s)];
             for (int cell : {1, 3}) {
-                INFO("offset " << off.x << ", " << off.y << ", cell " << cell);
+                INFO(names[pat] << ", sample " << s << ": offset " << off.x << ", " << off.y << " (1/256 px), cell " << cell);
                 const std::vector<int> got = sample_counts(mesh_through_samples(w, h, cell, off), w, h, off);
                 REQUIRE(got.size() == static_cast<std::size_t>(w) * h);
+                std::ostringstream first;
+                int wrong = 0;
+                for (std::size_t k = 0; k < got.size(); ++k)
+                    if (got[k] != 1 && ++wrong <= 3)
+                        first << "pixel (" << k % w << ", " << k / w << ")'s sample covered " << got[k] << " times; ";
+                INFO(first.str());
                 CHECK(std::all_of(got.begin(), got.end(), [](int c) { return c == 1; }));
             }
         }
+    }
 }
 
 TEST_CASE("lab4.aa.coverage.smaller_than_sample_spacing", "[lab04][points:2][extreme]") {
@@ -133,6 +145,8 @@ TEST_CASE("lab4.aa.coverage.smaller_than_sample_spacing", "[lab04][points:2][ext
         for (int i = 0; i < 64; ++i) {
             total_between += a[static_cast<std::size_t>(i)];
             total_around += b[static_cast<std::size_t>(i)];
+            INFO("sample " << s << " (offset (" << off.x << ", " << off.y << ")/256 px) of pixel (" << i % 8 << ", " << i / 8
+                           << ")");
             CHECK(a[static_cast<std::size_t>(i)] == reference_sample_inside(between, i % 8, i / 8, off));
             CHECK(b[static_cast<std::size_t>(i)] == reference_sample_inside(around, i % 8, i / 8, off));
         }

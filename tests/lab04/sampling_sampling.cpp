@@ -139,6 +139,40 @@ TEST_CASE("lab4.alias.moire", "[lab04][points:2]") {
     }
 }
 
+TEST_CASE("lab4.errata.moire_is_undersampling", "[lab04][points:0]") {
+    // The notes (Sampling Artifacts): "Moire Patterns(摩尔纹) - understanding images";
+    // meant: UNDERSAMPLING images. A moiré is the alias of a pattern sampled below
+    // twice its frequency; the same pattern sampled densely enough shows none.
+    // Expected values by analysis (the strongest DFT bin of each sampled row):
+    //  * 0.45 cycles/px (bin 108 of 240) kept at every pixel: 0.45 < ½, the true
+    //    frequency, bin 108 — no moiré;
+    //  * the same kept every 2nd pixel: 0.9 cycles per sample > ½, alias −0.1:
+    //    bin 12 of 120 — a coarse moiré of period 10 samples;
+    //  * a 0.2 cycles/px grating (bin 48 of 240) kept every 2nd pixel: 0.4 < ½,
+    //    bin 48 of 120 — sparse, but not too sparse for it: no moiré.
+    struct Case {
+        const char* name;
+        int bin_in, step, bin_out;
+    };
+    const Case cases[] = {{"0.45 cycles/px, every pixel", 108, 1, 108},
+                          {"0.45 cycles/px, every 2nd pixel (undersampled)", 108, 2, 12},
+                          {"0.2 cycles/px, every 2nd pixel", 48, 2, 48}};
+    for (const Case& c : cases) {
+        INFO(c.name);
+        const ImageF d = sample_image(sinusoid(240, 4, c.bin_in, 0), c.step, SampleMode::decimate);
+        int best = 0;
+        double best_mag = -1;
+        for (int u = 1; u <= d.width() / 2; ++u) {
+            const double mag = std::abs(dft_bin(d, u, 0));
+            if (mag > best_mag) best_mag = mag, best = u;
+        }
+        CHECK(best == c.bin_out);
+        // Below ½ cycle per sample the peak is the grating's own frequency.
+        const double per_sample = c.bin_in / 240.0 * c.step;
+        CHECK((best == c.bin_in) == (per_sample < 0.5));  // the output row has 240/step samples: bin = cycles/px · 240
+    }
+}
+
 TEST_CASE("lab4.sampling.jaggies", "[lab04][points:1]") {
     // An edge y < 0.37x + 3.1 (in output pixels), drawn on an 8x finer grid, then
     // brought to 24x16 pixels. Point sampling keeps one fine sample per pixel: only

@@ -57,6 +57,7 @@ TEST_CASE("lab5.painter.fails_on_interpenetration", "[lab05][points:4]") {
     const std::vector<int> order = painter_order(depths_of(tris));
     CHECK(differing(painter_owner(tris, order, 80, 60), ref) > 100);
     for (const std::vector<int>& o : {std::vector<int>{0, 1}, std::vector<int>{1, 0}}) {
+        INFO("drawing order " << o[0] << ", " << o[1]);
         CHECK(differing(painter_owner(tris, o, 80, 60), ref) > 100);
         CHECK(differing(zbuffer_owner(tris, o, 80, 60), ref) == 0);
     }

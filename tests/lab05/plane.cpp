@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <sstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -42,9 +43,15 @@ TEST_CASE("lab5.plane.reproduces_vertex_depths", "[lab05][points:4]") {
         for (auto& p : t.p) p = glm::dvec3(off + pos(rng), off + pos(rng), z(rng));
         const TriangleSetup s = setup_of(t);
         if (s.area2 == 0) continue;
+        std::ostringstream tri;
+        tri.precision(17);
+        for (const auto& q : t.p) tri << " (" << q.x << ", " << q.y << ", z " << q.z << ")";
+        INFO("case " << k << (s.front ? ", counter-clockwise" : ", clockwise") << (off ? ", 1e6 px from the origin" : "")
+                     << ": triangle" << tri.str());
         const DepthPlane p = depth_plane(s, screen_of(t));
         for (int i = 0; i < 3; ++i) {
             const double x = s.v[static_cast<std::size_t>(i)].x / 256.0, y = s.v[static_cast<std::size_t>(i)].y / 256.0;
+            INFO("at vertex " << i << " (" << x << ", " << y << ") after snapping");
             CHECK(eval(p, x, y) == Approx((1 - t.p[static_cast<std::size_t>(i)].z) / 2).margin(1e-9));
         }
         ++checked;
@@ -92,6 +99,7 @@ TEST_CASE("lab5.plane.matches_ray_depth_of_3d_triangle", "[lab05][points:4]") {
             const double s = glm::dot(nrm, Q[0]) / glm::dot(nrm, dir);
             const glm::dvec4 c = proj * glm::dvec4(s * dir, 1.0);
             const double expected = (c.z / c.w + 1) / 2;  // OpenGL's window depth = ours
+            INFO("pixel (" << x << ", " << y << "), centre (" << x + 0.5 << ", " << y + 0.5 << ")");
             CHECK(eval(plane, x + 0.5, y + 0.5) == Approx(expected).margin(1e-9));
             ++inside;
         }

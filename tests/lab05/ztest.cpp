@@ -5,6 +5,7 @@
 
 #include <numeric>
 #include <random>
+#include <sstream>
 
 #include "lab05_util.hpp"
 #include "support/support.hpp"
@@ -93,6 +94,10 @@ TEST_CASE("lab5.ztest.matches_per_pixel_reference", "[lab05][points:6]") {
     for (const PixelRect tile : {PixelRect{0, 0, 64, 64}, PixelRect{64, 64, 128, 100}, PixelRect{128, 0, 150, 64}}) {
         for (int rep = 0; rep < 20; ++rep) {
             Case c = random_case(rng, w, h, tile);
+            INFO("tile [" << tile.x0 << ", " << tile.x1 << ") x [" << tile.y0 << ", " << tile.y1 << "), random case " << rep
+                          << ": plane a " << c.plane.a << ", b " << c.plane.b << ", x0 " << c.plane.x0 << ", y0 "
+                          << c.plane.y0 << ", d0 " << c.plane.d0 << "; sample offset (" << c.off.x << ", " << c.off.y
+                          << ")/256 px");
             std::vector<float> expected_depth = c.depth;
             CoverageMask expected = c.mask;
             int expected_left = 0;
@@ -109,6 +114,17 @@ TEST_CASE("lab5.ztest.matches_per_pixel_reference", "[lab05][points:6]") {
                     }
                 }
             const int left = depth_test_tile(c.plane, c.off, c.mask, DepthTarget{c.depth.data(), w, h}, true);
+            std::ostringstream first;
+            first.precision(9);
+            int wrong = 0;
+            for (int y = tile.y0; y < tile.y1; ++y)
+                for (int x = tile.x0; x < tile.x1; ++x) {
+                    const std::size_t k = static_cast<std::size_t>(y) * w + x;
+                    if ((c.mask.covered(x, y) != expected.covered(x, y) || c.depth[k] != expected_depth[k]) && ++wrong <= 3)
+                        first << "pixel (" << x << ", " << y << "): bit " << c.mask.covered(x, y) << " depth " << c.depth[k]
+                              << ", expected bit " << expected.covered(x, y) << " depth " << expected_depth[k] << "; ";
+                }
+            INFO(first.str());
             CHECK(left == expected_left);
             CHECK(c.mask.rows == expected.rows);
             CHECK(c.depth == expected_depth);

@@ -39,6 +39,9 @@ TEST_CASE("lab6.vertex_normals.cube_corner_area_vs_angle", "[lab06][points:4]") 
     CHECK(near(angle[0], -unit(1, 1, 1), 1e-6f));
     // Every normal of a convex closed mesh points outward: n · p > 0.
     for (std::size_t i = 0; i < 8; ++i) {
+        INFO("cube vertex " << i << " at (" << m.positions[i].x << ", " << m.positions[i].y << ", " << m.positions[i].z
+                            << "): area normal (" << area[i].x << ", " << area[i].y << ", " << area[i].z
+                            << "), angle normal (" << angle[i].x << ", " << angle[i].y << ", " << angle[i].z << ")");
         CHECK(glm::dot(area[i], m.positions[i]) > 0.5f);
         CHECK(glm::dot(angle[i], m.positions[i]) > 0.5f);
     }
@@ -96,9 +99,13 @@ TEST_CASE("lab6.vertex_normals.degenerate_faces", "[lab06][points:3][extreme]") 
     std::vector<std::uint32_t> all = good;
     all.insert(all.end(), {0, 0, 1, 0, 5, 2, 2, 5, 0});  // repeated vertex; collinear 0–5–2 (both windings)
     for (NormalWeighting w : {NormalWeighting::area, NormalWeighting::angle}) {
+        INFO((w == NormalWeighting::area ? "area" : "angle") << " weighting");
         const auto n = vertex_normals(pos, all, w);
         REQUIRE(n.size() == pos.size());
-        for (int i : {0, 1, 2, 3}) CHECK(near(n[static_cast<std::size_t>(i)], {0, 0, 1}));
+        for (int i : {0, 1, 2, 3}) {
+            INFO("square vertex " << i);
+            CHECK(near(n[static_cast<std::size_t>(i)], {0, 0, 1}));
+        }
         CHECK(n[4] == glm::vec3(0.0f));  // no face
         CHECK(n[5] == glm::vec3(0.0f));  // only degenerate faces
     }

@@ -148,6 +148,34 @@ TEST_CASE("lab7.mip_nearest.levels", "[lab07][points:1]") {
     CHECK(diff(sample_mip_nearest(chain, uv, 1.6), sample_bilinear(chain.levels[2], uv)) == 0.0);
 }
 
+TEST_CASE("lab7.errata.integer_footprint_is_not_a_level", "[lab07][points:0]") {
+    // The notes (mipmap › 计算Mipmap层级D): "如果纹素为 L×L 为整数 … 在 log2 L 层查询"
+    // and "如果L不为整数 … 三线性插值". What decides is whether D = log2 L is an
+    // integer, not L: L = 3 texels per pixel is an integer, but D = log2 3 =
+    // 1.585 lies between levels 1 and 2, so the lookup blends them (trilinear,
+    // weight D − 1 = 0.585); L = 2 and L = 4 (powers of two) are exactly levels 1
+    // and 2. (Erratum 13 is the same slip read from the other side.) Expected
+    // values by hand on the 4×4 texture of lab7.trilinear.hand_values: at uv
+    // (0.25, 0.25) with clamp-to-edge, level 1 gives 2.5 and level 2 gives 7.5.
+    const ImageF tex = texture(4, 4, [](int i, int j) { return i + 4 * j; });
+    const WrapMode clamp{Wrap::clamp_to_edge, Wrap::clamp_to_edge};
+    const MipChain chain = build_mipmap(tex);
+    REQUIRE(chain.count() == 3);
+    const glm::dvec2 uv(0.25, 0.25);
+    for (int L : {2, 3, 4}) {
+        // L texels per pixel along both axes of a 4×4 texture: du/dx = dv/dy = L/4.
+        const double lambda = mip_level({{L / 4.0, 0}, {0, L / 4.0}}, 4, 4);
+        INFO("L = " << L << " texels per pixel: lambda = " << lambda);
+        CHECK(lambda == Approx(std::log2(double(L))).epsilon(1e-12));
+        const double expected = L == 2 ? 2.5 : L == 4 ? 7.5 : 2.5 + (std::log2(3.0) - 1.0) * (7.5 - 2.5);
+        CHECK(sample_trilinear(chain, uv, lambda, clamp).x == Approx(expected).epsilon(1e-6));
+    }
+    // L = 3: the value lies strictly between the two levels — no single level has it.
+    const double three = sample_trilinear(chain, uv, mip_level({{0.75, 0}, {0, 0.75}}, 4, 4), clamp).x;
+    CHECK(three > 2.5 + 1.0);
+    CHECK(three < 7.5 - 1.0);
+}
+
 TEST_CASE("lab7.trilinear.hand_values", "[lab07][points:2]") {
     // 4×4 texel (i, j) = i + 4j. Level 1 (2×2) = means of 2×2 blocks: 2.5, 4.5, 10.5, 12.5;
     // level 2 = 7.5. Clamp-to-edge, so the hand values need no wrap-around.

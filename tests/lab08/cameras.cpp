@@ -1,6 +1,7 @@
 // Lab8.T1–T3 — the light's cameras. Expected values: GLM's lookAt, ortho and
 // perspective (in Lab 2's convention, S_z · GLM), the benchmark's light matrix,
 // and the geometry of the fit.
+#include <algorithm>
 #include <random>
 
 #include "lab08_util.hpp"
@@ -17,6 +18,9 @@ TEST_CASE("lab8.camera.spot_vs_glm", "[lab08][points:3]") {
                           {{-2, 1, 4}, {0.01, -1, 0}, 1.2, 0.5, 8},  // nearly vertical: up = +z
                           {{1, 1, 1}, {1, 0, 0}, 1.55, 0.01, 1000}};
     for (const Case& c : cases) {
+        INFO("spot_light_camera(position (" << c.pos.x << ", " << c.pos.y << ", " << c.pos.z << "), direction (" << c.dir.x
+                                            << ", " << c.dir.y << ", " << c.dir.z << "), outer cone " << c.outer
+                                            << ", near " << c.n << ", far " << c.f << ")");
         const glm::dvec3 d = glm::normalize(c.dir);
         const glm::dvec3 up = std::abs(d.y) > 0.99 ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0);
         const glm::dmat4 view = glm::lookAt(c.pos, c.pos + d, up);
@@ -33,7 +37,7 @@ TEST_CASE("lab8.camera.spot_vs_glm", "[lab08][points:3]") {
 }
 
 TEST_CASE("lab8.camera.benchmark_light_matrix", "[lab08][points:3]") {
-    // shared/bench/llvmpipe/README.md: perspective(90°, 1, 1, 20) · lookAt((3,5,2), (0,0.5,0), (0,1,0)),
+    // The benchmark's light (docs/performance.md, variant d): perspective(90°, 1, 1, 20) · lookAt((3,5,2), (0,0.5,0), (0,1,0)),
     // sc = (M·P).xyz/w · ½ + ½. A spot light with a 45° cone is that camera.
     const glm::dvec3 L(3, 5, 2), C(0, 0.5, 0);
     const glm::dmat4 gl = glm::perspective(glm::radians(90.0), 1.0, 1.0, 20.0) * glm::lookAt(L, C, glm::dvec3(0, 1, 0));
@@ -43,6 +47,7 @@ TEST_CASE("lab8.camera.benchmark_light_matrix", "[lab08][points:3]") {
     std::uniform_real_distribution<double> u(-3.0, 3.0);
     for (int k = 0; k < 200; ++k) {
         const glm::dvec3 P(u(rng), u(rng) * 0.3 + 0.5, u(rng));
+        INFO("point " << k << ": P = (" << P.x << ", " << P.y << ", " << P.z << ")");
         const ShadowCoord s = shadow_coord(cam.clip, P);
         const glm::dvec3 e = gl_sc(gl, P);
         const bool inside = e.x >= 0 && e.x <= 1 && e.y >= 0 && e.y <= 1 && e.z >= 0 && e.z <= 1;
@@ -187,4 +192,52 @@ TEST_CASE("lab8.cube.face_cameras_vs_glm_and_cover", "[lab08][points:3]") {
     // (inside only up to rounding: sc may be 1 ± 1 ulp there, and then counts as outside.)
     CHECK(std::min(std::abs(e.sc.y), std::abs(1 - e.sc.y)) < 1e-9);
     CHECK(e.sc.x == Approx(0.5).margin(1e-12));
+}
+
+TEST_CASE("lab8.errata.not_only_point_lights", "[lab08][points:0]") {
+    // The notes (shadow mapping › 问题): "只能点光源、硬阴影" — read literally,
+    // shadow maps work only for point lights. They work for every light whose
+    // light comes from ONE point or ONE direction (a punctual light): a
+    // directional light is one orthographic map (T1), a spot light one
+    // perspective map (T2), and a point light — the costly case — a cube of six
+    // perspective maps (T3). What is out of reach is an area light's soft shadow.
+    // Expected values by analysis: an occluder O and a receiver P on the same
+    // light ray land on the same map position, P deeper than O, so a map that
+    // stores O's depth at that texel shadows P and lights a point Q off the ray.
+    const glm::dvec3 O(0.2, 1.0, -0.3);
+    struct Case {
+        const char* name;
+        LightCamera cam;
+        glm::dvec3 P;  // on O's light ray, beyond O
+    };
+    const glm::dvec3 d = glm::normalize(glm::dvec3(-0.4, -1, -0.3));   // directional: along d
+    const glm::dvec3 L(3, 5, 2);                                        // spot / point: from L
+    const int face = cube_face(O - L);
+    const Case cases[] = {
+        {"directional light (orthographic map)", directional_light_camera(d, {{-4, -1, -4}, {4, 2, 4}}), O + 0.8 * d},
+        {"spot light (perspective map)", spot_light_camera(L, O - L, glm::radians(40.0), 0.5, 20.0), L + 1.2 * (O - L)},
+        {"point light (the cube face that sees O)", point_light_face_camera(L, face, 0.5, 20.0), L + 1.2 * (O - L)},
+    };
+    for (const Case& c : cases) {
+        INFO(c.name);
+        const ShadowCoord so = shadow_coord(c.cam.clip, O), sp = shadow_coord(c.cam.clip, c.P);
+        REQUIRE(so.inside);
+        REQUIRE(sp.inside);
+        CHECK(sp.sc.x == Approx(so.sc.x).margin(1e-9));  // the same ray: the same map position
+        CHECK(sp.sc.y == Approx(so.sc.y).margin(1e-9));
+        CHECK(sp.sc.z > so.sc.z);                          // farther from the light
+        // A 64×64 map that saw only O: P is in O's shadow; Q (off the ray) is lit.
+        ShadowMap map;
+        map.camera = c.cam;
+        map.width = map.height = 64;
+        map.depth.assign(64 * 64, 1.0f);
+        const int i = std::min(63, static_cast<int>(so.sc.x * 64)), j = std::min(63, static_cast<int>(so.sc.y * 64));
+        map.depth[static_cast<std::size_t>(j) * 64 + static_cast<std::size_t>(i)] = static_cast<float>(so.sc.z);
+        CHECK(shadow_test(map, sp, 1e-5f) == 0.0f);
+        const glm::dvec3 Q = c.P + glm::dvec3(1.5, 0, 0);
+        const ShadowCoord sq = shadow_coord(c.cam.clip, Q);
+        REQUIRE(sq.inside);
+        CHECK(std::max(std::abs(sq.sc.x - so.sc.x), std::abs(sq.sc.y - so.sc.y)) * 64 > 1.5);  // another texel
+        CHECK(shadow_test(map, sq, 1e-5f) == 1.0f);
+    }
 }

@@ -85,6 +85,9 @@ TEST_CASE("lab8.raycast.constructed_random", "[lab08][points:2]") {
         }
         const double t = T(rng);
         const dvec3 P = a + u * (b - a) + v * (c - a);
+        INFO("draw " << k << ": triangle a (" << a.x << ", " << a.y << ", " << a.z << "), b (" << b.x << ", " << b.y << ", "
+                     << b.z << "), c (" << c.x << ", " << c.y << ", " << c.z << "); ray from P − t·dir along dir ("
+                     << dir.x << ", " << dir.y << ", " << dir.z << "); expected t " << t << ", u " << u << ", v " << v);
         const RayHit h = intersect_triangle({P - t * dir, dir}, a, b, c, 0.0, kInf);
         ++checked;
         REQUIRE(h.hit);

@@ -33,9 +33,13 @@ TEST_CASE("lab6.vertex_normals.planar_meshes", "[lab06][points:3][hidden]") {
             else idx.insert(idx.end(), {a, b, c, b, d, c});
         }
     for (NormalWeighting w : {NormalWeighting::area, NormalWeighting::angle}) {
+        INFO((w == NormalWeighting::area ? "area" : "angle") << " weighting");
         const auto nv = vertex_normals(pos, idx, w);
         REQUIRE(nv.size() == pos.size());
-        for (const auto& v : nv) CHECK(near(v, normal, 2e-6f));
+        for (std::size_t i = 0; i < nv.size(); ++i) {
+            INFO("grid vertex " << i << " (column " << i % (n + 1) << ", row " << i / (n + 1) << ")");
+            CHECK(near(nv[i], normal, 2e-6f));
+        }
     }
 }
 
