@@ -137,8 +137,8 @@ def tree_files(student: bool) -> list[str]:
         dirs[:] = keep
         for f in files:
             rel = f"{rel_root}/{f}" if rel_root else f
-            if SKIP_FILE.search(f) or f == MARKER:
-                continue
+            if SKIP_FILE.search(f) or f == MARKER or (not rel_root and f in SKIP_TOP):
+                continue  # (.git is a file in a git worktree)
             if student and any(p.search(rel) for p in STUDENT_EXCLUDE):
                 continue
             full = os.path.join(root, f)
