@@ -17,6 +17,10 @@ option(RASTERLAB_BUILD_TESTS "Build the Catch2 tests" ON)
 option(RASTERLAB_COMMON_TESTS "Build the tests of common/ and the tools (not lab tests)" ON)
 option(RASTERLAB_HIDDEN_TESTS "Compile tests/labNN/hidden/ when present" ON)
 option(RASTERLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# The engine's fast paths (engine/include/rasterlab/engine/lab_calls.hpp) replace a
+# lab function in the renderer where that lab is built from the reference; never
+# where it is built from a student's files. The grader's trees turn them off.
+option(RASTERLAB_FAST_PATHS "Use the engine's fast paths for labs built from the reference" ON)
 # Compile-speed options for the student's lab libraries, set by the grader's private
 # trees (tests/grader/build.py); the release, debug, student and CI builds leave them
 # off. RASTERLAB_PCH: a precompiled header per student lab library (the headers its
@@ -75,6 +79,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 include(cmake/Rasterlab.cmake)
 
 add_subdirectory(common)
+add_subdirectory(engine)
 
 # ---------------------------------------------------------------- labs, in the notes' order
 # labs.toml lists them: number, topic, the lower labs each uses, its libraries.

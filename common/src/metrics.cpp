@@ -10,7 +10,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/quality/qualityssim.hpp>
 
-#include "cv_bridge.hpp"
+#include "rasterlab/cv_bridge.hpp"
 #include "rasterlab/error.hpp"
 
 namespace rasterlab {
@@ -71,8 +71,8 @@ double ssim(const ImageF& a, const ImageF& b) {
     // OpenCV's constants C1 = (0.01*255)^2, C2 = (0.03*255)^2 assume 8-bit range,
     // so scale [0, 1] floats by 255 first; SSIM is then the one for range 1.
     std::vector<cv::Mat> ca, cb;
-    cv::split(detail::mat_view(a), ca);
-    cv::split(detail::mat_view(b), cb);
+    cv::split(mat_view(a), ca);
+    cv::split(mat_view(b), cb);
     double sum = 0.0;
     for (std::size_t c = 0; c < ca.size(); ++c) {
         cv::Mat sa, sb;

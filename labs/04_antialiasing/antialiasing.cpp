@@ -15,7 +15,6 @@
 #include <vector>
 
 #if defined(__SSE2__)
-#include <emmintrin.h>
 #endif
 
 #include "rasterlab/error.hpp"

@@ -60,6 +60,7 @@
 
 #include "03_rasterization/draw.hpp"
 #include "04_antialiasing/antialiasing.hpp"
+#include "rasterlab/engine/resolve.hpp"
 #include "rasterlab/error.hpp"
 
 namespace rasterlab::lab4 {
@@ -527,7 +528,7 @@ private:
         }
         // Resolve (Lab4.T3) every touched pixel into the framebuffer.
         for_bits(tile, s.touched.data(), [&](int x, int y) {
-            const glm::vec4 c = resolve(std::span<const glm::vec4>(sample_of(x, y), static_cast<std::size_t>(S)));
+            const glm::vec4 c = engine::resolve(std::span<const glm::vec4>(sample_of(x, y), static_cast<std::size_t>(S)));
             std::memcpy(color.pixel(x, y), &c, sizeof c);
         });
     }

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "03_rasterization/scene_draws.hpp"
+#include "04_antialiasing/sampling.hpp"
 #include "05_visibility/renderer.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
@@ -85,15 +86,6 @@ ImageF render(const std::vector<DrawCall>& draws, int w, int h, int samples = 1,
     return render_on(r, draws, w, h, samples, bg);
 }
 
-// Nearest-neighbour enlargement, so single pixels are visible.
-ImageF enlarge(const ImageF& in, int k) {
-    ImageF out(in.width() * k, in.height() * k, in.channels());
-    for (int y = 0; y < out.height(); ++y)
-        for (int x = 0; x < out.width(); ++x)
-            for (int c = 0; c < in.channels(); ++c) out.at(x, y, c) = in.at(x / k, y / k, c);
-    return out;
-}
-
 long long count_differing(const ImageF& a, const ImageF& b) {
     long long n = 0;
     for (int y = 0; y < a.height(); ++y)
@@ -144,7 +136,7 @@ RASTERLAB_FIGURE(painter_cyclic_overlap, 5,
     const auto tris = cyclic_triple();
     const ScreenScene sc(tris, {kRed, kGreen, kBlue}, w, h);
     const std::vector<int> order = lab5::painter_order(depths_of(tris));
-    const ImageF z = render<lab5::ZBuffer>(sc.draws(order), w, h);
+    const ImageF z = render<engine::ZBuffer>(sc.draws(order), w, h);
     const ImageF painter = render<lab4::NoDepth>(sc.draws(order), w, h);
     std::vector<int> o{0, 1, 2}, best = o;
     long long best_wrong = -1;
@@ -153,7 +145,7 @@ RASTERLAB_FIGURE(painter_cyclic_overlap, 5,
         if (best_wrong < 0 || n < best_wrong) best_wrong = n, best = o;
     } while (std::next_permutation(o.begin(), o.end()));
     const ImageF best_img = render<lab4::NoDepth>(sc.draws(best), w, h);
-    write_png(ctx.png(), hstack({enlarge(painter, 4), enlarge(best_img, 4), enlarge(z, 4)}, 12));
+    write_png(ctx.png(), hstack({lab4::enlarge(painter, 4), lab4::enlarge(best_img, 4), lab4::enlarge(z, 4)}, 12));
     ctx.notes.push_back(fmt::format("painter order {} {} {}: {} pixels wrong; best of the 6 orders: {} pixels wrong",
                                     order[0], order[1], order[2], count_differing(painter, z), best_wrong));
 }
@@ -170,9 +162,9 @@ RASTERLAB_FIGURE(painter_interpenetration, 5,
     const ScreenScene sc(tris, {kRed, kBlue}, w, h);
     const std::vector<int> order = lab5::painter_order(depths_of(tris));
     const std::vector<int> other{order[1], order[0]};
-    const ImageF z = render<lab5::ZBuffer>(sc.draws(order), w, h);
+    const ImageF z = render<engine::ZBuffer>(sc.draws(order), w, h);
     const ImageF p1 = render<lab4::NoDepth>(sc.draws(order), w, h), p2 = render<lab4::NoDepth>(sc.draws(other), w, h);
-    write_png(ctx.png(), hstack({enlarge(p1, 5), enlarge(p2, 5), enlarge(z, 5)}, 12));
+    write_png(ctx.png(), hstack({lab4::enlarge(p1, 5), lab4::enlarge(p2, 5), lab4::enlarge(z, 5)}, 12));
     ctx.notes.push_back(fmt::format("pixels wrong: {} and {} for the two orders, 0 for the z-buffer",
                                     count_differing(p1, z), count_differing(p2, z)));
 }
@@ -189,9 +181,9 @@ RASTERLAB_FIGURE(msaa_depth_per_sample, 5,
     };
     const ScreenScene sc(tris, {kRed, kBlue, kBlue}, w, h);
     const std::vector<DrawCall> d = sc.draws({0, 1, 2});
-    const ImageF good = render<lab5::ZBuffer>(d, w, h, 4, {0, 0, 0, 1});
+    const ImageF good = render<engine::ZBuffer>(d, w, h, 4, {0, 0, 0, 1});
     const ImageF bad = render<lab5::PixelDepth>(d, w, h, 4, {0, 0, 0, 1});
-    write_png(ctx.png(), hstack({enlarge(good, 8), enlarge(bad, 8)}, 12));
+    write_png(ctx.png(), hstack({lab4::enlarge(good, 8), lab4::enlarge(bad, 8)}, 12));
     ctx.notes.push_back(fmt::format("{} pixels differ between per-sample and per-pixel depth", count_differing(good, bad)));
 }
 
@@ -239,7 +231,7 @@ RASTERLAB_FIGURE(transparency_limitation, 5,
         return img;
     };
     const ImageF right = draw({0, 1}), wrong = draw({1, 0});
-    write_png(ctx.png(), hstack({enlarge(right, 5), enlarge(wrong, 5)}, 12));
+    write_png(ctx.png(), hstack({lab4::enlarge(right, 5), lab4::enlarge(wrong, 5)}, 12));
     ctx.notes.push_back(fmt::format("{} pixels differ between the two orders", count_differing(right, wrong)));
 }
 
@@ -387,7 +379,7 @@ RASTERLAB_FIGURE(visibility_methods, 5,
         const ImageF* ref;
     };
     lab4::SampleRenderer<lab4::NoDepth> r_painter(1);
-    lab4::SampleRenderer<lab5::ZBuffer> r_z(1), r_z4(1);
+    lab4::SampleRenderer<engine::ZBuffer> r_z(1), r_z4(1);
     lab4::SampleRenderer<lab5::PixelDepth> r_p4(1);
     const std::vector<DrawCall> in_order = sc.draws(order);
     const std::vector<Method> methods{

@@ -4,7 +4,7 @@
 // The render plan (common/src/pipeline.cpp, scene_depth_need) decides whether
 // the scene needs a depth buffer; this header picks the renderer accordingly,
 // so a scene that needs none never allocates one:
-//   depth needed     → lab5::MethodRenderer<ZBuffer>: Lab 4's method (1 sample,
+//   depth needed     → lab5::MethodRenderer<engine::ZBuffer>: Lab 4's method (1 sample,
 //                      SSAA, MSAA with depth per sample, FXAA, TAA) with Lab 5's
 //                      z-buffer;
 //   no depth, --aa none → Lab 3's FlatRenderer (submission order);
@@ -23,7 +23,7 @@ namespace rasterlab::lab5 {
 
 // Lab 4's lab4::MethodRenderer with a depth policy (the same passes: clear,
 // render, then FXAA or TAA accumulation), so every method depth-tests.
-template <class Depth = ZBuffer, class Shader = lab4::FlatShader>
+template <class Depth = engine::ZBuffer, class Shader = lab4::FlatShader>
 using MethodRenderer = lab4::MethodRenderer<Shader, Depth>;
 
 // Draws one frame as the plan says and returns the picture (valid until the
@@ -37,7 +37,7 @@ public:
         int allocations = 0;
         const ImageF* image = nullptr;
         if (plan.depth) {
-            if (!depth_) depth_ = std::make_unique<MethodRenderer<ZBuffer>>(threads_);
+            if (!depth_) depth_ = std::make_unique<MethodRenderer<engine::ZBuffer>>(threads_);
             image = &depth_->render(m, draws, plan.width, plan.height, background, plan.cull, report);
             allocations = depth_->renderer().depth().allocations();
         } else if (m.kind == lab4::MethodKind::none) {
@@ -59,7 +59,7 @@ public:
 
 private:
     int threads_;
-    std::unique_ptr<MethodRenderer<ZBuffer>> depth_;
+    std::unique_ptr<MethodRenderer<engine::ZBuffer>> depth_;
     std::unique_ptr<lab3::FlatRenderer> flat_;
     std::unique_ptr<lab4::MethodRenderer<>> methods_;
     Framebuffer fb_;

@@ -2,9 +2,9 @@
 // Lab 5's renderer (read it; you do not edit it): Lab 4's sample renderer with
 // the z-buffer of this lab as its depth policy.
 //
-//   lab5::DepthRenderer<Shader> = lab4::SampleRenderer<lab5::ZBuffer, Shader>
+//   lab5::DepthRenderer<Shader> = lab4::SampleRenderer<engine::ZBuffer, Shader>
 //
-// Per frame: Lab 3's front end (clip, snap, setup, binning); ZBuffer::begin_frame
+// Per frame: Lab 3's front end (clip, snap, setup, binning); engine::ZBuffer::begin_frame
 // clears one float per sample to the far plane (1.0); depth_plane (Lab5.T2) per
 // emitted triangle, in parallel; then per tile, per triangle in submission
 // order, per sample: coverage → depth_test_tile (Lab5.T3) → shading of what is
@@ -20,12 +20,13 @@
 // invocations plus the rejected fragments — what shading before testing costs).
 #include "04_antialiasing/sample_draw.hpp"
 #include "05_visibility/visibility.hpp"
+#include "rasterlab/engine/zbuffer.hpp"
 #include "rasterlab/report.hpp"
 
 namespace rasterlab::lab5 {
 
 template <class Shader = lab4::FlatShader>
-using DepthRenderer = lab4::SampleRenderer<ZBuffer, Shader>;
+using DepthRenderer = lab4::SampleRenderer<engine::ZBuffer, Shader>;
 
 // Copies the depth test's rejection count of the last frame(s) into `report`
 // (requires count_rejected(true) before rendering; resets the count).

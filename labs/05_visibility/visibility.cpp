@@ -15,10 +15,6 @@
 #include <cstring>
 #include <numeric>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "rasterlab/error.hpp"
 
 namespace rasterlab::lab5 {

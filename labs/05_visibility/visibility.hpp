@@ -138,9 +138,11 @@ struct DepthTarget {
 //   target[x, y] = dz; otherwise the bit is cleared.
 // Touches only pixels of mask.tile whose bits were set; leaves the other bits
 // (zero) alone. Returns the number of bits left set.
-// This is the renderer's hot loop (once per triangle, tile and sample; up to
-// 64×64 pixels): walk runs of set bits row by row, no call per pixel, no
-// allocation. (Do not use std::popcount: count as you go.)
+// The renderer calls it once per triangle, tile and sample (up to 64×64
+// pixels); a plain loop over the rows and their bits is all it needs. (The
+// reference build of ./lab render swaps in the engine's SSE2 version,
+// engine/include/rasterlab/engine/fast/depth_test_sse2.hpp, which gives the
+// reference's bits; your build always runs your function.)
 // Tests: against a brute-force per-pixel reference (the formula above); the
 // nearest of overlapping triangles wins in any order; equal depth keeps the
 // first; write = false tests without storing; bits outside the tile are never
@@ -205,118 +207,13 @@ enum class DepthFormat {
 std::uint32_t depth_code(DepthFormat format, double z, double n, double f);
 
 // ============================================================================
-// Given: the z-buffer as the sample renderer's depth policy (not a task)
+// The z-buffer that runs your T2 and T3 (not a task)
 // ============================================================================
 
-// Implements the Depth policy of Lab 4's SampleRenderer
-// (labs/04_antialiasing/sample_draw.hpp) with your T2 and T3: one float per
-// SAMPLE (S planes of width × height; sample s of pixel (x, y) is
-// plane(s)[y·width + x]), cleared to kDepthClear each frame.
-//
-// The clear is lazy, per 64×64 tile: begin_frame only starts a new frame; the
-// first test() of a tile in the frame clears that tile's depths (all S
-// planes) — in the tile's worker, in parallel, and just before they are used,
-// so they are still in the cache when tested (an 8 MB clear of the whole
-// buffer first would push them out). A tile no triangle reaches is never
-// cleared: read depths through depth(), which returns kDepthClear for it.
-// test() requires the masks' tiles to be tiles of the 64×64 grid from the
-// origin (the renderer's), or to lie within one of them.
-class ZBuffer {
-public:
-    static constexpr bool enabled = true;
-    using Triangle = DepthPlane;
-
-    // Once per frame, single-threaded: size for width × height × samples (the
-    // storage is reused when it is big enough) and start a frame (every tile
-    // counts as cleared to the far plane).
-    void begin_frame(int width, int height, int samples) {
-        width_ = width;
-        height_ = height;
-        samples_ = samples;
-        const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
-                              static_cast<std::size_t>(samples);
-        if (depth_.size() < n) {
-            depth_.resize(n);
-            ++allocations_;
-        }
-        cols_ = (width + kTileSize - 1) / kTileSize;
-        const std::size_t tiles = static_cast<std::size_t>(cols_) * static_cast<std::size_t>((height + kTileSize - 1) / kTileSize);
-        if (++frame_ == 0) {  // the frame counter wrapped: forget every tile
-            std::fill(cleared_.begin(), cleared_.end(), 0u);
-            frame_ = 1;
-        }
-        if (cleared_.size() < tiles) cleared_.resize(tiles, 0u);
-    }
-    // Once per emitted triangle, from any thread (const).
-    Triangle setup(const lab3::TriangleSetup& t, const std::array<lab3::ScreenVertex, 3>& v) const {
-        return depth_plane(t, v);
-    }
-    // Depth-tests sample s (offset off) of the mask's pixels; clears the bits
-    // that fail; stores the depths that pass when `write`. Returns the bits left.
-    int test(const Triangle& tri, int s, lab3::FixedVec2 off, CoverageMask& mask, bool write = true) {
-        clear_tile_once(mask.tile);
-        if (!count_rejected_) return depth_test_tile(tri, off, mask, plane(s), write);
-        const long long before = mask.count();
-        const int left = depth_test_tile(tri, off, mask, plane(s), write);
-        rejected_.fetch_add(before - left, std::memory_order_relaxed);
-        return left;
-    }
-
-    // The early depth test's saving: with counting on, every sample the test
-    // rejects is counted (those are the fragments a late depth test would have
-    // shaded first and then thrown away). Off by default (it costs a count of
-    // the mask per call); reset_rejected() sets the count to 0.
-    void count_rejected(bool on) noexcept { count_rejected_ = on; }
-    long long rejected() const noexcept { return rejected_.load(std::memory_order_relaxed); }
-    void reset_rejected() noexcept { rejected_.store(0, std::memory_order_relaxed); }
-
-    // Raw storage of sample s (what depth_test_tile gets); tiles not yet
-    // touched this frame hold stale values: read through depth().
-    DepthTarget plane(int s) noexcept {
-        return {depth_.data() + static_cast<std::size_t>(s) * static_cast<std::size_t>(width_) *
-                                    static_cast<std::size_t>(height_),
-                width_, height_};
-    }
-    // The stored depth of sample s of pixel (x, y) in the current frame.
-    float depth(int x, int y, int s = 0) const {
-        if (cleared_[tile_of(x, y)] != frame_) return kDepthClear;
-        return depth_[(static_cast<std::size_t>(s) * static_cast<std::size_t>(height_) + static_cast<std::size_t>(y)) *
-                          static_cast<std::size_t>(width_) +
-                      static_cast<std::size_t>(x)];
-    }
-    int width() const noexcept { return width_; }
-    int height() const noexcept { return height_; }
-    int samples() const noexcept { return samples_; }
-    // How many times storage was (re)allocated: a renderer that needs no
-    // depth buffer never calls begin_frame, so this stays 0.
-    int allocations() const noexcept { return allocations_; }
-
-private:
-    std::size_t tile_of(int x, int y) const noexcept {
-        return static_cast<std::size_t>(y / kTileSize) * static_cast<std::size_t>(cols_) + static_cast<std::size_t>(x / kTileSize);
-    }
-    void clear_tile_once(const PixelRect& r) {
-        const std::size_t t = tile_of(r.x0, r.y0);
-        if (cleared_[t] == frame_) return;
-        const int x0 = r.x0 / kTileSize * kTileSize, y0 = r.y0 / kTileSize * kTileSize;
-        const int x1 = std::min(x0 + kTileSize, width_), y1 = std::min(y0 + kTileSize, height_);
-        for (int s = 0; s < samples_; ++s) {
-            float* p = plane(s).data;
-            for (int y = y0; y < y1; ++y)
-                std::fill(p + static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x0),
-                          p + static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x1),
-                          kDepthClear);
-        }
-        cleared_[t] = frame_;
-    }
-
-    std::vector<float> depth_;
-    std::vector<std::uint32_t> cleared_;  // per tile: the frame it was last cleared in
-    std::uint32_t frame_ = 0;
-    int width_ = 0, height_ = 0, samples_ = 0, allocations_ = 0, cols_ = 0;
-    bool count_rejected_ = false;
-    std::atomic<long long> rejected_{0};
-};
+// The renderer's depth policy, engine::ZBuffer
+// (engine/include/rasterlab/engine/zbuffer.hpp), stores one float per sample and
+// calls your depth_plane (T2) once per triangle and depth_test_tile (T3) once
+// per triangle, tile and sample.
 
 // Given, for a test and a figure: the WRONG way to combine MSAA with a depth
 // buffer — one depth per PIXEL (evaluated at the pixel centre) shared by all

@@ -13,6 +13,7 @@
 #include "03_rasterization/scene_draws.hpp"
 #include "05_visibility/visibility.hpp"
 #include "06_shading/shade_draw.hpp"
+#include "rasterlab/engine/zbuffer.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/procedural.hpp"
 
@@ -37,7 +38,7 @@ void render(const Scene& scene, const lab3::SceneView& view, int w, int h, const
         const Primitive& p = m.primitives[0];
         lit.push_back(vertex_stage(p.positions, p.normals, p.indices, u));
     }
-    lab4::SampleRenderer<lab5::ZBuffer, BlinnPhongShader<F>> r;
+    lab4::SampleRenderer<engine::ZBuffer, BlinnPhongShader<F>> r;
     lab4::SampleOptions o;
     o.cull = CullMode::back;
     Framebuffer fb(w, h);

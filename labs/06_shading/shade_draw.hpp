@@ -18,7 +18,7 @@
 // and no per-triangle vertex data is kept (uses_vertices = false).
 // A single convex mesh with back-face culling needs no depth buffer: use
 // lab4::SampleRenderer<lab4::NoDepth, BlinnPhongShader<F>>; scenes with
-// overlap use lab5::ZBuffer as the Depth policy.
+// overlap use engine::ZBuffer as the Depth policy.
 #include <span>
 #include <vector>
 

@@ -8,7 +8,7 @@
 //   a     (default) llvmpipe's variant (a): depth test (Lab 5's z-buffer, one
 //         float per pixel, cleared to 1, LESS) + the constant colour
 //         (1, 0.5, 0.2) — lab5::DepthRenderer<FlatShader> (Lab 4's sample
-//         renderer, one sample per pixel, with lab5::ZBuffer);
+//         renderer, one sample per pixel, with engine::ZBuffer);
 //   b     (a) + per-fragment Blinn-Phong, untextured, the spec's constants
 //         (ambient 0.05 not × albedo, k_d 0.7, k_s 0.4, p 64, point light 30 cd
 //         at (3,5,2), clamp to [0,1]): lab6::FastBlinnPhongShader (Lab 6's

@@ -66,7 +66,7 @@ template <class Shader>
 ImageF render_frame(const RenderPlan& plan, const lab4::Method& m, std::span<const lab3::DrawCall> draws,
                     const glm::vec4& background, RunReport& report, const Shader& shader, int threads) {
     if (plan.depth) {
-        lab5::MethodRenderer<lab5::ZBuffer, Shader> r(threads);
+        lab5::MethodRenderer<engine::ZBuffer, Shader> r(threads);
         ImageF image = r.render(m, draws, plan.width, plan.height, background, plan.cull, report, {}, shader);
         report.add_count("depth buffer allocations", r.renderer().depth().allocations());
         return image;

@@ -12,7 +12,6 @@
 #include <vector>
 
 #if defined(__SSE2__)
-#include <emmintrin.h>
 #endif
 
 #include "rasterlab/error.hpp"
@@ -77,22 +76,7 @@ int cover_sample(const TriangleSetup& t, FixedVec2 off, const PixelRect& tile, C
 
 glm::vec4 resolve(std::span<const glm::vec4> samples) {
     // BEGIN SOLUTION
-    const double n = static_cast<double>(samples.size());
-#if defined(__SSE2__)
-    // The renderer resolves every touched pixel of an MSAA frame: two channels
-    // per SSE2 register, each lane the same double additions in index order and
-    // the same division as the loop below, so the same bits.
-    __m128d rg = _mm_setzero_pd(), ba = _mm_setzero_pd();
-    for (const glm::vec4& s : samples) {
-        const __m128 v = _mm_loadu_ps(&s.r);
-        rg = _mm_add_pd(rg, _mm_cvtps_pd(v));
-        ba = _mm_add_pd(ba, _mm_cvtps_pd(_mm_movehl_ps(v, v)));
-    }
-    const __m128d vn = _mm_set1_pd(n);
-    glm::vec4 out;
-    _mm_storeu_ps(&out.r, _mm_movelh_ps(_mm_cvtpd_ps(_mm_div_pd(rg, vn)), _mm_cvtpd_ps(_mm_div_pd(ba, vn))));
-    return out;
-#else
+    // Sum each channel in double, in sample order, and divide once.
     double r = 0, g = 0, b = 0, a = 0;
     for (const glm::vec4& s : samples) {
         r += s.r;
@@ -100,8 +84,8 @@ glm::vec4 resolve(std::span<const glm::vec4> samples) {
         b += s.b;
         a += s.a;
     }
+    const double n = static_cast<double>(samples.size());
     return {static_cast<float>(r / n), static_cast<float>(g / n), static_cast<float>(b / n), static_cast<float>(a / n)};
-#endif
     // END SOLUTION
     // STUDENT: // TODO(Lab4.T3): 抗锯齿方法 › MSAA — 各个采样点颜色的均值 (sum in double, divide once).
     // STUDENT: throw rasterlab::NotImplemented("lab 4: resolve");

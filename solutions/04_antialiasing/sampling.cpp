@@ -3,14 +3,14 @@
 // This file is the ONE source of both the solution and the student skeleton:
 // tools/skelgen.py replaces every solution block with the student lines after
 // it and writes labs/04_antialiasing/sampling.cpp.
-// The contract of every function is in labs/04_antialiasing/sampling.hpp.
-// The "Given" helpers at the end are not tasks: they are the same in both.
+// The contract of every function is in labs/04_antialiasing/sampling.hpp; the
+// helpers the bodies use are in sampling_helpers.hpp, the given functions (not
+// tasks) in labs/04_antialiasing/sampling_given.cpp.
 #include "04_antialiasing/sampling.hpp"
+#include "04_antialiasing/sampling_helpers.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
-#include <numbers>
 #include <string>
 
 #include <opencv2/core.hpp>
@@ -18,53 +18,6 @@
 #include "rasterlab/error.hpp"
 
 namespace rasterlab::lab4 {
-
-// Helpers for your bodies (not tasks): ImageF ↔ cv::Mat in double, argument checks, wrap-around.
-namespace {
-
-// A one-channel ImageF as a CV_64F Mat (a copy; Mat row r = image row r, not flipped).
-cv::Mat to_mat64(const ImageF& img) {
-    cv::Mat m(img.height(), img.width(), CV_64F);
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x) m.at<double>(y, x) = img.at(x, y);
-    return m;
-}
-
-// A CV_64FC1 or CV_64FC2 Mat back to an ImageF with the same channels.
-ImageF from_mat64(const cv::Mat& m) {
-    const int ch = m.channels();
-    ImageF img(m.cols, m.rows, ch);
-    for (int y = 0; y < m.rows; ++y) {
-        const double* row = m.ptr<double>(y);
-        for (int x = 0; x < m.cols; ++x)
-            for (int c = 0; c < ch; ++c) img.at(x, y, c) = static_cast<float>(row[x * ch + c]);
-    }
-    return img;
-}
-
-void require_gray(const ImageF& img, const char* where) {
-    if (img.empty()) throw InputError(where, "empty image");
-    if (img.channels() != 1)
-        throw InputError(where, "expected a one-channel image, got " + std::to_string(img.channels()) +
-                                    " channels (use to_gray)");
-}
-
-// i mod n in [0, n), also for negative i (C++ % truncates toward zero).
-[[maybe_unused]] int wrap(int i, int n) {
-    const int r = i % n;
-    return r < 0 ? r + n : r;
-}
-
-// Signed bin of index u in a length-n transform: 0, 1, …, then negative.
-int signed_bin(int u, int n) { return u <= n / 2 ? u : u - n; }
-
-bool above(int u, int v, int w, int h, double cutoff) {
-    const double fu = std::abs(signed_bin(u, w)) / static_cast<double>(w);
-    const double fv = std::abs(signed_bin(v, h)) / static_cast<double>(h);
-    return std::max(fu, fv) > cutoff;
-}
-
-}  // namespace
 
 ImageF dft2d(const ImageF& img, DftPadding padding) {
     // BEGIN SOLUTION
@@ -207,113 +160,6 @@ double alias_frequency(double f, double fs) {
     // END SOLUTION
     // STUDENT: // TODO(Lab4.S6): 反走样 › 走样定义 — f and f + n·fs look the same; return the one in [−fs/2, fs/2).
     // STUDENT: throw rasterlab::NotImplemented("lab 4: alias_frequency");
-}
-
-// ---------------------------------------------------------------- given helpers
-
-ImageF to_gray(const ImageF& img) {
-    if (img.channels() == 1) return img;
-    if (img.channels() < 3) throw InputError("to_gray", "expected 1, 3 or 4 channels");
-    ImageF out(img.width(), img.height(), 1);
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x)
-            out.at(x, y) = 0.2126f * img.at(x, y, 0) + 0.7152f * img.at(x, y, 1) + 0.0722f * img.at(x, y, 2);
-    return out;
-}
-
-ImageF crop(const ImageF& img, int x0, int y0, int w, int h) {
-    if (x0 < 0 || y0 < 0 || w < 1 || h < 1 || x0 + w > img.width() || y0 + h > img.height())
-        throw InputError("crop", "the block lies outside the image");
-    ImageF out(w, h, img.channels());
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x)
-            for (int c = 0; c < img.channels(); ++c) out.at(x, y, c) = img.at(x0 + x, y0 + y, c);
-    return out;
-}
-
-ImageF enlarge(const ImageF& img, int factor) {
-    if (factor < 1) throw InputError("enlarge", "factor must be at least 1");
-    ImageF out(img.width() * factor, img.height() * factor, img.channels());
-    for (int y = 0; y < out.height(); ++y)
-        for (int x = 0; x < out.width(); ++x)
-            for (int c = 0; c < img.channels(); ++c) out.at(x, y, c) = img.at(x / factor, y / factor, c);
-    return out;
-}
-
-ImageF zone_plate(int w, int h, double f_edge) {
-    ImageF out(w, h, 1);
-    const double r_max = 0.5 * std::min(w, h);
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const double dx = x + 0.5 - 0.5 * w, dy = y + 0.5 - 0.5 * h;
-            out.at(x, y) =
-                static_cast<float>(0.5 + 0.5 * std::cos(std::numbers::pi * f_edge * (dx * dx + dy * dy) / r_max));
-        }
-    return out;
-}
-
-ImageF wheel_frame(int size, int spokes, double angle) {
-    ImageF out(size, size, 1, 0.0f);
-    const double rim = 0.45 * size;
-    for (int y = 0; y < size; ++y)
-        for (int x = 0; x < size; ++x) {
-            const double dx = x + 0.5 - 0.5 * size, dy = y + 0.5 - 0.5 * size;
-            if (dx * dx + dy * dy >= rim * rim) continue;
-            out.at(x, y) = static_cast<float>(0.5 + 0.5 * std::cos(spokes * (std::atan2(dy, dx) - angle)));
-        }
-    return out;
-}
-
-double measured_rotation_rate(const std::vector<ImageF>& frames, int spokes, double fps) {
-    if (frames.size() < 2 || spokes < 1 || !(fps > 0))
-        throw InputError("measured_rotation_rate", "need at least two frames, spokes ≥ 1 and fps > 0");
-    auto harmonic = [spokes](const ImageF& f) {
-        std::complex<double> c = 0;
-        for (int y = 0; y < f.height(); ++y)
-            for (int x = 0; x < f.width(); ++x) {
-                const double dx = x + 0.5 - 0.5 * f.width(), dy = y + 0.5 - 0.5 * f.height();
-                c += static_cast<double>(f.at(x, y)) * std::polar(1.0, -spokes * std::atan2(dy, dx));
-            }
-        return c;
-    };
-    // The pattern cos(n(φ − a)) has harmonic ∝ exp(−i·n·a): a turn by Δa multiplies it by exp(−i·n·Δa).
-    double turns = 0;
-    std::complex<double> prev = harmonic(frames[0]);
-    for (std::size_t i = 1; i < frames.size(); ++i) {
-        const std::complex<double> cur = harmonic(frames[i]);
-        turns += -std::arg(cur / prev) / spokes / (2 * std::numbers::pi);
-        prev = cur;
-    }
-    return turns / static_cast<double>(frames.size() - 1) * fps;
-}
-
-double energy_fraction_above(const ImageF& img, double cutoff) {
-    require_gray(img, "energy_fraction_above");
-    cv::Mat f;
-    cv::dft(to_mat64(img), f, cv::DFT_COMPLEX_OUTPUT);
-    double total = 0, high = 0;
-    for (int v = 0; v < f.rows; ++v)
-        for (int u = 0; u < f.cols; ++u) {
-            if (u == 0 && v == 0) continue;
-            const cv::Vec2d z = f.at<cv::Vec2d>(v, u);
-            const double e = z[0] * z[0] + z[1] * z[1];
-            total += e;
-            if (above(u, v, f.cols, f.rows, cutoff)) high += e;
-        }
-    return total > 0 ? high / total : 0.0;
-}
-
-ImageF ideal_lowpass(const ImageF& img, double cutoff) {
-    require_gray(img, "ideal_lowpass");
-    cv::Mat f;
-    cv::dft(to_mat64(img), f, cv::DFT_COMPLEX_OUTPUT);
-    for (int v = 0; v < f.rows; ++v)
-        for (int u = 0; u < f.cols; ++u)
-            if (above(u, v, f.cols, f.rows, cutoff)) f.at<cv::Vec2d>(v, u) = cv::Vec2d(0, 0);
-    cv::Mat back, re;
-    cv::dft(f, back, cv::DFT_INVERSE | cv::DFT_SCALE | cv::DFT_COMPLEX_OUTPUT);
-    cv::extractChannel(back, re, 0);
-    return from_mat64(re);
 }
 
 }  // namespace rasterlab::lab4

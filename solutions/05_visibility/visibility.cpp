@@ -12,10 +12,6 @@
 #include <cstring>
 #include <numeric>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include "rasterlab/error.hpp"
 
 namespace rasterlab::lab5 {
@@ -63,65 +59,29 @@ DepthPlane depth_plane(const lab3::TriangleSetup& t, const std::array<lab3::Scre
 int depth_test_tile(const DepthPlane& p, lab3::FixedVec2 off, CoverageMask& mask, DepthTarget target, bool write) {
     // BEGIN SOLUTION
     const PixelRect& tile = mask.tile;
+    // The sample's position in its pixel: the centre moved by off (1/256 px).
     const double ox = 0.5 + static_cast<double>(off.x) / 256.0, oy = 0.5 + static_cast<double>(off.y) / 256.0;
-    // sx − x0 at i = 0: exact in double (both have at most 8 fractional bits and |.| < 2^22).
-    const double dx0 = (static_cast<double>(tile.x0) + ox) - p.x0;
-    const float a = static_cast<float>(p.a);
+    const float a = static_cast<float>(p.a);  // the depth's step from one pixel to the next along a row
     int left = 0;
-    const int h = tile.height(), tw = tile.width();
-    for (int j = 0; j < h; ++j) {
-        // Small triangles leave most rows empty: skip them four at a time.
-        if (j + 4 <= h && (mask.rows[static_cast<std::size_t>(j)] | mask.rows[static_cast<std::size_t>(j) + 1] |
-                           mask.rows[static_cast<std::size_t>(j) + 2] | mask.rows[static_cast<std::size_t>(j) + 3]) == 0) {
-            j += 3;
-            continue;
-        }
-        std::uint64_t row = mask.rows[static_cast<std::size_t>(j)];
+    for (int j = 0; j < tile.height(); ++j) {
+        const std::uint64_t row = mask.rows[static_cast<std::size_t>(j)];
         if (row == 0) continue;
         const int y = tile.y0 + j;
-        const float r = static_cast<float>((p.d0 + p.b * (static_cast<double>(y) + oy - p.y0)) + p.a * dx0);
-        float* dst = target.data + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width) +
-                     static_cast<std::size_t>(tile.x0);
-#if defined(__SSE2__)
-        const __m128 va = _mm_set1_ps(a), vr = _mm_set1_ps(r), zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-        const __m128 lanes = _mm_setr_ps(0.0f, 1.0f, 2.0f, 3.0f);
-#endif
-        auto depth_at = [r, a](int i) {
-            const float d = r + a * static_cast<float>(i);
-            return std::min(std::max(d, 0.0f), 1.0f);  // maxss/minss, no branch
-        };
+        const double sy = static_cast<double>(y) + oy;
+        // R: the depth at the row's pixel i = 0, in double, in the header's order.
+        const double R = (p.d0 + p.b * (sy - p.y0)) + p.a * ((static_cast<double>(tile.x0) + ox) - p.x0);
+        const float r = static_cast<float>(R);
+        float* depth = target.data + static_cast<std::size_t>(y) * static_cast<std::size_t>(target.width) +
+                       static_cast<std::size_t>(tile.x0);
         std::uint64_t keep = 0;
-        // Runs of set bits [lo, hi) (a triangle's row is one run).
-        for (std::uint64_t rest = row; rest != 0;) {
-            const int lo = std::countr_zero(rest);
-            const std::uint64_t from_lo = rest >> lo;
-            const int hi = from_lo == ~std::uint64_t{0} >> lo ? 64 : lo + std::countr_zero(~from_lo);
-            int i = lo;
-#if defined(__SSE2__)
-            // Blocks of 4 pixels from lo with SSE2 (baseline x86-64), the same
-            // float operations as depth_at, so the same bits. The last block
-            // may reach past hi: its extra lanes are masked off and rewrite
-            // their own value — never past the tile, which only this worker
-            // touches.
-            for (; i < hi && i + 4 <= tw; i += 4) {
-                const __m128 fi = _mm_add_ps(_mm_set1_ps(static_cast<float>(i)), lanes);
-                const __m128 d = _mm_min_ps(_mm_max_ps(_mm_add_ps(vr, _mm_mul_ps(va, fi)), zero), one);
-                const __m128 old = _mm_loadu_ps(dst + i);
-                const __m128 pass = _mm_and_ps(_mm_cmplt_ps(d, old), _mm_cmplt_ps(fi, _mm_set1_ps(static_cast<float>(hi))));
-                if (write) _mm_storeu_ps(dst + i, _mm_or_ps(_mm_and_ps(pass, d), _mm_andnot_ps(pass, old)));
-                const int bits = _mm_movemask_ps(pass);
-                keep |= static_cast<std::uint64_t>(bits) << i;
-                left += (0x4332322132212110 >> (4 * bits)) & 0xF;  // the number of ones in 4 bits
+        for (int i = 0; i < tile.width(); ++i) {
+            if (((row >> i) & 1u) == 0) continue;
+            const float dz = std::min(std::max(r + a * static_cast<float>(i), 0.0f), 1.0f);  // clamped to [0, 1]
+            if (depth_less(dz, depth[i])) {
+                keep |= std::uint64_t{1} << i;
+                if (write) depth[i] = dz;
+                ++left;
             }
-#endif
-            for (; i < hi; ++i) {  // what is left (the tile's last pixels; everything without SSE2)
-                const float d = depth_at(i);
-                const bool pass = d < dst[i];
-                if (write) dst[i] = pass ? d : dst[i];
-                keep |= std::uint64_t{pass} << i;
-                left += pass;
-            }
-            rest = hi >= 64 ? 0 : rest & (~std::uint64_t{0} << hi);
         }
         mask.rows[static_cast<std::size_t>(j)] = keep;
     }

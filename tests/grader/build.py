@@ -49,7 +49,7 @@ def reference_labs(repo: str) -> list[Lab]:
         folder = os.path.join(base, e.dir)
         if not os.path.isdir(folder):
             continue
-        files = sorted(f for f in os.listdir(folder) if f.endswith(".cpp")
+        files = sorted(f for f in os.listdir(folder) if f.endswith(".cpp") and not f.endswith("_given.cpp")
                        and not (student_release and re.match(r"(demo|figures)", f)))
         if files:
             labs.append(Lab(e.number, e.dir, files, e.uses))
@@ -182,6 +182,9 @@ def fast_build_options() -> dict:
     # The reference's lab libraries (the reference tree, and lower labs with --isolated) are
     # compiled with the student's options, so their run times compare like with like.
     opts["RASTERLAB_REFERENCE_OPT"] = opts["RASTERLAB_STUDENT_OPT"]
+    # No engine fast path stands in for a reference function: the reference's time
+    # is the plain reference's, as the student's is the student's own code's.
+    opts["RASTERLAB_FAST_PATHS"] = "OFF"
     return opts
 
 

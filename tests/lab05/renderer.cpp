@@ -1,5 +1,5 @@
 // Lab 5 through the renderer (labs/05_visibility/renderer.hpp: Lab 4's sample
-// renderer with lab5::ZBuffer): llvmpipe's counts on the benchmark scene, order
+// renderer with engine::ZBuffer): llvmpipe's counts on the benchmark scene, order
 // independence, per-sample depth with MSAA, the early depth test's saving,
 // determinism across thread counts.
 #include <catch2/catch.hpp>
@@ -149,7 +149,7 @@ TEST_CASE("lab5.renderer.order_independent", "[lab05][points:5]") {
     std::mt19937 rng(79);
     for (int samples : {1, 4}) {
         INFO(samples << " sample(s) per pixel");
-        const Framebuffer first = render_with<lab5::ZBuffer>(sc.draws(order), w, h, samples);
+        const Framebuffer first = render_with<engine::ZBuffer>(sc.draws(order), w, h, samples);
         // The painter's problem exists here: without depth, order matters.
         std::vector<int> rev(order.rbegin(), order.rend());
         CHECK_FALSE(render_with<lab4::NoDepth>(sc.draws(order), w, h, samples).color() ==
@@ -157,7 +157,7 @@ TEST_CASE("lab5.renderer.order_independent", "[lab05][points:5]") {
         for (int rep = 0; rep < 8; ++rep) {
             std::vector<int> p = order;
             std::shuffle(p.begin(), p.end(), rng);
-            CHECK(render_with<lab5::ZBuffer>(sc.draws(p), w, h, samples).color() == first.color());
+            CHECK(render_with<engine::ZBuffer>(sc.draws(p), w, h, samples).color() == first.color());
         }
     }
 }
@@ -168,9 +168,9 @@ TEST_CASE("lab5.renderer.threads_bit_identical", "[lab05][points:2]") {
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
     for (int samples : {1, 4}) {
-        const Framebuffer a = render_with<lab5::ZBuffer>(sc.draws(order), w, h, samples, 1);
-        CHECK(render_with<lab5::ZBuffer>(sc.draws(order), w, h, samples, 2).color() == a.color());
-        CHECK(render_with<lab5::ZBuffer>(sc.draws(order), w, h, samples, 7).color() == a.color());
+        const Framebuffer a = render_with<engine::ZBuffer>(sc.draws(order), w, h, samples, 1);
+        CHECK(render_with<engine::ZBuffer>(sc.draws(order), w, h, samples, 2).color() == a.color());
+        CHECK(render_with<engine::ZBuffer>(sc.draws(order), w, h, samples, 7).color() == a.color());
     }
 }
 
@@ -178,7 +178,7 @@ TEST_CASE("lab5.renderer.msaa_needs_depth_per_sample", "[lab05][points:5]") {
     // A near red triangle, then a far blue quad over the whole screen, 4x MSAA.
     // Exact expectation per pixel: k of its 4 samples inside the red triangle
     // (exact integer test, per sample) → colour (k·red + (4 − k)·blue)/4.
-    // Per-sample depth (ZBuffer) gets every pixel right; one depth per pixel
+    // Per-sample depth (engine::ZBuffer) gets every pixel right; one depth per pixel
     // (PixelDepth) rejects the blue samples of the red edge pixels, which keep
     // the black clear colour: wrong edges where the two surfaces meet.
     const int w = 64, h = 48;
@@ -191,7 +191,7 @@ TEST_CASE("lab5.renderer.msaa_needs_depth_per_sample", "[lab05][points:5]") {
     const glm::vec4 red(1, 0, 0, 1), blue(0, 0, 1, 1);
     const ScreenScene sc = screen_scene(tris, {red, blue, blue}, w, h);
     const std::vector<DrawCall> draws = sc.draws({0, 1, 2});
-    const Framebuffer per_sample = render_with<lab5::ZBuffer>(draws, w, h, 4);
+    const Framebuffer per_sample = render_with<engine::ZBuffer>(draws, w, h, 4);
     const Framebuffer per_pixel = render_with<lab5::PixelDepth>(draws, w, h, 4);
     const lab4::SamplePattern pat = lab4::msaa4_pattern();
     const auto v = snapped(tris[0]);

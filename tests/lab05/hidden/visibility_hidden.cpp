@@ -7,6 +7,7 @@
 
 #include "../lab05_util.hpp"
 #include "05_visibility/precision.hpp"
+#include "rasterlab/engine/zbuffer.hpp"
 
 using namespace lab5test;
 
@@ -91,7 +92,7 @@ TEST_CASE("lab5.hidden.reversed_z_limit", "[lab05][points:2][hidden][extreme]") 
 }
 
 TEST_CASE("lab5.hidden.zbuffer_storage_reused", "[lab05][points:1][hidden]") {
-    ZBuffer z;
+    engine::ZBuffer z;
     z.begin_frame(100, 50, 4);
     CoverageMask m;
     m.tile = {0, 0, 64, 50};
