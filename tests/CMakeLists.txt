@@ -83,12 +83,12 @@ if(RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_SOLUTIONS AND NOT RASTERLAB_SANITIZ
 endif()
 
 # The engine's fast paths against the plain reference functions, bit for bit: only
-# in a build whose Labs 4 and 5 are the reference (what the fast paths stand in for).
+# in a build whose labs are the reference (what the fast paths stand in for).
 if(RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_SOLUTIONS AND RASTERLAB_STUDENT_LABS STREQUAL "none"
-   AND TARGET lab05)
+   AND TARGET lab07)
   file(GLOB engine_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/engine/*.cpp")
   rasterlab_add_test_exe(test_engine engine ${engine_tests})
-  target_link_libraries(test_engine PRIVATE lab05)
+  target_link_libraries(test_engine PRIVATE lab07)
 endif()
 
 get_property(lab_numbers GLOBAL PROPERTY RASTERLAB_LAB_NUMBERS)

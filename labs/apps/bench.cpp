@@ -11,11 +11,11 @@
 //         renderer, one sample per pixel, with engine::ZBuffer);
 //   b     (a) + per-fragment Blinn-Phong, untextured, the spec's constants
 //         (ambient 0.05 not × albedo, k_d 0.7, k_s 0.4, p 64, point light 30 cd
-//         at (3,5,2), clamp to [0,1]): lab6::FastBlinnPhongShader (Lab 6's
-//         model as a row shader of Lab 4's renderer, fast_blinn_phong.hpp);
+//         at (3,5,2), clamp to [0,1]): engine::fast::BlinnPhongRows (Lab 6's
+//         model as a row shader of Lab 4's renderer, blinn_phong_rows.hpp);
 //   c     (b) with albedo = the 1024² checker, RGBA8 mip chain built on the CPU
-//         with (p00+p10+p01+p11+2)>>2, trilinear, repeat (lab7::TrilinearAlbedo,
-//         fast_trilinear.hpp); the chain is built once, before timing, as
+//         with (p00+p10+p01+p11+2)>>2, trilinear, repeat (engine::fast::TrilinearAlbedo,
+//         trilinear_rows.hpp); the chain is built once, before timing, as
 //         llvmpipe uploads its texture once;
 //   d     (c) + the 2048² shadow map of the spec: every frame a depth-only pass
 //         from the light (Lab 8's ShadowPass: Lab 3's front end + Lab 5's depth
@@ -24,7 +24,7 @@
 //         matrix perspective(90°, 1, 1, 20)·lookAt((3,5,2), (0,0.5,0), (0,1,0))
 //         (lab8::spot_light_camera with a 45° cone: the same matrix, tested in
 //         lab8.camera.benchmark_light_matrix); then (c) with
-//         lab8::ShadowedRows: sc = (C/w)/(C_w/w) of the interpolated light clip
+//         engine::fast::ShadowedRows: sc = (C/w)/(C_w/w) of the interpolated light clip
 //         vector, vis = (sc.z − 0.005 > depth(sc.xy)) ? 0 : 1 (nearest texel)
 //         inside [0,1]³, else 1, and colour = clamp(0.05 + vis·E·(…)) — the
 //         unshadowed pixels are (c)'s shader's, the shadowed ones the same
@@ -79,10 +79,10 @@
 
 #include "03_rasterization/scene_draws.hpp"
 #include "05_visibility/renderer.hpp"
-#include "06_shading/fast_blinn_phong.hpp"
-#include "07_textures/fast_trilinear.hpp"
+#include "rasterlab/engine/fast/blinn_phong_rows.hpp"
+#include "rasterlab/engine/fast/trilinear_rows.hpp"
 #include "08_shadows/depth_pass.hpp"
-#include "08_shadows/shadowed_rows.hpp"
+#include "rasterlab/engine/fast/shadowed_rows.hpp"
 #include "rasterlab/error.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/options.hpp"
@@ -98,6 +98,18 @@ using namespace rasterlab;
 constexpr int kWidth = 1920, kHeight = 1080;
 constexpr long long kRasterized = 1742576;  // llvmpipe --stats: culled, no depth test
 constexpr long long kDepthPass = 1555040;   // llvmpipe --stats: pass depth LESS, sphere then ground
+
+// Which labs are the reference with fast paths on (CMake: RASTERLAB_FAST_LABNN).
+#ifndef RASTERLAB_FAST_LAB06
+#define RASTERLAB_FAST_LAB06 0
+#endif
+#ifndef RASTERLAB_FAST_LAB07
+#define RASTERLAB_FAST_LAB07 0
+#endif
+#ifndef RASTERLAB_FAST_LAB08
+#define RASTERLAB_FAST_LAB08 0
+#endif
+constexpr bool kFastLab06 = RASTERLAB_FAST_LAB06, kFastLab07 = RASTERLAB_FAST_LAB07, kFastLab08 = RASTERLAB_FAST_LAB08;
 struct Args {
     std::string variant = "a";
     int threads = 0, frames = 20, warmup = 3;
@@ -126,6 +138,17 @@ Args parse(int argc, char** argv) {
         else throw OptionError{fmt::format("{}: unknown option", arg)};
     }
     if (a.variant == "flat" && !a.compare.empty()) throw OptionError{"--compare: not for --variant flat"};
+    // Variants b-e shade with the engine's fast row shaders (engine/fast), which stand in
+    // for the reference's Labs 6-8: only where those labs ARE the reference, so that a
+    // student's build never times code the student did not write.
+    const bool lit = a.variant == "b" || a.variant == "c" || a.variant == "d" || a.variant == "e";
+    const bool textured = a.variant == "c" || a.variant == "d" || a.variant == "e";
+    const int mine = lit && !kFastLab06 ? 6 : textured && !kFastLab07 ? 7 : a.variant == "d" && !kFastLab08 ? 8 : 0;
+    if (mine)
+        throw OptionError{fmt::format("--variant {}: its shader is the engine's fast version of the reference's "
+                                      "Lab {}, and Lab {} of this build is yours; time your own code with "
+                                      "./lab render --scene benchmark --stats",
+                                      a.variant, mine, mine)};
     return a;
 }
 
@@ -263,13 +286,13 @@ int main(int argc, char** argv) {
             for (lab3::DrawCall& d : draws) d.color = glm::vec4(1.0f, 0.5f, 0.2f, 1.0f);  // variant (a)'s colour
 
         const int threads = args.threads > 0 ? args.threads : ThreadPool::hardware_threads();
-        using Textured = lab6::FastBlinnPhongShader<lab7::TrilinearAlbedo>;
-        using Plain = lab6::FastBlinnPhongShader<>;
+        using Textured = engine::fast::BlinnPhongRows<engine::fast::TrilinearAlbedo>;
+        using Plain = engine::fast::BlinnPhongRows<>;
         lab3::FlatRenderer flat(flat_only ? threads : 1);
         lab5::DepthRenderer<> zren(var == "a" ? threads : 1);
         lab5::DepthRenderer<Plain> bren(var == "b" ? threads : 1);
         lab5::DepthRenderer<Textured> cren(textured && !shadowed ? threads : 1);
-        using Shadowed = lab8::ShadowedRows<Textured>;
+        using Shadowed = engine::fast::ShadowedRows<Textured>;
         lab5::DepthRenderer<Shadowed> dren(shadowed ? threads : 1);
         lab8::ShadowPass spass(shadowed ? threads : 1);
         lab4::SampleOptions sopt;  // one sample at the pixel centre, back faces culled
@@ -287,19 +310,19 @@ int main(int argc, char** argv) {
             litdraws[k].uniforms = uniforms;
         }
         Timer chain_timer;
-        const lab7::Rgba8MipChain chain =
-            textured ? lab7::Rgba8MipChain::box_rounded(scene.images[0].pixels) : lab7::Rgba8MipChain{};
+        const engine::fast::Rgba8MipChain chain =
+            textured ? engine::fast::Rgba8MipChain::box_rounded(scene.images[0].pixels) : engine::fast::Rgba8MipChain{};
         const double chain_ms = chain_timer.ms();
-        std::vector<lab7::FastTexturedDraw> texdraws;
+        std::vector<engine::fast::Rgba8TexturedDraw> texdraws;
         for (const Mesh& m : scene.meshes) texdraws.push_back({m.primitives[0].uvs, textured ? &chain : nullptr, glm::vec4(1.0f)});
         const Plain plain(litdraws);
-        const Textured tex(litdraws, lab6::ToneMap::clamp, lab7::TrilinearAlbedo{texdraws});
+        const Textured tex(litdraws, lab6::ToneMap::clamp, engine::fast::TrilinearAlbedo{texdraws});
 
         // Variant (d): the light's camera and map, and (c)'s shader without the
         // light for the shadowed pixels (the same vertices, copied each frame).
         std::vector<lab6::LitDraw> darkdraws = litdraws;
         for (lab6::LitDraw& d : darkdraws) d.uniforms.lights.clear();
-        const Textured texdark(darkdraws, lab6::ToneMap::clamp, lab7::TrilinearAlbedo{texdraws});
+        const Textured texdark(darkdraws, lab6::ToneMap::clamp, engine::fast::TrilinearAlbedo{texdraws});
         std::vector<lab8::Caster> casters;
         for (const Mesh& m : scene.meshes) casters.push_back({m.primitives[0].positions, m.primitives[0].indices, glm::dmat4(1.0)});
         const glm::dvec3 light_pos(3, 5, 2);

@@ -6,12 +6,13 @@
 
 #include "04_antialiasing/sample_draw.hpp"
 #include "05_visibility/renderer.hpp"
-#include "06_shading/fast_blinn_phong.hpp"
-#include "08_shadows/shadowed_rows.hpp"
+#include "rasterlab/engine/fast/blinn_phong_rows.hpp"
+#include "rasterlab/engine/fast/shadowed_rows.hpp"
 #include "lab08_util.hpp"
 #include "support/row_by_row.hpp"
 
 using namespace lab8test;
+using rasterlab::engine::fast::ShadowedRows;
 
 namespace {
 ShadowMap map_of(const LightCamera& cam, int w, int h, float v0, float v1) {
@@ -121,8 +122,8 @@ TEST_CASE("lab8.shading.fast_rows_match_reference", "[lab08][points:2]") {
         LightShadow one = shadow;
         one.maps = {shadow.maps[neg_y]};
         one.pcf = k;
-        const lab6::FastBlinnPhongShader<> fl(lit), fu(unlit);
-        const ShadowedRows<lab6::FastBlinnPhongShader<>> fast(fl, fu, lit, one);
+        const engine::fast::BlinnPhongRows<> fl(lit), fu(unlit);
+        const ShadowedRows<engine::fast::BlinnPhongRows<>> fast(fl, fu, lit, one);
         ShadowSet set;
         set.per_light = {&one};
         const ShadowedBlinnPhongShader<> ref{&lit, &set, lab6::ToneMap::clamp};
@@ -130,13 +131,13 @@ TEST_CASE("lab8.shading.fast_rows_match_reference", "[lab08][points:2]") {
         Framebuffer fa(W, H), fb(W, H);
         fa.clear(glm::vec4(0, 0, 0, 1));
         fb.clear(glm::vec4(0, 0, 0, 1));
-        lab5::DepthRenderer<ShadowedRows<lab6::FastBlinnPhongShader<>>> ra(2);
+        lab5::DepthRenderer<ShadowedRows<engine::fast::BlinnPhongRows<>>> ra(2);
         lab5::DepthRenderer<ShadowedBlinnPhongShader<>> rb(2);
         RunReport ta, tb;
         ra.render(draws, so, fa, ta, fast);
         rb.render(draws, so, fb, tb, ref);
         {  // the packed rows (shade_rows) give the same bits as one row at a time
-            using Rows = rasterlab::testing::RowByRow<ShadowedRows<lab6::FastBlinnPhongShader<>>>;
+            using Rows = rasterlab::testing::RowByRow<ShadowedRows<engine::fast::BlinnPhongRows<>>>;
             Framebuffer fc(W, H);
             fc.clear(glm::vec4(0, 0, 0, 1));
             lab5::DepthRenderer<Rows> rc(2);

@@ -1,4 +1,4 @@
-// The lane code of fast_trilinear.hpp, written once and included twice by it
+// The lane code of trilinear_rows.hpp, written once and included twice by it
 // (NO include guard): in fast_detail::w4 with Lab 6's 4-lane library (lanes,
 // SSE2) and in fast_detail::w8 with the 8-lane one (lanes8, AVX2, inside
 // `#pragma GCC target("avx2")`). Every lane computes the same expressions for
@@ -107,7 +107,7 @@ inline void trilinear(const Rgba8MipChain& c, F u, F v, F lambda, V3& out) {
 }
 
 // TrilinearAlbedo::lookup at kLanes pixels.
-inline void albedo_lookup(const FastTexturedDraw& draw, const lab4::Plane& U, const lab4::Plane& V,
+inline void albedo_lookup(const Rgba8TexturedDraw& draw, const lab4::Plane& U, const lab4::Plane& V,
                           const lab4::Plane& Dp, F fx, F fy, F inv_D, V3& rgb) {
     const glm::vec4 k = draw.factor;
     if (!draw.texture) {

@@ -1,4 +1,4 @@
-// FastBlinnPhongShader's row kernel (fast_blinn_phong.hpp), written once and
+// BlinnPhongRows's row kernel (blinn_phong_rows.hpp), written once and
 // included twice by it (NO include guard): in fast_detail::w4 with the 4-lane
 // library (lanes, SSE2) and in fast_detail::w8 with the 8-lane one (lanes8,
 // AVX2, inside `#pragma GCC target("avx2")`). A pixel's value does not depend

@@ -1,4 +1,4 @@
-// The fast RGBA8 trilinear lookup (labs/07_textures/fast_trilinear.hpp,
+// The fast RGBA8 trilinear lookup (labs/07_textures/trilinear_rows.hpp,
 // renderer glue for ./lab bench, not a student task: 0 points) against the
 // lesson's reference, sample_trilinear + mip_level (Lab7.T7b, T9) on float
 // chains. Stated tolerances: 1e-5 per channel on a chain of exact byte values
@@ -9,13 +9,14 @@
 #include <limits>
 #include <random>
 
-#include "06_shading/fast_blinn_phong.hpp"
-#include "07_textures/fast_trilinear.hpp"
+#include "rasterlab/engine/fast/blinn_phong_rows.hpp"
+#include "rasterlab/engine/fast/trilinear_rows.hpp"
 #include "07_textures/texture_shader.hpp"
-#include "lab07_util.hpp"
+#include "../lab07/lab07_util.hpp"
 #include "rasterlab/procedural.hpp"
 
 using namespace lab7test;
+using namespace rasterlab::engine::fast;
 
 namespace {
 // A random texture whose texels are exact byte values.
@@ -31,7 +32,7 @@ double max_diff(const glm::vec3& a, const Texel& b) {
 }
 }  // namespace
 
-TEST_CASE("lab7.fast.trilinear_matches_reference", "[lab07][points:0]") {
+TEST_CASE("engine.fast.trilinear.trilinear_matches_reference", "[engine]") {
     const ImageF level0 = byte_texture(64, 32, 77);
     const MipChain chain = build_mipmap(level0);  // the lesson's chain (float, unrounded)
     const Rgba8MipChain fast = Rgba8MipChain::from_chain(chain);
@@ -57,7 +58,7 @@ TEST_CASE("lab7.fast.trilinear_matches_reference", "[lab07][points:0]") {
         CHECK(max_diff(fast.trilinear(bad, 0.3f, 1.5f), sample_trilinear(bytes, {double(bad), 0.3}, 1.5)) <= 1e-4);
 }
 
-TEST_CASE("lab7.fast.lod_matches_mip_level", "[lab07][points:0]") {
+TEST_CASE("engine.fast.trilinear.lod_matches_mip_level", "[engine]") {
     const Rgba8MipChain fast = Rgba8MipChain::from_chain(build_mipmap(byte_texture(64, 32, 3)));
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> E(-12.0f, 2.0f), S(-1.0f, 1.0f);
@@ -78,7 +79,7 @@ TEST_CASE("lab7.fast.lod_matches_mip_level", "[lab07][points:0]") {
     CHECK(fast.lod(inf, 0, 0, 0) == float(mip_level(UvDerivatives{{inf, 0.0}, {0.0, 0.0}}, 64, 32)));  // kLodMax
 }
 
-TEST_CASE("lab7.fast.box_rounded_chain", "[lab07][points:0]") {
+TEST_CASE("engine.fast.trilinear.box_rounded_chain", "[engine]") {
     // The benchmark's CPU chain, (p00 + p10 + p01 + p11 + 2) >> 2, on a 16² checker
     // of 2-texel cells: level 1 is the 1-texel checker (exact, as build_mipmap's
     // level 1), level 2 and up are the rounded mean of A and B.
@@ -103,7 +104,7 @@ TEST_CASE("lab7.fast.box_rounded_chain", "[lab07][points:0]") {
     CHECK_THROWS_AS(Rgba8MipChain::box_rounded(Image8(12, 16, 4)), InputError);
 }
 
-TEST_CASE("lab7.fast.textured_plane_matches_texture_shader", "[lab07][points:0]") {
+TEST_CASE("engine.fast.trilinear.textured_plane_matches_texture_shader", "[engine]") {
     // A tilted textured plane under perspective: the fast Blinn-Phong shader with
     // only a diffuse term of E = 1 along the normal returns its albedo, the
     // trilinear texel; the reference is Lab 7's TextureShader (analytic
@@ -135,8 +136,8 @@ TEST_CASE("lab7.fast.textured_plane_matches_texture_shader", "[lab07][points:0]"
     ld.uniforms = u;
     for (int k = 0; k < 4; ++k) ld.vertices.push_back({glm::vec4(0.0f), pos[k], nrm[k], glm::vec3(0.0f)});
     const std::vector<lab6::LitDraw> lit{ld};
-    const std::vector<FastTexturedDraw> fd{{uv, &fast_tex, glm::vec4(1.0f)}};
-    const lab6::FastBlinnPhongShader<TrilinearAlbedo> fast(lit, lab6::ToneMap::clamp, TrilinearAlbedo{fd});
+    const std::vector<Rgba8TexturedDraw> fd{{uv, &fast_tex, glm::vec4(1.0f)}};
+    const engine::fast::BlinnPhongRows<TrilinearAlbedo> fast(lit, lab6::ToneMap::clamp, TrilinearAlbedo{fd});
     const std::vector<TexturedDraw> td{{uv, &ref_tex, glm::vec4(1.0f)}};
     TextureShader ref;
     ref.draws = td;

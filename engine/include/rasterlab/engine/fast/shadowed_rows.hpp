@@ -1,7 +1,7 @@
 #pragma once
 // The fast path of Lab 8's pass 2B (renderer glue, not a student task): a ROW
 // shader of Lab 4's SampleRenderer (sample_draw.hpp) that adds ONE light's
-// shadow to any row shader — e.g. lab6::FastBlinnPhongShader<lab7::TrilinearAlbedo>,
+// shadow to any row shader — e.g. engine::fast::BlinnPhongRows<engine::fast::TrilinearAlbedo>,
 // the benchmark's variant (d).
 //
 //   ShadowedRows<Inner>(lit, unlit, draws, shadow)
@@ -48,7 +48,13 @@
 #include "08_shadows/shadow_shader.hpp"
 #include "rasterlab/error.hpp"
 
-namespace rasterlab::lab8 {
+namespace rasterlab::engine::fast {
+
+// The lesson's types and functions this wrapper evaluates (Lab 8's contract).
+using lab8::depth_bias;
+using lab8::LightShadow;
+using lab8::ShadowMap;
+
 
 template <class Inner>
 class ShadowedRows {
@@ -217,4 +223,4 @@ private:
     float bias_ = 0.0f;
 };
 
-}  // namespace rasterlab::lab8
+}  // namespace rasterlab::engine::fast

@@ -3,8 +3,8 @@
 // task): the lesson's reference is sample_trilinear + mip_level (mipmap.hpp)
 // on a float MipChain; this is the same filter on an RGBA8 chain (what a GPU
 // texture holds: 4 bytes a texel, unorm code/255), repeat wrap, power-of-two
-// sides, for Lab 6's FastBlinnPhongShader as its albedo (fast_blinn_phong.hpp).
-// The lane code (fast_trilinear_lanes.inc) is compiled for 4 lanes (SSE2) and
+// sides, for Lab 6's BlinnPhongRows as its albedo (blinn_phong_rows.hpp).
+// The lane code (trilinear_lanes.inc) is compiled for 4 lanes (SSE2) and
 // 8 (AVX2, texels fetched with gathers); the same bits either way.
 //
 //   λ    = log2 ρ, ρ = max(|(du/dx·W, dv/dx·H)|, |(du/dy·W, dv/dy·H)|) (Lab7.T7b,
@@ -15,7 +15,7 @@
 //   d    = clamp(λ, 0, top), d0 = ⌊d⌋, f = d − d0 (Lab7.T9), bilinear in levels
 //          d0 and d0 + 1 (texel centres at half-integers, s = u·W − ½, repeat), lerp.
 //
-// Agreement with the reference (tests/lab07/fast_trilinear.cpp): on a chain
+// Agreement with the reference (tests/engine/trilinear_rows.cpp): on a chain
 // whose texels are exact bytes, within 1e-5 per channel of sample_trilinear at
 // the same uv and λ; from a float chain (rounded to bytes) within 0.5/255 + 1e-4.
 #include <bit>
@@ -29,11 +29,17 @@
 #include <glm/glm.hpp>
 
 #include "04_antialiasing/sample_draw.hpp"
-#include "06_shading/fast_lanes.hpp"
+#include "rasterlab/engine/fast/lanes.hpp"
 #include "07_textures/mipmap.hpp"
 #include "rasterlab/error.hpp"
 
-namespace rasterlab::lab7 {
+namespace rasterlab::engine::fast {
+
+// The lesson's types and bounds these kernels evaluate (Lab 7's contract).
+using lab7::kLodMax;
+using lab7::kLodMin;
+using lab7::MipChain;
+
 
 // A mip chain of RGBA8 texels with power-of-two sides (level 0 is W × H, level
 // k is max(1, W>>k) × max(1, H>>k), down to 1 × 1).
@@ -138,10 +144,10 @@ public:
     // d = clamp(λ, 0, top), bilinear at ⌊d⌋ and ⌊d⌋ + 1, lerp by the fraction;
     // a NaN λ counts as the top level). Non-finite uv read as 0 (Lab7.T2), and
     // |uv| ≥ 2^24 wraps to 0, as the reference does for such a float.
-    void trilinear4(lab6::lanes::F4 u, lab6::lanes::F4 v, lab6::lanes::F4 lambda, lab6::lanes::V3& out) const;
+    void trilinear4(fast::lanes::F4 u, fast::lanes::F4 v, fast::lanes::F4 lambda, fast::lanes::V3& out) const;
     // One lookup (the same code, lane 0), RGB.
     glm::vec3 trilinear(float u, float v, float lambda) const {
-        using namespace lab6::lanes;
+        using namespace fast::lanes;
         V3 c;
         trilinear4(splat(u), splat(v), splat(lambda), c);
         return {c.x[0], c.y[0], c.z[0]};
@@ -155,7 +161,7 @@ public:
         const float r2 = std::max(x, y);
         if (!std::isfinite(x) || !std::isfinite(y)) return static_cast<float>(kLodMax);
         if (!(r2 > 0.0f)) return static_cast<float>(kLodMin);
-        return 0.5f * lab6::lanes::fast_log2(lab6::lanes::splat(r2))[0];
+        return 0.5f * fast::lanes::fast_log2(fast::lanes::splat(r2))[0];
     }
 
 private:
@@ -169,9 +175,9 @@ private:
     std::vector<Level> levels_;
 };
 
-// The albedo of lab6::FastBlinnPhongShader from a trilinear RGBA8 texture per
+// The albedo of engine::fast::BlinnPhongRows from a trilinear RGBA8 texture per
 // draw: albedo = factor.rgb × trilinear(uv) (no texture: factor.rgb).
-struct FastTexturedDraw {
+struct Rgba8TexturedDraw {
     std::span<const glm::vec2> uvs;          // per vertex of the draw
     const Rgba8MipChain* texture = nullptr;  // nullptr: the factor alone
     glm::vec4 factor{1.0f};
@@ -179,35 +185,35 @@ struct FastTexturedDraw {
 
 namespace fast_detail {
 namespace w4 {
-using namespace lab6::lanes;
+using namespace fast::lanes;
 #define RASTERLAB_LANES 4
-#include "07_textures/fast_trilinear_lanes.inc"
+#include "rasterlab/engine/fast/trilinear_lanes.inc"
 #undef RASTERLAB_LANES
 }  // namespace w4
 #if RASTERLAB_HAVE_AVX2_LANES
 #pragma GCC push_options
 #pragma GCC target("avx2")
 namespace w8 {
-using namespace lab6::lanes8;
+using namespace fast::lanes8;
 #define RASTERLAB_LANES 8
-#include "07_textures/fast_trilinear_lanes.inc"
+#include "rasterlab/engine/fast/trilinear_lanes.inc"
 #undef RASTERLAB_LANES
 }  // namespace w8
 #pragma GCC pop_options
 #endif
 }  // namespace fast_detail
 
-inline void Rgba8MipChain::trilinear4(lab6::lanes::F4 u, lab6::lanes::F4 v, lab6::lanes::F4 lambda,
-                                      lab6::lanes::V3& out) const {
+inline void Rgba8MipChain::trilinear4(fast::lanes::F4 u, fast::lanes::F4 v, fast::lanes::F4 lambda,
+                                      fast::lanes::V3& out) const {
     fast_detail::w4::trilinear(*this, u, v, lambda, out);
 }
 
 struct TrilinearAlbedo {
     static constexpr bool enabled = true;
-    std::span<const FastTexturedDraw> draws;
+    std::span<const Rgba8TexturedDraw> draws;
 
     struct Triangle {
-        const FastTexturedDraw* draw = nullptr;
+        const Rgba8TexturedDraw* draw = nullptr;
         lab4::Plane U, V, D;
     };
 
@@ -224,21 +230,21 @@ struct TrilinearAlbedo {
         return t;
     }
 
-    void lookup(const Triangle& t, lab6::lanes::F4 fx, lab6::lanes::F4 fy, lab6::lanes::F4 D, lab6::lanes::F4 inv_D,
-                lab6::lanes::V3& rgb) const {
+    void lookup(const Triangle& t, fast::lanes::F4 fx, fast::lanes::F4 fy, fast::lanes::F4 D, fast::lanes::F4 inv_D,
+                fast::lanes::V3& rgb) const {
         (void)D;
         fast_detail::w4::albedo_lookup(*t.draw, t.U, t.V, t.D, fx, fy, inv_D, rgb);
     }
 #if RASTERLAB_HAVE_AVX2_LANES
-    // The same at 8 lanes (AVX2; FastBlinnPhongShader calls it only where lanes8::available()).
+    // The same at 8 lanes (AVX2; BlinnPhongRows calls it only where lanes8::available()).
     static constexpr bool wide = true;
-    __attribute__((target("avx2"))) void lookup8(const Triangle& t, lab6::lanes8::F8 fx, lab6::lanes8::F8 fy,
-                                                 lab6::lanes8::F8 D, lab6::lanes8::F8 inv_D,
-                                                 lab6::lanes8::V3& rgb) const {
+    __attribute__((target("avx2"))) void lookup8(const Triangle& t, fast::lanes8::F8 fx, fast::lanes8::F8 fy,
+                                                 fast::lanes8::F8 D, fast::lanes8::F8 inv_D,
+                                                 fast::lanes8::V3& rgb) const {
         (void)D;
         fast_detail::w8::albedo_lookup(*t.draw, t.U, t.V, t.D, fx, fy, inv_D, rgb);
     }
 #endif
 };
 
-}  // namespace rasterlab::lab7
+}  // namespace rasterlab::engine::fast

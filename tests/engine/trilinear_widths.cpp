@@ -1,23 +1,24 @@
-// Lab 7's fast trilinear albedo at its two widths (labs/07_textures/fast_trilinear.hpp:
+// Lab 7's fast trilinear albedo at its two widths (labs/07_textures/trilinear_rows.hpp:
 // 8 lanes with AVX2 and gathers, 4 with SSE2) gives the same picture BIT FOR BIT
-// through lab6::FastBlinnPhongShader. Renderer glue for ./lab bench, not a
+// through engine::fast::BlinnPhongRows. Renderer glue for ./lab bench, not a
 // student task: 0 points. Expected values: the 4-lane path (its agreement with
-// the lesson's reference is fast_trilinear.cpp's business). Also: the packed
+// the lesson's reference is tests/engine/trilinear_rows.cpp's business). Also: the packed
 // rows (shade_rows: the pixels of all rows of a triangle in a tile packed into
 // the lanes) give the same bits as one row at a time, at both widths.
 #include <catch2/catch.hpp>
 
 #include <cstring>
 
-#include "06_shading/fast_blinn_phong.hpp"
-#include "07_textures/fast_trilinear.hpp"
-#include "lab07_util.hpp"
+#include "rasterlab/engine/fast/blinn_phong_rows.hpp"
+#include "rasterlab/engine/fast/trilinear_rows.hpp"
+#include "../lab07/lab07_util.hpp"
 #include "support/row_by_row.hpp"
 
 using namespace rasterlab;
 using namespace rasterlab::lab7;
+using namespace rasterlab::engine::fast;
 
-TEST_CASE("lab7.fast.widths_and_packed_rows_bit_for_bit", "[lab07][points:0]") {
+TEST_CASE("engine.fast.trilinear.widths_and_packed_rows_bit_for_bit", "[engine]") {
     // A tilted plane running toward the horizon (every mip level, level
     // changes inside 8-pixel groups) and repeat far outside [0, 1].
     Image8 level0(64, 64, 4);
@@ -52,12 +53,12 @@ TEST_CASE("lab7.fast.widths_and_packed_rows_bit_for_bit", "[lab07][points:0]") {
     ld.uniforms = u;
     for (int k = 0; k < 4; ++k) ld.vertices.push_back({glm::vec4(0.0f), pos[k], nrm[k], glm::vec3(0.0f)});
     const std::vector<lab6::LitDraw> lit{ld};
-    const std::vector<FastTexturedDraw> fd{{uv, &tex, glm::vec4(1.0f)}};
-    using Shader = lab6::FastBlinnPhongShader<TrilinearAlbedo>;
+    const std::vector<Rgba8TexturedDraw> fd{{uv, &tex, glm::vec4(1.0f)}};
+    using Shader = engine::fast::BlinnPhongRows<TrilinearAlbedo>;
     Shader wide(lit, lab6::ToneMap::clamp, TrilinearAlbedo{fd}), narrow(lit, lab6::ToneMap::clamp, TrilinearAlbedo{fd});
     narrow.use_avx2(false);
     REQUIRE_FALSE(narrow.use_avx2());
-    if (!lab6::lanes8::available()) {
+    if (!rasterlab::engine::fast::lanes8::available()) {
         WARN("this CPU (or RASTERLAB_SIMD=sse2) has no AVX2 path: only the 4-lane one runs");
         CHECK_FALSE(wide.use_avx2());
         return;

@@ -1,4 +1,4 @@
-// The fast Blinn-Phong row shader (labs/06_shading/fast_blinn_phong.hpp, renderer
+// The fast Blinn-Phong row shader (labs/06_shading/blinn_phong_rows.hpp, renderer
 // glue for ./lab bench, not a student task: 0 points) against the lesson's
 // reference, fragment_shader + to_display (Lab6.T14, T15), per fragment and
 // through Lab 4's renderer (one sample, and 4× MSAA shaded per pixel and per
@@ -7,11 +7,12 @@
 
 #include <random>
 
-#include "06_shading/fast_blinn_phong.hpp"
-#include "lab06_util.hpp"
+#include "rasterlab/engine/fast/blinn_phong_rows.hpp"
+#include "../lab06/lab06_util.hpp"
 #include "rasterlab/procedural.hpp"
 
 using namespace lab6test;
+using namespace rasterlab::engine::fast;
 
 namespace {
 constexpr float kTol = 2e-5f;
@@ -39,7 +40,7 @@ glm::vec3 reference(const LitDraw& d, const lab4::FragmentIn& f, ToneMap tone) {
 }
 }  // namespace
 
-TEST_CASE("lab6.fast.blinn_phong_matches_reference", "[lab06][points:0]") {
+TEST_CASE("engine.fast.blinn_phong.blinn_phong_matches_reference", "[engine]") {
     std::mt19937 rng(606);
     std::uniform_real_distribution<float> U(-1.0f, 1.0f), P(0.0f, 1.0f);
     const std::uint32_t idx[3] = {0, 1, 2};
@@ -75,7 +76,7 @@ TEST_CASE("lab6.fast.blinn_phong_matches_reference", "[lab06][points:0]") {
         for (int k = 0; k < 3; ++k) d.vertices.push_back(VertexOut{glm::vec4(0.0f), pos[k], nrm[k], glm::vec3(0.0f)});
         const std::vector<LitDraw> draws{d};
         const ToneMap tone = trial % 2 ? ToneMap::clamp : ToneMap::reinhard;
-        const FastBlinnPhongShader<> fast(draws, tone);
+        const BlinnPhongRows<> fast(draws, tone);
         lab4::TriangleVertices tv;
         const lab3::ScreenVertex s0 = sv(3.0, 2.0, 0.9), s1 = sv(60.0, 9.0, 0.2), s2 = sv(20.0, 50.0, 0.5);
         tv.v = {s0, ccw ? s1 : s2, ccw ? s2 : s1};
@@ -123,7 +124,7 @@ ImageF render_sphere(const Shader& shader, const lab4::SampleOptions& o, int thr
 }
 }  // namespace
 
-TEST_CASE("lab6.fast.renderer_matches_reference_shader", "[lab06][points:0]") {
+TEST_CASE("engine.fast.blinn_phong.renderer_matches_reference_shader", "[engine]") {
     const Mesh m = make_uv_sphere(48, 24, 1.0f, {0.0f, 1.0f, 0.0f});
     const Primitive& p = m.primitives[0];
     Uniforms u;
@@ -138,7 +139,7 @@ TEST_CASE("lab6.fast.renderer_matches_reference_shader", "[lab06][points:0]") {
     const std::vector<LitDraw> lit{vertex_stage(p.positions, p.normals, p.indices, u)};
     BlinnPhongShader<ShadingFrequency::phong> ref;
     ref.draws = &lit;
-    const FastBlinnPhongShader<> fast(lit);
+    const BlinnPhongRows<> fast(lit);
     lab4::SampleOptions one;
     lab4::SampleOptions msaa_pixel;
     msaa_pixel.pattern = lab4::msaa4_pattern();
@@ -162,7 +163,7 @@ TEST_CASE("lab6.fast.renderer_matches_reference_shader", "[lab06][points:0]") {
     CHECK(render_sphere(fast, one, 1).storage() == render_sphere(fast, one, 3).storage());
 }
 
-TEST_CASE("lab6.fast.unsupported_draws_are_refused", "[lab06][points:0]") {
+TEST_CASE("engine.fast.blinn_phong.unsupported_draws_are_refused", "[engine]") {
     Uniforms u;
     u.frequency = ShadingFrequency::phong;
     PunctualLight s = point_light({0.0f, 2.0f, 0.0f}, 10.0f);
@@ -171,11 +172,11 @@ TEST_CASE("lab6.fast.unsupported_draws_are_refused", "[lab06][points:0]") {
     const std::vector<glm::vec3> pos{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, nrm(3, glm::vec3(0, 0, 1));
     const std::vector<std::uint32_t> idx{0, 1, 2};
     std::vector<LitDraw> lit{vertex_stage(pos, nrm, idx, u)};
-    CHECK_FALSE(FastBlinnPhongShader<>::supports(lit));
-    CHECK_THROWS_AS(FastBlinnPhongShader<>(lit), InputError);
+    CHECK_FALSE(BlinnPhongRows<>::supports(lit));
+    CHECK_THROWS_AS(BlinnPhongRows<>(lit), InputError);
     lit[0].uniforms.lights = {point_light({0.0f, 2.0f, 0.0f}, 10.0f)};
     lit[0].uniforms.frequency = ShadingFrequency::gouraud;
-    CHECK_FALSE(FastBlinnPhongShader<>::supports(lit));
+    CHECK_FALSE(BlinnPhongRows<>::supports(lit));
     lit[0].uniforms.frequency = ShadingFrequency::phong;
-    CHECK(FastBlinnPhongShader<>::supports(lit));
+    CHECK(BlinnPhongRows<>::supports(lit));
 }

@@ -3,9 +3,9 @@
 // student task): the same model as fragment_shader + blinn_phong +
 // to_display (shading.hpp, the lesson's reference), evaluated by a ROW shader
 // of lab4::SampleRenderer (sample_draw.hpp) eight pixels at a time with AVX2
-// (where the CPU has it) or four with SSE2 (fast_lanes.hpp; the kernel is
-// fast_blinn_phong_row.inc, compiled at both widths; the same bits either way,
-// tests/lab06/simd_widths.cpp):
+// (where the CPU has it) or four with SSE2 (lanes.hpp; the kernel is
+// blinn_phong_row.inc, compiled at both widths; the same bits either way,
+// tests/engine/blinn_phong_widths.cpp):
 //
 //   per (triangle, tile)  begin_triangle: lab4::AttributePlanes — the planes of
 //                         1/w, P/w and N/w over the screen (attr/w and 1/w are
@@ -22,7 +22,7 @@
 //                         stored for the covered pixels only.
 //
 // What the reference does differently, and the bound the tests state
-// (tests/lab06/fast_blinn_phong.cpp): the reference interpolates in double
+// (tests/engine/blinn_phong_rows.cpp): the reference interpolates in double
 // barycentrics and normalizes with safe_normalize; here planes are float
 // relative to the tile origin, 1/x and 1/sqrt(x) are SSE estimates + one Newton
 // step. Agreement: within 2e-5 absolute per channel of the displayed value
@@ -35,14 +35,14 @@
 // use BlinnPhongShader<F> for those (flat and Gouraud are cheap there anyway).
 //
 // Albedo: an optional per-fragment factor of k_d (the texture of Lab 7,
-// fast_trilinear.hpp). NoAlbedo = 1. An Albedo with `enabled = true` provides
+// trilinear_rows.hpp). NoAlbedo = 1. An Albedo with `enabled = true` provides
 //     using Triangle = ...;
 //     Triangle setup(const lab4::FragmentIn& f, const lab4::AttributePlanes& ap, const lab4::Plane& inv_w) const;
 //     void lookup(const Triangle& t, lanes::F4 fx, lanes::F4 fy, lanes::F4 D, lanes::F4 inv_D, lanes::V3& rgb) const;
 // (fx, fy: the 4 pixels' offsets from the triangle's origin; D = 1/w there.)
 // and, for the 8-lane path, `static constexpr bool wide = true` and the same
 // lookup8 with lanes8 types, declared __attribute__((target("avx2"))) (see
-// lab7::TrilinearAlbedo); without them the shader runs 4 lanes.
+// engine::fast::TrilinearAlbedo); without them the shader runs 4 lanes.
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -51,11 +51,24 @@
 #include <vector>
 
 #include "04_antialiasing/sample_draw.hpp"
-#include "06_shading/fast_lanes.hpp"
+#include "rasterlab/engine/fast/lanes.hpp"
 #include "06_shading/shade_draw.hpp"
 #include "rasterlab/error.hpp"
 
-namespace rasterlab::lab6 {
+namespace rasterlab::engine::fast {
+
+// The lesson's types these kernels evaluate (Lab 6's contract).
+using lab6::Color;
+using lab6::kMinLightDistance;
+using lab6::LitDraw;
+using lab6::PunctualLight;
+using lab6::ShadingFrequency;
+using lab6::ToneMap;
+using lab6::Uniforms;
+using lab6::VertexOut;
+using lab6::BlinnPhongMaterial;
+using lab6::Vec3;
+
 
 namespace fast_detail {
 struct Light1 {
@@ -77,7 +90,7 @@ struct Draw {
 namespace w4 {
 using namespace lanes;
 #define RASTERLAB_LANES 4
-#include "06_shading/fast_blinn_phong_row.inc"
+#include "rasterlab/engine/fast/blinn_phong_row.inc"
 #undef RASTERLAB_LANES
 }  // namespace w4
 }  // namespace fast_detail
@@ -87,7 +100,7 @@ using namespace lanes;
 namespace fast_detail::w8 {
 using namespace lanes8;
 #define RASTERLAB_LANES 8
-#include "06_shading/fast_blinn_phong_row.inc"
+#include "rasterlab/engine/fast/blinn_phong_row.inc"
 #undef RASTERLAB_LANES
 }  // namespace fast_detail::w8
 #pragma GCC pop_options
@@ -100,7 +113,7 @@ struct NoAlbedo {
 };
 
 template <class Albedo = NoAlbedo>
-class FastBlinnPhongShader {
+class BlinnPhongRows {
 public:
     static constexpr bool uses_vertices = true;
     static constexpr bool row_shader = true;
@@ -123,11 +136,11 @@ public:
         return true;
     }
 
-    FastBlinnPhongShader() = default;
-    explicit FastBlinnPhongShader(const std::vector<LitDraw>& draws, ToneMap tone = ToneMap::clamp, Albedo albedo = {})
+    BlinnPhongRows() = default;
+    explicit BlinnPhongRows(const std::vector<LitDraw>& draws, ToneMap tone = ToneMap::clamp, Albedo albedo = {})
         : tone_(tone), albedo_(std::move(albedo)), source_(&draws) {
         std::string why;
-        if (!supports(draws, &why)) throw InputError("FastBlinnPhongShader", why + " (use BlinnPhongShader)");
+        if (!supports(draws, &why)) throw InputError("BlinnPhongRows", why + " (use BlinnPhongShader)");
         draws_.reserve(draws.size());
         for (const LitDraw& d : draws) {
             Draw f;
@@ -209,7 +222,7 @@ public:
     // written to out + j·stride + 4k (lab4::SampleRenderer's packed row shaders):
     // the covered pixels of all rows packed into the lanes, so a small
     // triangle costs one pass per 8 (or 4) pixels, not one per row; the same
-    // bits as shade_row, pixel by pixel (tests/lab06/fast_blinn_phong.cpp).
+    // bits as shade_row, pixel by pixel (tests/engine/blinn_phong_rows.cpp).
     void shade_rows(const RowTriangle& t, int x0, int y0, const std::uint64_t* rows, int h, float* out,
                     std::ptrdiff_t stride) const {
         const Draw& d = *static_cast<const Draw*>(t.draw);
@@ -251,4 +264,4 @@ private:
     bool avx2_ = kWide && lanes8::available();
 };
 
-}  // namespace rasterlab::lab6
+}  // namespace rasterlab::engine::fast

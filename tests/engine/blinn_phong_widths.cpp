@@ -1,20 +1,21 @@
 // Also: its packed rows (shade_rows: the pixels of all rows of a triangle in
 // a tile packed into the lanes) give the same bits as row by row.
-// The fast Blinn-Phong row shader's two widths (labs/06_shading/fast_lanes.hpp:
+// The fast Blinn-Phong row shader's two widths (labs/06_shading/lanes.hpp:
 // 8 lanes with AVX2, 4 with SSE2) give the same picture BIT FOR BIT: the same
 // operations per lane in the same order, no FMA. Renderer glue for ./lab bench,
 // not a student task: 0 points. Expected values: the 4-lane path, whose agreement
-// with the lesson's reference is tests/lab06/fast_blinn_phong.cpp's business.
+// with the lesson's reference is tests/engine/blinn_phong_rows.cpp's business.
 #include <catch2/catch.hpp>
 
 #include <cstring>
 
-#include "06_shading/fast_blinn_phong.hpp"
-#include "lab06_util.hpp"
+#include "rasterlab/engine/fast/blinn_phong_rows.hpp"
+#include "../lab06/lab06_util.hpp"
 #include "rasterlab/procedural.hpp"
 #include "support/row_by_row.hpp"
 
 using namespace lab6test;
+using namespace rasterlab::engine::fast;
 
 namespace {
 // A UV sphere seen from outside, back faces drawn too (culling off), on a
@@ -42,10 +43,10 @@ bool same_bits(const ImageF& a, const ImageF& b) {
 }
 }  // namespace
 
-TEST_CASE("lab6.fast.widths_and_packed_rows_bit_for_bit", "[lab06][points:0]") {
+TEST_CASE("engine.fast.blinn_phong.widths_and_packed_rows_bit_for_bit", "[engine]") {
     const Mesh m = make_uv_sphere(40, 20, 1.0f, {0.0f, 1.0f, 0.0f});
     const Primitive& p = m.primitives[0];
-    static_assert(requires(const FastBlinnPhongShader<>& s) { s.shade_rows({}, 0, 0, nullptr, 0, nullptr, 0); },
+    static_assert(requires(const BlinnPhongRows<>& s) { s.shade_rows({}, 0, 0, nullptr, 0, nullptr, 0); },
                   "the renderer takes the packed path");
     // Every branch of the kernel: point light with and without range, a
     // directional light, p a power of two (squarings), another integer
@@ -79,7 +80,7 @@ TEST_CASE("lab6.fast.widths_and_packed_rows_bit_for_bit", "[lab06][points:0]") {
         u.material.p = c.p;
         u.double_sided = c.double_sided;
         const std::vector<LitDraw> lit{vertex_stage(p.positions, p.normals, p.indices, u)};
-        FastBlinnPhongShader<> wide(lit, c.tone), narrow(lit, c.tone);
+        BlinnPhongRows<> wide(lit, c.tone), narrow(lit, c.tone);
         narrow.use_avx2(false);
         REQUIRE_FALSE(narrow.use_avx2());
         if (!lanes8::available()) {
@@ -96,8 +97,8 @@ TEST_CASE("lab6.fast.widths_and_packed_rows_bit_for_bit", "[lab06][points:0]") {
             CHECK(shaded > 3000);  // the sphere is there
             CHECK(same_bits(a, b));
             // Packed rows against one row at a time, at both widths.
-            const ImageF rows_narrow = draw_sphere(rasterlab::testing::RowByRow<FastBlinnPhongShader<>>{&narrow}, *o, 1);
-            const ImageF rows_wide = draw_sphere(rasterlab::testing::RowByRow<FastBlinnPhongShader<>>{&wide}, *o, 2);
+            const ImageF rows_narrow = draw_sphere(rasterlab::testing::RowByRow<BlinnPhongRows<>>{&narrow}, *o, 1);
+            const ImageF rows_wide = draw_sphere(rasterlab::testing::RowByRow<BlinnPhongRows<>>{&wide}, *o, 2);
             CHECK(same_bits(a, rows_narrow));
             CHECK(same_bits(b, rows_wide));
         }

@@ -1,4 +1,4 @@
-// The lane library of fast_lanes.hpp, written once for any lane count and
+// The lane library of lanes.hpp, written once for any lane count and
 // included twice by it (NO include guard): in namespace lanes with
 // RASTERLAB_LANES 4 (F = F4, SSE2, baseline x86-64) and in namespace lanes8
 // with RASTERLAB_LANES 8 (F = F8) inside `#pragma GCC target("avx2")`. Every
