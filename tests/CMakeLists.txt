@@ -1,19 +1,31 @@
-# Catch2 v2 tests. One executable per lab (test_labNN) and one for common/
+# Catch2 tests. One executable per lab (test_labNN) and one for common/
 # (test_common); catch_discover_tests makes every TEST_CASE its own ctest test,
 # labelled with its lab ("lab01", "common", "tools").
 # main.cpp also holds the grader's test server (support/serve.cpp, see tests/grader/README.md).
+
+# rasterlab_catch2: Catch2 as the tests use it. Catch2::Catch2 is the compiled library in
+# v3 (not Catch2WithMain: main.cpp has its own main) and the header in v2.13;
+# RASTERLAB_CATCH2_MAJOR selects the headers in support/catch.hpp, the one include of
+# every test source.
+add_library(rasterlab_catch2 INTERFACE)
+target_link_libraries(rasterlab_catch2 INTERFACE Catch2::Catch2)
+target_compile_definitions(rasterlab_catch2 INTERFACE RASTERLAB_CATCH2_MAJOR=${RASTERLAB_CATCH2_MAJOR})
+
 add_library(rasterlab_catch_main OBJECT main.cpp support/serve.cpp)
-# main.cpp is Catch2's whole implementation: -O1 compiles it in ~2/3 of the time of
-# -O3, and Catch's own code (command line, test selection, reporters) is not where
-# a test spends its time.
-set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -O1)
+if(RASTERLAB_CATCH2_MAJOR EQUAL 2)
+  # With v2.13 main.cpp is Catch2's whole implementation: -O1 compiles it in ~2/3 of the
+  # time of -O3, and Catch's own code (command line, test selection, reporters) is not
+  # where a test spends its time. (With v3 the implementation is Debian's libCatch2.a,
+  # compiled once by Debian: main.cpp is a few lines.)
+  set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -O1)
+endif()
 target_include_directories(rasterlab_catch_main PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(rasterlab_catch_main PUBLIC Catch2::Catch2)
+target_link_libraries(rasterlab_catch_main PUBLIC rasterlab_catch2)
 
 # Test-only helpers (image comparison reports, tolerances) live in tests/support.
 add_library(rasterlab_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/support.cpp)
 target_include_directories(rasterlab_test_support PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(rasterlab_test_support PUBLIC rasterlab_common Catch2::Catch2)
+target_link_libraries(rasterlab_test_support PUBLIC rasterlab_common rasterlab_catch2)
 target_compile_options(rasterlab_test_support PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
 set(RASTERLAB_TEST_TIMEOUT 120)
@@ -22,7 +34,7 @@ option(RASTERLAB_DISCOVER_TESTS "catch_discover_tests: every TEST_CASE a ctest t
 function(rasterlab_add_test_exe NAME LABEL)
   add_executable(${NAME} ${ARGN} $<TARGET_OBJECTS:rasterlab_catch_main>)
   set_property(GLOBAL APPEND PROPERTY RASTERLAB_TEST_TARGETS ${NAME})
-  target_link_libraries(${NAME} PRIVATE rasterlab_test_support Catch2::Catch2)
+  target_link_libraries(${NAME} PRIVATE rasterlab_test_support rasterlab_catch2)
   target_compile_options(${NAME} PRIVATE ${RASTERLAB_STRICT_WARNINGS})
   target_compile_definitions(${NAME} PRIVATE
     RASTERLAB_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"

@@ -1,8 +1,8 @@
 // The one Catch2 main, compiled once and shared by every test executable.
 // `test_labNN --rasterlab-serve FD` is the grader's test server (support/serve.hpp):
 // one start-up of the program, one forked process per test case.
-#define CATCH_CONFIG_RUNNER
-#include <catch2/catch.hpp>
+#define RASTERLAB_CATCH_SESSION  // Catch::Session (with Catch2 v2: its implementation too)
+#include "support/catch.hpp"
 
 #include <cstdlib>
 #include <cstring>

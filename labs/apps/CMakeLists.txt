@@ -264,7 +264,7 @@ endif()
 if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS AND TARGET lab08 AND RASTERLAB_HAVE_SOLUTIONS AND RASTERLAB_STUDENT_LABS STREQUAL "none")
   add_executable(test_render_plan test_render_plan.cpp $<TARGET_OBJECTS:rasterlab_catch_main>)
   set_property(GLOBAL APPEND PROPERTY RASTERLAB_TEST_TARGETS test_render_plan)
-  target_link_libraries(test_render_plan PRIVATE lab08 lab07 lab06 lab05 lab04 lab03 rasterlab_test_support Catch2::Catch2)
+  target_link_libraries(test_render_plan PRIVATE lab08 lab07 lab06 lab05 lab04 lab03 rasterlab_test_support rasterlab_catch2)
   target_compile_options(test_render_plan PRIVATE ${RASTERLAB_STRICT_WARNINGS})
   catch_discover_tests(test_render_plan
     PROPERTIES LABELS render_plan TIMEOUT 120

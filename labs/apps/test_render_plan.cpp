@@ -5,7 +5,7 @@
 // The fixture scenes are written with common's write_glb and read back with
 // load_gltf into a scratch directory, so the loader's path is the program's.
 // Not a lab: tag [apps], no points.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cstdint>
 #include <cstring>
@@ -564,5 +564,5 @@ TEST_CASE("apps.render.env_background", "[apps]") {
     CHECK(no_env["environment lookups (reflections)"] == 0);
     CHECK(left_out_has(no_env.r.plan, "reflections of 1 mirror draw"));
     // A missing file: an InputError naming it.
-    CHECK_THROWS_WITH(render_with(f, apps::Lighting::phong, "/nonexistent/sky.exr"), Catch::Contains("/nonexistent/sky.exr"));
+    CHECK_THROWS_WITH(render_with(f, apps::Lighting::phong, "/nonexistent/sky.exr"), Catch::Matchers::ContainsSubstring("/nonexistent/sky.exr"));
 }

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "rasterlab/error.hpp"
 #include "rasterlab/gltf.hpp"

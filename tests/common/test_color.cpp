@@ -1,6 +1,6 @@
 // sRGB transfer functions and quantisation. Expected values come from the
 // IEC 61966-2-1 formulas evaluated by hand or in double inside the test.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // The figure registry and the gnuplot wrapper (common/).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <filesystem>
 #include <fstream>

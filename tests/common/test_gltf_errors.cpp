@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "gltf_test_util.hpp"
 #include "rasterlab/gltf.hpp"
@@ -20,7 +20,7 @@ using gltf_test::load_error;
 using gltf_test::MiniGltf;
 using gltf_test::scratch;
 using gltf_test::write_file;
-using Catch::Matchers::Contains;
+using Catch::Matchers::ContainsSubstring;
 using Catch::Matchers::StartsWith;
 
 TEST_CASE("common.gltf.errors.mini_baseline_loads", "[common]") {
@@ -49,7 +49,7 @@ TEST_CASE("common.gltf.errors.file_level", "[common]") {
                StartsWith("invalid JSON: "));
     CHECK(load_error(write_file("no_meshes.gltf", R"({"asset":{"version":"2.0"}})")) == "no meshes");
     CHECK(load_error(write_file("no_meshes2.gltf", R"({"asset":{"version":"2.0"},"meshes":[]})")) == "no meshes");
-    CHECK_THAT(load_error(fixture("external/missing_buffer.gltf")), Contains("does_not_exist.bin"));
+    CHECK_THAT(load_error(fixture("external/missing_buffer.gltf")), ContainsSubstring("does_not_exist.bin"));
 }
 
 TEST_CASE("common.gltf.errors.truncated_glb", "[common]") {
@@ -101,18 +101,18 @@ TEST_CASE("common.gltf.errors.accessor_out_of_bounds", "[common]") {
                           "bufferView 0 (96 bytes)"));
     g.position_count = -1;
     g.position_offset = 4;  // 8 elements from byte 4 overrun by 4 bytes
-    CHECK_THAT(load_error(g.write("offset4.gltf")), Contains("exceed bufferView 0"));
+    CHECK_THAT(load_error(g.write("offset4.gltf")), ContainsSubstring("exceed bufferView 0"));
 }
 
 TEST_CASE("common.gltf.errors.huge_counts_and_offsets", "[common][extreme]") {
     MiniGltf g;
     g.position_count = 1LL << 40;  // would be 12 TiB: must be refused before any allocation
-    CHECK_THAT(load_error(g.write("count_2_40.gltf")), Contains("exceed bufferView 0"));
+    CHECK_THAT(load_error(g.write("count_2_40.gltf")), ContainsSubstring("exceed bufferView 0"));
     g.position_count = 0x7FFFFFFFFFFFFFFFLL;  // (count - 1) * stride overflows 64 bits
-    CHECK_THAT(load_error(g.write("count_max.gltf")), Contains("exceed bufferView 0"));
+    CHECK_THAT(load_error(g.write("count_max.gltf")), ContainsSubstring("exceed bufferView 0"));
     g.position_count = -1;
     g.position_offset = 0x7FFFFFFFFFFFFFF0LL;
-    CHECK_THAT(load_error(g.write("offset_max.gltf")), Contains("exceed bufferView 0"));
+    CHECK_THAT(load_error(g.write("offset_max.gltf")), ContainsSubstring("exceed bufferView 0"));
 }
 
 TEST_CASE("common.gltf.errors.non_triangle_modes", "[common]") {
@@ -171,12 +171,12 @@ TEST_CASE("common.gltf.errors.attributes", "[common]") {
 
     MiniGltf acc;
     acc.attributes = R"({"POSITION":7})";
-    CHECK_THAT(load_error(acc.write("accessor7.gltf")), Contains("accessor"));
+    CHECK_THAT(load_error(acc.write("accessor7.gltf")), ContainsSubstring("accessor"));
 
     MiniGltf sparse;
     sparse.accessor0_extra =
         R"(,"sparse":{"count":1,"indices":{"bufferView":1,"componentType":5125},"values":{"bufferView":0}})";
-    CHECK_THAT(load_error(sparse.write("sparse.gltf")), Contains("sparse accessors are not supported"));
+    CHECK_THAT(load_error(sparse.write("sparse.gltf")), ContainsSubstring("sparse accessors are not supported"));
 }
 
 TEST_CASE("common.gltf.errors.index_count", "[common]") {
@@ -191,12 +191,12 @@ TEST_CASE("common.gltf.errors.index_count", "[common]") {
 TEST_CASE("common.gltf.errors.extensions", "[common]") {
     MiniGltf d;
     d.top_extra = R"(,"extensionsUsed":["KHR_draco_mesh_compression"],"extensionsRequired":["KHR_draco_mesh_compression"])";
-    CHECK_THAT(load_error(d.write("draco_required.gltf")), Contains("KHR_draco_mesh_compression is not supported"));
+    CHECK_THAT(load_error(d.write("draco_required.gltf")), ContainsSubstring("KHR_draco_mesh_compression is not supported"));
 
     MiniGltf dp;  // draco on a primitive, not required
     dp.top_extra = R"(,"extensionsUsed":["KHR_draco_mesh_compression"])";
     dp.primitive_extra = R"(,"extensions":{"KHR_draco_mesh_compression":{"bufferView":0,"attributes":{"POSITION":0}}})";
-    CHECK_THAT(load_error(dp.write("draco_primitive.gltf")), Contains("KHR_draco_mesh_compression is not supported"));
+    CHECK_THAT(load_error(dp.write("draco_primitive.gltf")), ContainsSubstring("KHR_draco_mesh_compression is not supported"));
 
     MiniGltf r;
     r.top_extra = R"(,"extensionsUsed":["EXT_made_up"],"extensionsRequired":["EXT_made_up"])";
@@ -242,7 +242,7 @@ TEST_CASE("common.gltf.errors.node_graph", "[common][extreme]") {
 
     MiniGltf cycle;
     cycle.nodes = R"([{"mesh":0,"children":[1]},{"children":[2]},{"children":[0]}])";
-    CHECK_THAT(load_error(cycle.write("cycle.gltf")), Contains("cycle"));
+    CHECK_THAT(load_error(cycle.write("cycle.gltf")), ContainsSubstring("cycle"));
 
     MiniGltf two;
     two.nodes = R"([{"mesh":0,"children":[2]},{"children":[2]},{}])";
@@ -262,7 +262,7 @@ TEST_CASE("common.gltf.errors.bad_image", "[common]") {
     CHECK_FALSE(reason.empty());
     MiniGltf missing;
     missing.top_extra = R"(,"images":[{"uri":"no_such_image.png"}])";
-    CHECK_THAT(load_error(missing.write("missing_png.gltf")), Contains("no_such_image.png"));
+    CHECK_THAT(load_error(missing.write("missing_png.gltf")), ContainsSubstring("no_such_image.png"));
 }
 
 namespace {
@@ -322,11 +322,11 @@ TEST_CASE("common.gltf.assimp_testmodels.load_or_fail_cleanly", "[common][extrem
         REQUIRE(s.images.size() == 1);
     }
     const auto oob = root / "IndexOutOfRange" / "IndexOutOfRange.gltf";
-    if (std::filesystem::exists(oob)) CHECK_THAT(load_error(oob), Contains(">= vertex count 24"));
+    if (std::filesystem::exists(oob)) CHECK_THAT(load_error(oob), ContainsSubstring(">= vertex count 24"));
     const auto inf = root / "BoxWithInfinites-glTF-Binary" / "BoxWithInfinites.glb";
-    if (std::filesystem::exists(inf)) CHECK_THAT(load_error(inf), Contains("is infinite"));
+    if (std::filesystem::exists(inf)) CHECK_THAT(load_error(inf), ContainsSubstring("is infinite"));
     const auto lines = root / "glTF-Asset-Generator" / "Mesh_PrimitiveMode" / "Mesh_PrimitiveMode_01.gltf";
-    if (std::filesystem::exists(lines)) CHECK_THAT(load_error(lines), Contains("mode LINES is not supported"));
+    if (std::filesystem::exists(lines)) CHECK_THAT(load_error(lines), ContainsSubstring("mode LINES is not supported"));
 }
 
 TEST_CASE("common.gltf.errors.light_values", "[common][extreme]") {

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "support/catch.hpp"
 #include "gltf_test_util.hpp"
 #include "rasterlab/gltf.hpp"
 #include "rasterlab/procedural.hpp"

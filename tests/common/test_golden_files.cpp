@@ -1,7 +1,7 @@
 // Independent checks of the committed golden images (tests/golden/). A golden
 // file is made by the reference solution; these tests give a reason to trust it
 // that does not come from the code under test.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

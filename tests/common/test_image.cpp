@@ -1,5 +1,5 @@
 // Image<T>: layout (row-major, interleaved channels, row 0 = bottom), sizes and checks.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <stdexcept>
 

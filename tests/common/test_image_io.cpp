@@ -1,6 +1,6 @@
 // Image files: round trips, the one row flip (checked against OpenCV's own
 // reader/writer), alpha handling, and every bad-input path.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -1,6 +1,6 @@
 // Image metrics against analysis and against OpenCV called directly, and the
 // test-support comparison that every image test uses.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,7 +1,7 @@
 // The tiled pipeline of common/: thread pool, tile grid, binning, the parallel
 // tile loop and the render plan. The "rasterizer" here is a tiny one written in
 // the test (boxes filled in order), so these tests need no lab.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <array>
 #include <bit>

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include <catch2/catch.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "support/catch.hpp"
 #include "rasterlab/procedural.hpp"
 
 using namespace rasterlab;

@@ -1,5 +1,5 @@
 // RunReport, Timer statistics and the Progress rule (common/).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cstdlib>
 

@@ -1,6 +1,6 @@
 // Lab 1, Part E — Euler angles (roll, pitch, yaw) and gimbal lock, against
 // glm::eulerAngleZYX, which builds R_z(yaw)·R_y(pitch)·R_x(roll).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtx/euler_angles.hpp>

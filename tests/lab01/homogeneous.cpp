@@ -1,6 +1,6 @@
 // Lab 1, Part B — homogeneous coordinates (齐次坐标): points have w = 1,
 // vectors w = 0, and the bookkeeping of w (w坐标的意义).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "01_transforms/transforms.hpp"
 #include "lab01_util.hpp"
@@ -41,5 +41,5 @@ TEST_CASE("lab1.homogeneous.from_homogeneous", "[lab01][points:2][extreme]") {
     // w = 0 is a direction: no point to return.
     CHECK_THROWS_AS(from_homogeneous(Vec3(1, 2, 0)), rasterlab::InputError);
     CHECK_THROWS_AS(from_homogeneous(Vec4(1, 2, 3, 0)), rasterlab::InputError);
-    CHECK_THROWS_WITH(from_homogeneous(Vec3(1, 2, 0)), Catch::Contains("from_homogeneous"));
+    CHECK_THROWS_WITH(from_homogeneous(Vec3(1, 2, 0)), Catch::Matchers::ContainsSubstring("from_homogeneous"));
 }

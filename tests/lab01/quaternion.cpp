@@ -1,7 +1,7 @@
 // Lab 1, Part F — quaternions (the notes' 待补), slerp, and keeping rotations
 // orthonormal. Expected values from glm::angleAxis / mat3_cast / quat_cast /
 // slerp and from hand-derived rotations.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>

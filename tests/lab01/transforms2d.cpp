@@ -1,6 +1,6 @@
 // Lab 1, Part C — 2D transforms as 3×3 homogeneous matrices. Expected images
 // of points are hand-derived.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

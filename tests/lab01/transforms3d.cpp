@@ -1,6 +1,6 @@
 // Lab 1, Part D — rotations about the axes and Rodrigues' formula, against
 // glm::rotate and hand-derived values.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -1,7 +1,7 @@
 // Lab 1, Part A — vectors: angles, projection, forward/backward, left/right,
 // inside a triangle. Expected values are hand-derived (exact where the inputs
 // are dyadic, so the floating-point results are exact too).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

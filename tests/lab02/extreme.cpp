@@ -3,7 +3,7 @@
 // behaviour: the matrices are finite (never NaN), the frustum's corners still
 // land on the NDC cube's corners within 1e-5, and the identities with GLM hold.
 // What is lost is depth RESOLUTION, which the first test measures and reports.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // Lab 2, Part A — the model and view matrices (Lab2.T1, Lab2.T2).
 // Expected values: hand-derived (exact inputs), and GLM in double
 // (glm::translate · glm::mat4_cast · glm::scale, glm::lookAtRH).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>
@@ -12,6 +12,7 @@
 
 using namespace rasterlab::lab2;
 using namespace lab2test;
+using Catch::Matchers::ContainsSubstring;
 
 namespace {
 
@@ -161,14 +162,14 @@ TEST_CASE("lab2.view.errors.parallel_and_zero", "[lab02][points:3][extreme]") {
     const glm::vec3 e(1, 2, 3);
     // Parallel, antiparallel, parallel with other lengths, and 1e-8 rad apart.
     REQUIRE_THROWS_AS(view_matrix(e, {0, 1, 0}, {0, 1, 0}), InputError);
-    REQUIRE_THROWS_WITH(view_matrix(e, {0, 1, 0}, {0, 1, 0}), Catch::Contains("parallel"));
-    REQUIRE_THROWS_WITH(view_matrix(e, {0, -1, 0}, {0, 1, 0}), Catch::Contains("parallel"));
-    REQUIRE_THROWS_WITH(view_matrix(e, {0, 3, 0}, {0, 0.5f, 0}), Catch::Contains("parallel"));
-    REQUIRE_THROWS_WITH(view_matrix(e, {1e-8f, 1, 0}, {0, 1, 0}), Catch::Contains("parallel"));
+    REQUIRE_THROWS_WITH(view_matrix(e, {0, 1, 0}, {0, 1, 0}), ContainsSubstring("parallel"));
+    REQUIRE_THROWS_WITH(view_matrix(e, {0, -1, 0}, {0, 1, 0}), ContainsSubstring("parallel"));
+    REQUIRE_THROWS_WITH(view_matrix(e, {0, 3, 0}, {0, 0.5f, 0}), ContainsSubstring("parallel"));
+    REQUIRE_THROWS_WITH(view_matrix(e, {1e-8f, 1, 0}, {0, 1, 0}), ContainsSubstring("parallel"));
     // Zero vectors: no direction at all.
     REQUIRE_THROWS_AS(view_matrix(e, {0, 0, 0}, {0, 1, 0}), InputError);
-    REQUIRE_THROWS_WITH(view_matrix(e, {0, 0, 0}, {0, 1, 0}), Catch::Contains("gaze") && Catch::Contains("zero"));
-    REQUIRE_THROWS_WITH(view_matrix(e, {0, 0, -1}, {0, 0, 0}), Catch::Contains("up") && Catch::Contains("zero"));
+    REQUIRE_THROWS_WITH(view_matrix(e, {0, 0, 0}, {0, 1, 0}), ContainsSubstring("gaze") && ContainsSubstring("zero"));
+    REQUIRE_THROWS_WITH(view_matrix(e, {0, 0, -1}, {0, 0, 0}), ContainsSubstring("up") && ContainsSubstring("zero"));
     // Not finite.
     const float nan = std::numeric_limits<float>::quiet_NaN();
     REQUIRE_THROWS_AS(view_matrix({nan, 0, 0}, {0, 0, -1}, {0, 1, 0}), InputError);

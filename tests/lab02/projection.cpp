@@ -5,7 +5,7 @@
 //   m_persp  == diag(−1,−1,1,−1) · glm::frustumRH_NO(l, r, b, t, −n, −f)
 //   m_persp  == diag(−1,−1,1,−1) · glm::perspectiveRH_NO(fovy, aspect, −n, −f)
 //   m_clip   == diag(1,1,−1,1) · glm::perspectiveRH_NO(fovy, aspect, −n, −f)
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>
@@ -104,7 +104,7 @@ TEST_CASE("lab2.squish.general_point", "[lab02][points:2]") {
 
 TEST_CASE("lab2.squish.errors", "[lab02][points:1][extreme]") {
     REQUIRE_THROWS_AS(m_persp_to_ortho(0, -1), InputError);  // n = 0: the eye itself
-    REQUIRE_THROWS_WITH(m_persp_to_ortho(1, -1), Catch::Contains("negative"));
+    REQUIRE_THROWS_WITH(m_persp_to_ortho(1, -1), Catch::Matchers::ContainsSubstring("negative"));
     REQUIRE_THROWS_AS(m_persp_to_ortho(-2, -1), InputError);  // f > n
     REQUIRE_THROWS_AS(m_persp_to_ortho(-1, -std::numeric_limits<float>::infinity()), InputError);
 }

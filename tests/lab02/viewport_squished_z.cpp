@@ -1,6 +1,6 @@
 // Lab 2 — the viewport (Lab2.T8) and the notes' open question about the squish
 // (Lab2.T4, squished_z). Expected values: hand-derived.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

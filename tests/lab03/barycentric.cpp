@@ -1,6 +1,6 @@
 // Lab3.T7 — barycentric. Expected values from analysis: vertices, centroid,
 // reproduction of p and of linear attributes.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <random>
 

@@ -1,6 +1,6 @@
 // Lab3.T4 — bounding_box. Expected boxes computed by hand from "pixel x's
 // centre is x + 0.5".
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "lab03_util.hpp"
 

@@ -1,6 +1,6 @@
 // Lab3.T1 — clip_triangle. Expected values from analysis: the inside
 // inequalities of each plane and the linear combination of the input vertices.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

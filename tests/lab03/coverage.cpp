@@ -1,7 +1,7 @@
 // Lab3.T6 — cover_tile. References: an exact 128-bit evaluation of the notes'
 // cross products (lab03_util.hpp), and the property that triangles sharing
 // edges cover every pixel centre exactly once.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <numbers>

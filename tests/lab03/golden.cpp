@@ -1,7 +1,7 @@
 // Lab 3 golden image: the benchmark scene, flat colour per mesh, no depth test,
 // back faces culled, 480x270. The golden file itself is checked against ray
 // casting in tests/common/test_golden_files.cpp.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "03_rasterization/draw.hpp"
 #include "03_rasterization/scene_draws.hpp"

@@ -1,6 +1,6 @@
 // Lab 3 in the tiled pipeline (labs/03_rasterization/draw.hpp): the benchmark
 // scene's fragment count against llvmpipe's, and determinism across threads.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 

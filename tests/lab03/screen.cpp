@@ -1,6 +1,6 @@
 // Lab3.T2 to_screen and Lab3.T3 snap. Expected values from the notes' M_viewport
 // and exact binary arithmetic.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,5 +1,5 @@
 // Lab3.T5 — setup_triangle. Expected values: cross products by hand.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "lab03_util.hpp"
 

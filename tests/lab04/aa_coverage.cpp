@@ -1,7 +1,7 @@
 // Lab4.T2 cover_sample and Lab4.T3 resolve. References: the exact 128-bit
 // sample test of aa_util.hpp, and the property that triangles sharing edges
 // own every sample exactly once.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

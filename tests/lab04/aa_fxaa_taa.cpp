@@ -1,6 +1,6 @@
 // Lab4.T4 FXAA on hand-made images (values worked out by hand from the
 // contract's steps), its stated NaN behaviour, and Lab4.T5c the TAA history.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>

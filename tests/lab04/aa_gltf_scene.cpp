@@ -1,6 +1,6 @@
 // The "objects" scene is a glTF scene: written as .glb and loaded back it gives
 // the same draws and the same picture, and ./lab render draws it from the file.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "aa_util.hpp"
 #include "rasterlab/gltf.hpp"

@@ -2,7 +2,7 @@
 // area coverage (computed here with OpenCV's convex intersection, not with
 // your pixel_coverage) stays under a bound; TAA converges; and a 0-point
 // diagnostic prints the study's table (errors only: tests never time).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <iostream>
 

@@ -1,6 +1,6 @@
 // Lab4.T1 sample patterns and Lab4.T5a/b the Halton sequence and TAA jitter.
 // Expected values are worked out by hand in the contract (antialiasing.hpp).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <algorithm>
 #include <set>

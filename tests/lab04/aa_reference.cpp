@@ -1,7 +1,7 @@
 // Lab4.T6 pixel_coverage, and the exact-coverage reference built on it
 // (labs/04_antialiasing/reference.hpp). References: hand-computed areas and
 // OpenCV's cv::intersectConvexConvex.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <random>
 

@@ -2,7 +2,7 @@
 // cover_sample (T2) and resolve (T3): one sample reproduces Lab 3's picture bit
 // for bit, renders do not depend on the thread count, and MSAA shades once per
 // covered pixel, not once per sample.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <atomic>
 #include <cmath>

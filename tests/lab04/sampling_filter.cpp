@@ -3,7 +3,7 @@
 // References: direct spatial sums (sampling_util.hpp), OpenCV's cv::blur on a
 // wrap-padded copy, the box's analytic frequency response sin(πkf)/(k·sin(πf)),
 // and energies measured with cv::dft directly.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <opencv2/imgproc.hpp>
 

@@ -2,7 +2,7 @@
 // them: sampling repeats the spectrum, the wagon wheel, moiré, jaggies.
 // References: the sampling identity F_s(u) = Σ_a e^{−2πi·a·o/s} F(u − a·W/s)
 // (derived in the handout) evaluated with a brute-force DFT; aliases by hand.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "rasterlab/error.hpp"
 #include "sampling_util.hpp"

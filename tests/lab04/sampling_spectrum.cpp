@@ -1,7 +1,7 @@
 // Lab4.S1 dft2d and Lab4.S2 log_magnitude_centred. References: a brute-force
 // DFT from the definition (sampling_util.hpp), spectra known by analysis
 // (sinusoids, constants), and cv::getOptimalDFTSize for the padded sizes.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <opencv2/core.hpp>
 

@@ -1,7 +1,7 @@
 // Lab5.T1: the stored depth (window depth) and the depth test. The reference
 // for the mapping is OpenGL's, computed with GLM (glm::perspective puts the
 // near plane at NDC z = −1; our NDC z is its negation, docs/conventions.md).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>

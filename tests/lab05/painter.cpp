@@ -1,6 +1,6 @@
 // Lab5.T4: the painter's algorithm (画家算法) and where it fails. The
 // reference visibility is the per-pixel nearest surface (lab05_util.hpp).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <algorithm>
 #include <numeric>

@@ -1,6 +1,6 @@
 // Lab5.T2: the depth plane of a triangle. References: the three vertex
 // depths, hand values, and the exact depth of a 3D triangle along pixel rays.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <random>
 

@@ -1,7 +1,7 @@
 // Lab5.T5 and the depth-precision study (labs/05_visibility/precision.hpp).
 // Expected values: hand-computed codes, and the fraction of z-fighting pixels
 // predicted from each format's quantization step (see lab5.precision.*).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -72,7 +72,7 @@ TEST_CASE("lab5.precision.bad_input", "[lab05][points:1]") {
     CHECK_THROWS_AS(depth_code(DepthFormat::fixed24, -0.05, -0.1, -100.0), InputError);
     CHECK_THROWS_AS(depth_code(DepthFormat::float32_reversed, std::nan(""), -0.1, -100.0), InputError);
     CHECK_THROWS_WITH(depth_code(DepthFormat::fixed16, -1.0, -0.1, -std::numeric_limits<double>::infinity()),
-                      Catch::Contains("depth_code"));
+                      Catch::Matchers::ContainsSubstring("depth_code"));
 }
 
 TEST_CASE("lab5.precision.fraction_matches_quantization_step", "[lab05][points:4][extreme]") {

@@ -2,7 +2,7 @@
 // render_scene.hpp) allocates a depth buffer only when the render plan needs
 // one (common's scene_depth_need), and the depth-tested path draws the
 // benchmark with llvmpipe's fragment count.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <glm/gtc/quaternion.hpp>
 

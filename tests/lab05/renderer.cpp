@@ -2,7 +2,7 @@
 // renderer with lab5::ZBuffer): llvmpipe's counts on the benchmark scene, order
 // independence, per-sample depth with MSAA, the early depth test's saving,
 // determinism across thread counts.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <algorithm>
 #include <numeric>

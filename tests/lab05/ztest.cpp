@@ -1,7 +1,7 @@
 // Lab5.T3: the per-tile depth test, against a brute-force reference written
 // from the contract's formula, and the z-buffer's defining properties: the
 // nearest surface wins per pixel, whatever the submission order.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <numeric>
 #include <random>

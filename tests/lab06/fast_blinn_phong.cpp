@@ -3,7 +3,7 @@
 // reference, fragment_shader + to_display (Lab6.T14, T15), per fragment and
 // through Lab 4's renderer (one sample, and 4× MSAA shaded per pixel and per
 // sample). Stated tolerance: 2e-5 per channel of the displayed value.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <random>
 

@@ -7,7 +7,7 @@
 #include <limits>
 #include <vector>
 
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "06_shading/shading.hpp"
 #include "rasterlab/procedural.hpp"

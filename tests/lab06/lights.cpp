@@ -98,5 +98,5 @@ TEST_CASE("lab6.light.from_gltf_node", "[lab06][points:2]") {
     // Bad parameters are input errors that name the light.
     g.intensity = -1.0f;
     CHECK_THROWS_AS(make_light(g, glm::mat4(1.0f)), rasterlab::InputError);
-    CHECK_THROWS_WITH(make_light(g, glm::mat4(1.0f)), Catch::Contains("bulb"));
+    CHECK_THROWS_WITH(make_light(g, glm::mat4(1.0f)), Catch::Matchers::ContainsSubstring("bulb"));
 }

@@ -5,7 +5,7 @@
 // operations per lane in the same order, no FMA. Renderer glue for ./lab bench,
 // not a student task: 0 points. Expected values: the 4-lane path, whose agreement
 // with the lesson's reference is tests/lab06/fast_blinn_phong.cpp's business.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cstring>
 

@@ -1,7 +1,7 @@
 // Lab7.T10–T14 — ripmaps, summed-area tables, EWA. Expected values: the
 // geometric series of the storage, direct sums over the (wrapped) texture
 // computed here with the test's own wrap arithmetic, hand values.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <vector>

@@ -2,7 +2,7 @@
 // cosine-weighted visibility of half-spaces: 1 for an open plane, 0 under an
 // infinite roof, ½ at the foot of an infinite wall (the wall hides exactly the
 // half of the hemisphere facing it, and the cosine weight is symmetric).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>

@@ -2,7 +2,7 @@
 // Expected images come from construction: a square texture of the image's size
 // mapped onto a quad that fills the screen exactly, so every pixel centre lands
 // on a texel centre and must return that texel (any correct filter does).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

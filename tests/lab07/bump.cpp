@@ -2,7 +2,7 @@
 // Expected values: hand-solved planes, the analytic normal of a displaced
 // plane, orthonormality, and the face normals of a finely displaced mesh
 // (computed here with a cross product, independently of the code under test).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <random>

@@ -1,7 +1,7 @@
 // Lab7.T15–T19 — environment maps. Expected values: hand values from the stated
 // conventions (OpenGL's cube-map table), closed forms (solid angles), and the
 // seam properties that follow from the contract (see envmap.hpp, T18).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -15,6 +15,7 @@
 
 using namespace rasterlab;
 using namespace rasterlab::lab7;
+using Catch::Matchers::ContainsSubstring;
 
 namespace {
 
@@ -218,12 +219,12 @@ TEST_CASE("lab7.envmap.load_errors", "[lab07][points:0]") {
     CHECK_THROWS_AS(load_environment_map(dir / "missing.exr"), InputError);
     const std::filesystem::path cube = dir / "cube";
     std::filesystem::create_directories(cube);
-    CHECK_THROWS_WITH(load_environment_map(cube), Catch::Contains("px"));
+    CHECK_THROWS_WITH(load_environment_map(cube), ContainsSubstring("px"));
     const char* names[6] = {"px", "nx", "py", "ny", "pz", "nz"};
     for (int k = 0; k < 5; ++k) write_exr(cube / (std::string(names[k]) + ".exr"), ImageF(4, 4, 4, 0.5f));
-    CHECK_THROWS_WITH(load_environment_map(cube), Catch::Contains("nz.exr"));
+    CHECK_THROWS_WITH(load_environment_map(cube), ContainsSubstring("nz.exr"));
     write_exr(cube / "nz.exr", ImageF(4, 3, 4, 0.5f));
-    CHECK_THROWS_WITH(load_environment_map(cube), Catch::Contains("not square"));
+    CHECK_THROWS_WITH(load_environment_map(cube), ContainsSubstring("not square"));
     write_exr(cube / "nz.exr", ImageF(4, 4, 4, 0.5f));
     const EnvironmentMap env = load_environment_map(cube);
     CHECK(env.kind == EnvironmentMap::Kind::cube);

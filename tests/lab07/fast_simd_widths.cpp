@@ -5,7 +5,7 @@
 // the lesson's reference is fast_trilinear.cpp's business). Also: the packed
 // rows (shade_rows: the pixels of all rows of a triangle in a tile packed into
 // the lanes) give the same bits as one row at a time, at both widths.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cstring>
 

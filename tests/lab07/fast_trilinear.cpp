@@ -4,7 +4,7 @@
 // chains. Stated tolerances: 1e-5 per channel on a chain of exact byte values
 // (the same texels), 0.5/255 + 1e-4 against build_mipmap's unrounded chain;
 // the LOD within 1e-5 of mip_level.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <limits>
 #include <random>

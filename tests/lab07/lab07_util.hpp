@@ -6,9 +6,9 @@
 #include <functional>
 #include <random>
 
-#include <catch2/catch.hpp>
 #include <glm/glm.hpp>
 
+#include "support/catch.hpp"
 #include "07_textures/anisotropic.hpp"
 #include "07_textures/filters.hpp"
 

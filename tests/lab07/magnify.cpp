@@ -1,6 +1,6 @@
 // Lab7.T3–T5 — nearest, bilinear, bicubic. Expected values: hand values and
 // closed forms (linear / quadratic ramps, the Catmull-Rom kernel).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 // Lab7.T6–T9 — mip chains, the level of detail, nearest-level and trilinear
 // lookups. Expected values: hand values from the area-weighted box, the
 // geometric series of the notes' "多1/3的存储量", OpenGL's λ = log2 ρ.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

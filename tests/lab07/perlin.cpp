@@ -2,7 +2,7 @@
 // definition evaluated independently here (an explicit table of the 16
 // gradients and the 8 corner weights, no shared code), proven bounds (see
 // perlin.hpp: |n| ≤ 2, |∇n| < 15), exact zeros at lattice points.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <random>

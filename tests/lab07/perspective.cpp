@@ -1,7 +1,7 @@
 // Lab7.T1 — perspective-correct interpolation. Expected values from analysis
 // (hand values at an edge midpoint, the closed-form worst case (√r − 1)/(√r + 1))
 // and from a ray cast of the 3D triangle, independent of the code under test.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

@@ -2,7 +2,7 @@
 // the horizon and a grazing plane (no NaN, defined colours), thread
 // independence, and a 0-point diagnostic with each filter's error against the
 // 16×16-supersampled reference (labs/07_textures/study.hpp).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 

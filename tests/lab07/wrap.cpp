@@ -1,5 +1,5 @@
 // Lab7.T2 — wrap modes. Expected values: hand tables from the definitions.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <climits>
 #include <cmath>

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <vector>
 
-#include <catch2/catch.hpp>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "support/catch.hpp"
 #include "08_shadows/depth_pass.hpp"
 #include "08_shadows/shadow_shader.hpp"
 #include "08_shadows/shadows.hpp"

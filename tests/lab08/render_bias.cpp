@@ -4,7 +4,7 @@
 // the slope-scaled term sized from the map's texel removes most of it
 // without losing true shadow. The reference is the ray-cast visibility of
 // the study (labs/08_shadows/study.hpp). Renderer glue, not a task: 0 points.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <algorithm>
 #include <vector>

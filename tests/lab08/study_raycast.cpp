@@ -1,7 +1,7 @@
 // Lab 8 — the exact-shadow reference (labs/08_shadows/raycast.hpp): Lab8.T9's
 // ray–triangle intersection against hand-computed and constructed cases, its
 // [extreme] cases, and the given BVH against brute force on random rays.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>

@@ -2,7 +2,7 @@
 // analytic shadow, and shadow-map error against it — the error falls with the
 // map's resolution, and the RMSE of PCF keeps to the bounds its definition
 // gives. Not timed (the timing is the figure's: labs/08_shadows/figures_study.cpp).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <vector>

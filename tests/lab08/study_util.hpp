@@ -5,9 +5,9 @@
 #include <cmath>
 #include <vector>
 
-#include <catch2/catch.hpp>
 #include <glm/glm.hpp>
 
+#include "support/catch.hpp"
 #include "08_shadows/study.hpp"
 
 namespace lab8study {

@@ -21,6 +21,10 @@
 #include <string>
 #include <vector>
 
+#ifndef RASTERLAB_CATCH2_MAJOR
+#error "RASTERLAB_CATCH2_MAJOR is not defined: link with rasterlab_catch2 (tests/CMakeLists.txt)"
+#endif
+
 namespace rasterlab::test {
 namespace {
 
@@ -133,8 +137,14 @@ void limit(int what, rlim_t soft, rlim_t hard) {
         ::fcntl(xml_fd, F_SETFD, 0);
     }
     const std::string out = "/dev/fd/" + std::to_string(req.fd_number);
-    std::vector<std::string> args = {argv0,  req.spec, "-r",         "xml", "-o",      out,   "-n",
-                                     req.nonce, "--use-colour", "no", "--order", "decl"};
+    // (Catch2 v3 renamed v2's "--use-colour no".)
+#if RASTERLAB_CATCH2_MAJOR >= 3
+    const char* no_colour[] = {"--colour-mode", "none"};
+#else
+    const char* no_colour[] = {"--use-colour", "no"};
+#endif
+    std::vector<std::string> args = {argv0,        req.spec,     "-r",      "xml", "-o", out, "-n", req.nonce,
+                                     no_colour[0], no_colour[1], "--order", "decl"};
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

@@ -42,7 +42,7 @@ std::string file_safe(const std::string& s) {
 std::string save_pictures(const ImageF& actual, const ImageF& expected, float threshold,
                           const std::string& label) {
     try {
-        const std::string test = Catch::getResultCapture().getCurrentTestName();
+        const std::string test = current_test_name();
         const fs::path dir = scratch_dir("images/" + file_safe(test));
         const std::string base = file_safe(label);
         const fs::path a = dir / (base + "_actual.png");
@@ -142,7 +142,7 @@ void write_image_report(const ImageReport& r, const Image8& student, const Image
         if (same_size && !student.empty()) write_png8(dir / (b + "_diff.png"), heat_map(student, reference));
         std::string test;
         try {
-            test = Catch::getResultCapture().getCurrentTestName();
+            test = current_test_name();
         } catch (...) {
         }
         std::ofstream f(dir / (b + ".json.tmp"));

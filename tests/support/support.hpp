@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include "rasterlab/image.hpp"
 

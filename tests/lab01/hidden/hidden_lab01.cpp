@@ -1,6 +1,6 @@
 // Lab 1 hidden tests (instructor only): the public checks again on random
 // inputs (fixed seeds), against GLM or an independent exact computation.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>

@@ -1,7 +1,7 @@
 // Lab 2 — hidden tests (instructor only): the same properties as the public
 // tests, on inputs the student has not seen. Random inputs come from a fixed
 // seed, so every run checks the same cases.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>
@@ -59,7 +59,7 @@ TEST_CASE("lab2.hidden.view.random_cameras", "[lab02][hidden][points:3]") {
         CHECK(max_abs_diff(glm::dvec3(D(v) * glm::dvec4(gh, 0)), {0, 0, -1}) <= 1e-5);
     }
     // Looking straight up or down the world's up: no unique camera.
-    REQUIRE_THROWS_WITH(view_matrix({0, 0, 0}, {0, -2, 0}, {0, 1, 0}), Catch::Contains("parallel"));
+    REQUIRE_THROWS_WITH(view_matrix({0, 0, 0}, {0, -2, 0}, {0, 1, 0}), Catch::Matchers::ContainsSubstring("parallel"));
     REQUIRE_THROWS_AS(view_matrix({0, 0, 0}, {0, 0, -1}, {0, 0, 3}), InputError);
 }
 

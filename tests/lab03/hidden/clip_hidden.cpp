@@ -1,5 +1,5 @@
 // Hidden Lab 3 tests: clipping in a real projection, end to end.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -1,6 +1,6 @@
 // Hidden Lab 3 tests: harder coverage properties. References as in the public
 // tests (exact 128-bit cross products, exactly-once coverage of meshes).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <algorithm>
 #include <random>

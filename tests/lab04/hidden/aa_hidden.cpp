@@ -1,7 +1,7 @@
 // Lab 4 antialiasing methods, hidden tests: extreme sizes, random meshes at
 // every sample, more reference areas, error bounds on other scene sizes, and
 // the contract's error cases.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>

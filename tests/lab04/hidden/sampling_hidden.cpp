@@ -1,7 +1,7 @@
 // Lab 4 sampling theory, hidden tests: more sizes, random kernels, the zone
 // plate, errors and extreme sizes. Same independent references as the public
 // tests (../sampling_util.hpp).
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <limits>
 

@@ -1,6 +1,6 @@
 // Hidden Lab 5 tests: extreme planes, painter ties, reversed-Z's limits, the
 // z-buffer's storage reuse, and the errata row on what is stored.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <numeric>
 #include <random>

@@ -1,6 +1,6 @@
 // Lab 7 part 2, hidden tests. Expected values: an analytic function of direction
 // (the maps are built from it), the analytic tangent of a UV sphere.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -1,7 +1,7 @@
 // Lab 7 hidden tests: bilinear and the odd-size box against OpenCV, EWA
 // against a brute-force Gaussian over every texel, random SAT boxes, λ on a
 // plane through the renderer's glue, and every filter on extreme inputs.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <limits>

@@ -2,7 +2,7 @@
 // comparison — grazing light (no acne in the reference), a light inside the
 // view frustum, a 1×1 shadow map — and the BVH against brute force on the
 // benchmark scene's own rays.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <cmath>
 #include <random>
