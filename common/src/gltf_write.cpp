@@ -26,6 +26,17 @@ namespace tg = tinygltf;
     throw Error("write_glb: invalid scene: " + reason);
 }
 
+// A node's KHR_lights_punctual reference. tinygltf 2.7 (Debian 12) writes a node's
+// `extensions` as given; 2.8 and later (Debian 13: 2.9) have tg::Node::light, write the
+// extension from it and remove one found in `extensions` while `light` is -1. So both.
+template <class TgNode>
+void set_node_light(TgNode& tn, int light) {
+    tg::Value::Object o;
+    o["light"] = tg::Value(light);
+    tn.extensions["KHR_lights_punctual"] = tg::Value(o);
+    if constexpr (requires(TgNode& t) { t.light = light; }) tn.light = light;
+}
+
 class Writer {
 public:
     explicit Writer(tg::Model& m) : m_(m) { m_.buffers.emplace_back(); }
@@ -242,11 +253,7 @@ void write_nodes(tg::Model& model, const Scene& s) {
             tn.rotation = {n.rotation.x, n.rotation.y, n.rotation.z, n.rotation.w};  // glTF order x, y, z, w
             tn.scale = {n.scale.x, n.scale.y, n.scale.z};
         }
-        if (n.light >= 0) {
-            tg::Value::Object o;
-            o["light"] = tg::Value(n.light);
-            tn.extensions["KHR_lights_punctual"] = tg::Value(o);
-        }
+        if (n.light >= 0) set_node_light(tn, n.light);
         for (int c : n.children) {
             if (!check_index(c, s.nodes.size()) || c < 0) bad_scene("node " + std::to_string(i) + ": child out of range");
             tn.children.push_back(c);
