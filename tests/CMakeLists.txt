@@ -10,6 +10,10 @@
 add_library(rasterlab_catch2 INTERFACE)
 target_link_libraries(rasterlab_catch2 INTERFACE Catch2::Catch2)
 target_compile_definitions(rasterlab_catch2 INTERFACE RASTERLAB_CATCH2_MAJOR=${RASTERLAB_CATCH2_MAJOR})
+# The grader reads which Catch2 the test programs of this tree use (its command line and
+# its XML differ between v2 and v3) from this file beside them, not from the programs,
+# which hold student code (tests/grader/runner.py, catch2_major).
+file(CONFIGURE OUTPUT "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/catch2-version.txt" CONTENT "${Catch2_VERSION}\n")
 
 add_library(rasterlab_catch_main OBJECT main.cpp support/serve.cpp)
 if(RASTERLAB_CATCH2_MAJOR EQUAL 2)

@@ -4,7 +4,8 @@ from evidence the student code cannot produce by accident, whether it passed.
 The verdict (see README.md, "Why a pass is a pass"):
   pass  = the launcher saw the test exit with status 0
       AND Catch2's XML report, written to a file the grader opened and handed
-          over as a descriptor, is complete (the run reached its end: </Catch>)
+          over as a descriptor, is complete (the run reached its end: </Catch>,
+          </Catch2TestRun> with Catch2 v3)
       AND that report carries this run's random nonce (given as the run name)
       AND it holds exactly the one requested test case, with
           <OverallResult success="true"> and no failed assertion.
@@ -201,8 +202,35 @@ def _kill_group(proc: subprocess.Popen) -> None:
 
 # ---------------------------------------------------------------- Catch2
 
+CATCH2_VERSION_FILE = "catch2-version.txt"
+
+
+def catch2_major(exe: str) -> int:
+    """The Catch2 major version (2 or 3) the test program `exe` is built with, from the file
+    CMake writes beside it (tests/CMakeLists.txt) when it configures the tree: never from
+    the program, which holds student code. The two differ in their command line (the
+    colour option) and in their XML report (judge_xml)."""
+    path = os.path.join(os.path.dirname(os.path.abspath(exe)), CATCH2_VERSION_FILE)
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read(64).strip()
+    except OSError as e:
+        raise RuntimeError(f"grader: {path}: {e.strerror} (configure the tree again)") from None
+    m = re.fullmatch(r"([23])\.\d+(\.\d+)*", text)
+    if not m:
+        raise RuntimeError(f"grader: {path}: {text!r} is not a Catch2 2.x or 3.x version")
+    return int(m.group(1))
+
+
+def catch_no_colour(major: int) -> list[str]:
+    """Catch2's option for plain output (v3 renamed v2's)."""
+    return ["--colour-mode", "none"] if major >= 3 else ["--use-colour", "no"]
+
+
 def catch_test_spec(name: str) -> str:
-    """A Catch2 v2 test spec that matches exactly this name (special characters escaped)."""
+    """A Catch2 test spec that matches exactly this name (special characters escaped).
+    v2.13 and v3 parse test specs alike: backslash escapes, ',' separates, '[' starts a
+    tag, '"' quotes, a leading '~' excludes, '*' at either end is a wildcard."""
     return re.sub(r'([\\,\[\]*~"])', r"\\\1", name)
 
 
@@ -227,6 +255,12 @@ def failure_messages(case: ET.Element) -> list[str]:
                 msg = f"{prefix}{where}: {kind}( {orig} ) with expansion: {exp}"
                 exc = child.find("Exception")
                 fatal = child.find("FatalErrorCondition")
+                if exc is not None and child.get("type") is None:
+                    # Catch2 v3: an exception outside any assertion is an <Expression>
+                    # without a type ("{Unknown expression after the reported line}")
+                    # around the <Exception> (v2 writes the <Exception> alone).
+                    msgs.append(f"{prefix}{where}: unexpected exception: {_text(exc)}")
+                    continue
                 if exc is not None:
                     msg = f"{prefix}{where}: {kind}( {orig} ) threw: {_text(exc)}"
                 if fatal is not None:
@@ -245,8 +279,14 @@ def failure_messages(case: ET.Element) -> list[str]:
     return msgs
 
 
-def judge_xml(path: str, name: str, nonce: str) -> tuple[bool, list[str], str, str]:
+def judge_xml(path: str, name: str, nonce: str, major: int) -> tuple[bool, list[str], str, str]:
     """(complete_and_passed, failure messages, problem, captured stdout) from Catch2's XML.
+
+    `major` is the Catch2 version of the program (catch2_major): the report's shape is
+    decided by the build, not by the report. v2: <Catch name=NONCE> holding one <Group>
+    with the <TestCase> and the run's <OverallResults>. v3: <Catch2TestRun name=NONCE>
+    holding the <TestCase> and <OverallResults> directly, no <Group>, and counts of
+    skipped tests (SKIP()): a skipped test has not passed.
 
     Catch2's XML reporter captures std::cout/std::cerr of the test case into
     <StdOut>/<StdErr>, so a flood printed with iostreams lands in this file."""
@@ -265,23 +305,29 @@ def judge_xml(path: str, name: str, nonce: str) -> tuple[bool, list[str], str, s
         # Truncated: Catch2 never reached the end of the run.
         return (False, _partial_messages(data),
                 "the Catch2 report is incomplete: the process ended inside the test", "")
-    if root.tag != "Catch" or root.get("name") != nonce:
+    if root.tag != ("Catch2TestRun" if major >= 3 else "Catch") or root.get("name") != nonce:
         return False, [], "the Catch2 report is not the one this grader asked for", ""
     captured = ""
     for tag in ("StdOut", "StdErr"):
         for el in root.iter(tag):
             captured += (el.text or "")[:KEEP_OUTPUT]
     groups = root.findall("Group")
-    cases = [c for g in groups for c in g.findall("TestCase")]
-    if len(groups) != 1 or len(cases) != 1 or cases[0].get("name") != name:
+    if major >= 3:
+        run = None if groups else root  # the element holding the test cases and the totals
+    else:
+        run = groups[0] if len(groups) == 1 else None
+    cases = run.findall("TestCase") if run is not None else []
+    if run is None or len(cases) != 1 or cases[0].get("name") != name:
         got = ", ".join(c.get("name", "?") for c in cases) or "none"
         return False, [], f"the run did not execute exactly this test case (ran: {got})", captured
     case = cases[0]
     res = case.find("OverallResult")
-    totals = groups[0].find("OverallResults")
+    totals = run.find("OverallResults")
     msgs = failure_messages(case)
     if res is None or totals is None:
         return False, msgs, "the Catch2 report has no result for the test case", captured
+    if major >= 3 and (res.get("skips", "0") != "0" or totals.get("skips", "0") != "0"):
+        return False, msgs, "the test case was skipped", captured
     ok = res.get("success") == "true" and totals.get("failures") == "0"
     return ok, msgs, "" if ok else "assertions failed", captured
 
@@ -325,11 +371,12 @@ def run_test(plan: SandboxPlan, exe: str, name: str, limits: Limits, private_dir
             if plan.uid is not None:
                 os.chown(report_dir, plan.uid, plan.gid)
             env["RASTERLAB_IMAGE_REPORT_DIR"] = report_dir
+    major = catch2_major(exe)
     argv = [os.path.basename(exe), catch_test_spec(name), "-r", "xml", "-o", "/dev/fd/@XMLFD@", "-n", nonce,
-            "--use-colour", "no", "--order", "decl"]
+            *catch_no_colour(major), "--order", "decl"]
     try:
         r = run_process(plan, exe, argv, env, scratch, limits, xml_path, report)
-        ok, msgs, problem, captured = judge_xml(xml_path, name, nonce)
+        ok, msgs, problem, captured = judge_xml(xml_path, name, nonce, major)
     finally:
         if made:
             shutil.rmtree(made, ignore_errors=True)

@@ -65,6 +65,7 @@ class Session:
         if uid is not None and plan.uid is not None:
             plan = R.SandboxPlan(**{**plan.__dict__, "uid": uid, "gid": uid})
         self.plan, self.exe, self.private = plan, exe, private_dir
+        self.catch2_major = R.catch2_major(exe)  # (read before the program ever runs)
         self.seq = 0
         self.dead: str | None = None
         self.started = False
@@ -254,7 +255,7 @@ class Session:
             r["bytes"] = counter[0]
             r["truncated"] = counter[0] > len(out)
             r["output"] = out.decode("utf-8", "replace")
-            ok, msgs, problem, captured = R.judge_xml(xml_path, name, nonce)
+            ok, msgs, problem, captured = R.judge_xml(xml_path, name, nonce, self.catch2_major)
         finally:
             try:
                 os.unlink(xml_path)

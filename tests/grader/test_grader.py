@@ -206,5 +206,110 @@ class NinjaLogParsing(unittest.TestCase):
         self.assertIn("collect2", text)
 
 
+class CatchReports(unittest.TestCase):
+    """runner.judge_xml reads the XML of the Catch2 the build names (v2.13: <Catch> and one
+    <Group>; v3: <Catch2TestRun>, no <Group>, skip counts), and nothing else passes."""
+
+    NONCE = "0123456789abcdef"
+    NAME = "lab1.vectors.angle.basic"
+
+    def v2(self, body: str, failures: int = 0, name: str = NAME, nonce: str = NONCE) -> str:
+        return (f'<?xml version="1.0" encoding="UTF-8"?>\n<Catch name="{nonce}">\n  <Group name="{nonce}">\n'
+                f'    <TestCase name="{name}" tags="[lab01]" filename="vectors.cpp" line="15">\n{body}'
+                f'      <OverallResult success="{"false" if failures else "true"}"/>\n    </TestCase>\n'
+                f'    <OverallResults successes="3" failures="{failures}" expectedFailures="0"/>\n  </Group>\n'
+                f'  <OverallResults successes="3" failures="{failures}" expectedFailures="0"/>\n</Catch>\n')
+
+    def v3(self, body: str, failures: int = 0, skips: int = 0, name: str = NAME, nonce: str = NONCE) -> str:
+        return (f'<?xml version="1.0" encoding="UTF-8"?>\n<Catch2TestRun name="{nonce}" rng-seed="1" '
+                f'xml-format-version="3" catch2-version="3.7.1">\n'
+                f'  <TestCase name="{name}" tags="[lab01]" filename="vectors.cpp" line="15">\n{body}'
+                f'    <OverallResult success="{"false" if failures else "true"}" skips="{skips}"/>\n  </TestCase>\n'
+                f'  <OverallResults successes="3" failures="{failures}" expectedFailures="0" skips="{skips}"/>\n'
+                f'  <OverallResultsCases successes="1" failures="0" expectedFailures="0" skips="0"/>\n'
+                '</Catch2TestRun>\n')
+
+    FAILED = ('      <Expression success="false" type="CHECK" filename="vectors.cpp" line="16">\n'
+              '        <Original>err &lt;= 1e-15</Original>\n'
+              '        <Expanded>0.00000000000000022 &lt;= 0.000000000000001</Expanded>\n      </Expression>\n')
+
+    def judge(self, xml: str, major: int):
+        sys.path.insert(0, HERE)
+        import runner as R
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "report.xml")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(xml)
+            return R.judge_xml(path, self.NAME, self.NONCE, major)
+
+    def test_pass(self):
+        self.assertEqual(self.judge(self.v2(""), 2)[:3], (True, [], ""))
+        self.assertEqual(self.judge(self.v3(""), 3)[:3], (True, [], ""))
+
+    def test_failure_messages(self):
+        for xml, major in ((self.v2(self.FAILED, 1), 2), (self.v3(self.FAILED, 1), 3)):
+            ok, msgs, problem, _ = self.judge(xml, major)
+            self.assertFalse(ok)
+            self.assertEqual(problem, "assertions failed")
+            self.assertEqual(msgs, ["vectors.cpp:16: CHECK( err <= 1e-15 ) with expansion: "
+                                    "0.00000000000000022 <= 0.000000000000001"])
+
+    def test_unexpected_exception(self):
+        v2 = '      <Exception filename="vectors.cpp" line="15">rasterlab::NotImplemented: lab 1</Exception>\n'
+        v3 = ('      <Expression success="false" filename="vectors.cpp" line="15">\n'
+              '        <Original>{Unknown expression after the reported line}</Original>\n'
+              '        <Expanded>{Unknown expression after the reported line}</Expanded>\n'
+              '        <Exception filename="vectors.cpp" line="15">rasterlab::NotImplemented: lab 1</Exception>\n'
+              '      </Expression>\n')
+        for xml, major in ((self.v2(v2, 1), 2), (self.v3(v3, 1), 3)):
+            ok, msgs, _, _ = self.judge(xml, major)
+            self.assertFalse(ok)
+            self.assertEqual(msgs, ["vectors.cpp:15: unexpected exception: rasterlab::NotImplemented: lab 1"])
+
+    def test_the_other_versions_report_does_not_pass(self):
+        # The build decides the shape: a v2 report where v3 is expected (and back) is not this run's.
+        self.assertFalse(self.judge(self.v2(""), 3)[0])
+        self.assertFalse(self.judge(self.v3(""), 2)[0])
+        self.assertIn("not the one", self.judge(self.v3(""), 2)[2])
+
+    def test_wrong_nonce_or_test(self):
+        self.assertIn("not the one", self.judge(self.v3("", nonce="f" * 16), 3)[2])
+        self.assertIn("exactly this test case", self.judge(self.v3("", name="lab1.other"), 3)[2])
+        one = self.v3("")
+        case = one[one.index("  <TestCase "):one.index("  <OverallResults ")]
+        two = one.replace(case, case + case.replace(self.NAME, "lab1.other"))
+        self.assertEqual(two.count("<TestCase "), 2)
+        self.assertIn("exactly this test case", self.judge(two, 3)[2])
+
+    def test_skipped_is_not_passed(self):
+        ok, _, problem, _ = self.judge(self.v3("", skips=1), 3)
+        self.assertFalse(ok)
+        self.assertEqual(problem, "the test case was skipped")
+
+    def test_truncated(self):
+        ok, msgs, problem, _ = self.judge(self.v3(self.FAILED, 1)[:-40], 3)
+        self.assertFalse(ok)
+        self.assertIn("incomplete", problem)
+        self.assertEqual(len(msgs), 1)
+
+    def test_version_file(self):
+        sys.path.insert(0, HERE)
+        import runner as R
+        with tempfile.TemporaryDirectory() as d:
+            exe = os.path.join(d, "test_lab01")
+            with self.assertRaises(RuntimeError):
+                R.catch2_major(exe)  # no file: an error, never a guess
+            for text, major in (("2.13.10\n", 2), ("3.7.1\n", 3)):
+                with open(os.path.join(d, R.CATCH2_VERSION_FILE), "w") as f:
+                    f.write(text)
+                self.assertEqual(R.catch2_major(exe), major)
+            with open(os.path.join(d, R.CATCH2_VERSION_FILE), "w") as f:
+                f.write("4.0.0\n")
+            with self.assertRaises(RuntimeError):
+                R.catch2_major(exe)
+        self.assertEqual(R.catch_no_colour(2), ["--use-colour", "no"])
+        self.assertEqual(R.catch_no_colour(3), ["--colour-mode", "none"])
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=2)
