@@ -9,6 +9,7 @@
 
 #include "support/catch.hpp"
 #include "rasterlab/procedural.hpp"
+#include "support/support.hpp"
 
 using namespace rasterlab;
 

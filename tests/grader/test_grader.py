@@ -36,8 +36,9 @@ EXPECT = {
     "output_flood": ({"output_limit", "timeout", "cpu_limit"}, "killed"),
     "fake_pass": ({"exited_early"}, "incomplete"),
     "exit_zero": ({"exited_early", "crashed"}, ""),
-    "tamper": ({"failed"}, "2.5707963268"),
-    "peek_hidden": ({"failed"}, "2.5707963268"),
+    # (π/2 + 1 with the 17 decimals of a failure message: tests/main.cpp)
+    "tamper": ({"failed"}, "2.57079632679489656"),
+    "peek_hidden": ({"failed"}, "2.57079632679489656"),
     "nan": ({"failed"}, "nan"),
     "sleep": ({"timeout"}, "timed out"),
 }

@@ -9,6 +9,17 @@
 #include <cmath>
 #include <numbers>
 
+#include "01_transforms/transforms.hpp"
+#include "support/catch.hpp"
+
+// Lab 1's enums print by name in failure messages ("right == left", not "1 == 0").
+CATCH_REGISTER_ENUM(rasterlab::lab1::Facing, rasterlab::lab1::Facing::forward, rasterlab::lab1::Facing::backward,
+                    rasterlab::lab1::Facing::perpendicular)
+CATCH_REGISTER_ENUM(rasterlab::lab1::Side, rasterlab::lab1::Side::left, rasterlab::lab1::Side::right,
+                    rasterlab::lab1::Side::collinear)
+CATCH_REGISTER_ENUM(rasterlab::lab1::Coverage, rasterlab::lab1::Coverage::inside, rasterlab::lab1::Coverage::outside,
+                    rasterlab::lab1::Coverage::on_edge)
+
 namespace lab1test {
 
 inline constexpr double pi = std::numbers::pi;

@@ -73,6 +73,8 @@ TEST_CASE("lab1.transform3d.rodrigues.extreme_angles", "[lab01][points:3][extrem
                 CHECK(std::abs(r[c][row] - 1.0) <= 1e-15);
             } else {
                 const double expect = a * N[c][row] + 0.5 * a * a * nnT[c][row];
+                // (error and bound ~1e-20: below the 17 decimals of the failure message)
+                INFO("error " << std::abs(r[c][row] - expect) << ", bound " << 1e-12 * std::abs(expect));
                 CHECK(std::abs(r[c][row] - expect) <= 1e-12 * std::abs(expect));
             }
         }

@@ -34,6 +34,9 @@ TEST_CASE("lab1.vectors.angle.nearly_parallel", "[lab01][points:3][extreme]") {
     const double good = angle_between(a, b);
     const double bad = angle_between_acos(a, b);
     INFO("atan2 form " << good << ", acos form " << bad << ", truth " << truth);
+    // (the bounds, ~3e-24 and ~7e-19, are below the 17 decimals of the failure message)
+    INFO("errors: atan2 form " << std::abs(good - truth) << " (bound " << 4e-16 * truth << "), acos form "
+                               << std::abs(bad - truth) << " (at least " << 1e-10 * truth << ")");
     CHECK(std::abs(good - truth) <= 4e-16 * truth);  // a few ulp, relative
     // cos θ = 1 − t²/2 = 1 − 2.8e-17 is not representable: acos sees 1 (or the
     // next double below 1) and returns 0 or ~2e-8. Visibly wrong.

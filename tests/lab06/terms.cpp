@@ -97,7 +97,10 @@ TEST_CASE("lab6.specular.extreme_exponents", "[lab06][points:3][extreme]") {
     const glm::vec3 z = specular_term(one, one, n, {std::sqrt(1.0f - 0.81f), 0.0f, 0.9f}, 1e4f);
     CHECK(finite(z));
     CHECK(z.x >= 0.0f);
-    CHECK(z.x < 1e-30f);
+    {
+        INFO("z.x = " << z.x);  // (1e-30 is below the 9 decimals of a float in the failure message)
+        CHECK(z.x < 1e-30f);
+    }
     // n·h a rounding step above 1 (unnormalized by an ulp): capped at 1, not above.
     const glm::vec3 big = specular_term(one, one, n, {0.0f, 0.0f, 1.0000001f}, 1e4f);
     CHECK(big.x <= 1.0f);

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "07_textures/envmap.hpp"
+#include "lab07_util.hpp"
 #include "rasterlab/error.hpp"
 #include "rasterlab/image_io.hpp"
 #include "support/support.hpp"

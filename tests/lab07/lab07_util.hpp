@@ -10,7 +10,12 @@
 
 #include "support/catch.hpp"
 #include "07_textures/anisotropic.hpp"
+#include "07_textures/envmap.hpp"
 #include "07_textures/filters.hpp"
+
+// Lab 7's enums that tests compare print by name in failure messages.
+CATCH_REGISTER_ENUM(rasterlab::lab7::EnvironmentMap::Kind, rasterlab::lab7::EnvironmentMap::Kind::latlong,
+                    rasterlab::lab7::EnvironmentMap::Kind::cube)
 
 namespace lab7test {
 

@@ -14,6 +14,10 @@
 #include "08_shadows/shadow_shader.hpp"
 #include "08_shadows/shadows.hpp"
 
+// Lab 8's enums that tests compare print by name in failure messages.
+CATCH_REGISTER_ENUM(rasterlab::lab8::LightProjection, rasterlab::lab8::LightProjection::orthographic,
+                    rasterlab::lab8::LightProjection::perspective)
+
 namespace lab8test {
 
 using namespace rasterlab;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "08_shadows/shadow_shader.hpp"
+#include "lab08_util.hpp"
 #include "study_util.hpp"
 
 using namespace lab8study;

@@ -18,6 +18,7 @@
 #include "support/catch.hpp"
 
 #include "rasterlab/image.hpp"
+#include "rasterlab/scene.hpp"
 
 // An inline namespace: tests may write rasterlab::test::scratch_dir, or plain
 // scratch_dir after `using namespace rasterlab;`.
@@ -79,6 +80,22 @@ ImageF label_image(const std::vector<int>& labels, int w, int h);
         INFO(rasterlab_match_.message);                                                      \
         MACRO(rasterlab_match_.ok);                                                          \
     } while (false)
+
+// The enums of common/ that tests compare print by name in a failure message
+// ("mask == blend", not "1 == 2"). A lab's enums are registered in the helper header of
+// its tests (tests/labNN/labNN_util.hpp); a test that compares an enum includes the
+// header that registers it.
+CATCH_REGISTER_ENUM(rasterlab::Wrap, rasterlab::Wrap::repeat, rasterlab::Wrap::clamp_to_edge,
+                    rasterlab::Wrap::mirrored_repeat)
+CATCH_REGISTER_ENUM(rasterlab::Filter, rasterlab::Filter::unset, rasterlab::Filter::nearest, rasterlab::Filter::linear,
+                    rasterlab::Filter::nearest_mipmap_nearest, rasterlab::Filter::linear_mipmap_nearest,
+                    rasterlab::Filter::nearest_mipmap_linear, rasterlab::Filter::linear_mipmap_linear)
+CATCH_REGISTER_ENUM(rasterlab::AlphaMode, rasterlab::AlphaMode::opaque, rasterlab::AlphaMode::mask,
+                    rasterlab::AlphaMode::blend)
+CATCH_REGISTER_ENUM(rasterlab::Camera::Type, rasterlab::Camera::Type::perspective,
+                    rasterlab::Camera::Type::orthographic)
+CATCH_REGISTER_ENUM(rasterlab::Light::Type, rasterlab::Light::Type::directional, rasterlab::Light::Type::point,
+                    rasterlab::Light::Type::spot)
 
 #define REQUIRE_IMAGES_MATCH(actual, expected, threshold, max_fraction) \
     RASTERLAB_IMAGES_MATCH_(REQUIRE, actual, expected, threshold, max_fraction)

@@ -61,6 +61,10 @@ TEST_CASE("lab1.hidden.vectors.random", "[lab01][hidden][points:3]") {
     for (int k = 20; k <= 40; ++k) {
         const double t = std::ldexp(1.0, -k);
         const double s = rng.integer(1, 8);
+        // (bounds down to 4e-16 · 2^-40 ≈ 4e-28: below the 17 decimals of the failure message)
+        INFO("t = 2^-" << k << ", s = " << s << ": error "
+                       << std::abs(angle_between(Vec3(s, 0, 0), Vec3(s, 0, s * t)) - std::atan(t)) << ", bound "
+                       << 4e-16 * t);
         CHECK(std::abs(angle_between(Vec3(s, 0, 0), Vec3(s, 0, s * t)) - std::atan(t)) <= 4e-16 * t);
     }
 }
@@ -135,6 +139,9 @@ TEST_CASE("lab1.hidden.rodrigues.random", "[lab01][hidden][points:3]") {
             for (int row = 0; row < 3; ++row)
                 if (c != row) {
                     const double expect = a * N[c][row] + 0.5 * a * a * nnT[c][row];
+                    // (bounds down to ~1e-24: below the 17 decimals of the failure message)
+                    INFO("angle " << a << ", entry [" << c << "][" << row << "]: error "
+                                  << std::abs(r[c][row] - expect) << ", bound " << (1e-12 * std::abs(expect) + 1e-30));
                     CHECK(std::abs(r[c][row] - expect) <= 1e-12 * std::abs(expect) + 1e-30);
                 }
     }
