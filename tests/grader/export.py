@@ -28,7 +28,8 @@ import zipfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
 
-# Never exported: build products, VCS data, caches.
+# Never exported: build products, VCS data, caches. (In a git worktree, .git at the top
+# is a file naming the main repository's git folder: skipped as well.)
 SKIP_TOP = {"build", "out", ".git"}
 SKIP_ANY = {"__pycache__", ".pytest_cache"}
 SKIP_FILE = re.compile(r"(\.pyc|~|\.swp)$|^build-.*\.configure\.log$")
@@ -129,7 +130,7 @@ def tree_files(student: bool) -> list[str]:
         dirs[:] = keep
         for f in files:
             rel = f"{rel_root}/{f}" if rel_root else f
-            if SKIP_FILE.search(f) or f == MARKER:
+            if SKIP_FILE.search(f) or f == MARKER or (not rel_root and f in SKIP_TOP):
                 continue
             if student and any(p.search(rel) for p in STUDENT_EXCLUDE):
                 continue
