@@ -5,10 +5,11 @@
 #include <cstdint>
 #include <vector>
 
-#include <catch2/catch.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "support/catch.hpp"
 #include "rasterlab/procedural.hpp"
+#include "support/support.hpp"
 
 using namespace rasterlab;
 

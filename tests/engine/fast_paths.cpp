@@ -1,7 +1,7 @@
 // The engine's fast paths against the plain lab functions they stand in for, bit
 // for bit (engine/include/rasterlab/engine/resolve.hpp, zbuffer.hpp). Built only
 // with the reference labs: it checks the engine, not a student's lab.
-#include <catch2/catch.hpp>
+#include "support/catch.hpp"
 
 #include <bit>
 #include <cmath>

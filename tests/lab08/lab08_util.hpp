@@ -6,13 +6,17 @@
 #include <cmath>
 #include <vector>
 
-#include <catch2/catch.hpp>
 #include <glm/glm.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "support/catch.hpp"
 #include "08_shadows/depth_pass.hpp"
 #include "08_shadows/shadow_shader.hpp"
 #include "08_shadows/shadows.hpp"
+
+// Lab 8's enums that tests compare print by name in failure messages.
+CATCH_REGISTER_ENUM(rasterlab::lab8::LightProjection, rasterlab::lab8::LightProjection::orthographic,
+                    rasterlab::lab8::LightProjection::perspective)
 
 namespace lab8test {
 
