@@ -262,7 +262,15 @@ def failure_messages(case: ET.Element) -> list[str]:
                     msgs.append(f"{prefix}{where}: unexpected exception: {_text(exc)}")
                     continue
                 if exc is not None:
-                    msg = f"{prefix}{where}: {kind}( {orig} ) threw: {_text(exc)}"
+                    # CHECK_THROWS_AS / _WITH / _MATCHES: the exception was not the expected one.
+                    what = "threw an exception of another type" if kind.endswith("THROWS_AS") else \
+                        "threw an exception the matcher rejects" if "THROWS_" in kind else "threw"
+                    msg = f"{prefix}{where}: {kind}( {orig} ) {what}: {_text(exc)}"
+                elif "THROWS" in kind and "NOTHROW" not in kind:
+                    # Catch2's XML has no reason of its own here: the expansion is the expression
+                    # itself when nothing was thrown, and the matcher's text when a message failed it.
+                    msg = (f"{prefix}{where}: {kind}( {orig} ): no exception was thrown where one was expected"
+                           if exp == orig else f"{prefix}{where}: {kind}( {orig} ): the exception did not match: {exp}")
                 if fatal is not None:
                     msg = f"{prefix}{where}: fatal error: {_text(fatal)} (during {kind}( {orig} ))"
                 infos = [_text(i) for i in child.findall("Info")]

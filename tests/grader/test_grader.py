@@ -255,6 +255,31 @@ class CatchReports(unittest.TestCase):
             self.assertEqual(msgs, ["vectors.cpp:16: CHECK( err <= 1e-15 ) with expansion: "
                                     "0.00000000000000022 <= 0.000000000000001"])
 
+    def test_throws_assertions_say_why(self):
+        """A failed CHECK_THROWS_AS / _WITH keeps Catch2's reason: Catch2's XML carries none
+        when nothing was thrown (the expansion is the expression itself)."""
+        def expr(kind, orig, exp, exc=""):
+            e = f'        <Exception filename="t.cpp" line="7">{exc}</Exception>\n' if exc else ""
+            return (f'      <Expression success="false" type="{kind}" filename="t.cpp" line="7">\n'
+                    f"        <Original>{orig}</Original>\n        <Expanded>{exp}</Expanded>\n{e}"
+                    f"      </Expression>\n")
+        cases = [
+            (expr("CHECK_THROWS_AS", "f(), E", "f(), E"),
+             "t.cpp:7: CHECK_THROWS_AS( f(), E ): no exception was thrown where one was expected"),
+            (expr("CHECK_THROWS_AS", "f(), E", "f(), E", "boom"),
+             "t.cpp:7: CHECK_THROWS_AS( f(), E ) threw an exception of another type: boom"),
+            (expr("REQUIRE_THROWS_WITH", 'f(), Contains("zz")', '"boom" contains: "zz"'),
+             't.cpp:7: REQUIRE_THROWS_WITH( f(), Contains("zz") ): the exception did not match: "boom" contains: "zz"'),
+            (expr("CHECK_THROWS", "f()", "f()"),
+             "t.cpp:7: CHECK_THROWS( f() ): no exception was thrown where one was expected"),
+            (expr("CHECK_NOTHROW", "f()", "f()", "boom"), "t.cpp:7: CHECK_NOTHROW( f() ) threw: boom"),
+        ]
+        for body, want in cases:
+            for xml, major in ((self.v2(body, 1), 2), (self.v3(body, 1), 3)):
+                ok, msgs, _, _ = self.judge(xml, major)
+                self.assertFalse(ok)
+                self.assertEqual(msgs, [want])
+
     def test_unexpected_exception(self):
         v2 = '      <Exception filename="vectors.cpp" line="15">rasterlab::NotImplemented: lab 1</Exception>\n'
         v3 = ('      <Expression success="false" filename="vectors.cpp" line="15">\n'
