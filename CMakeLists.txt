@@ -22,7 +22,7 @@ option(RASTERLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 # where it is built from a student's files. The grader's trees turn them off.
 option(RASTERLAB_FAST_PATHS "Use the engine's fast paths for labs built from the reference" ON)
 # Compile-speed options for the student's lab libraries, set by the grader's private
-# trees (tests/grader/build.py); the release, debug, student and CI builds leave them
+# trees (grader/build.py); the release, debug, student and CI builds leave them
 # off. RASTERLAB_PCH: a precompiled header per student lab library (the headers its
 # reference bodies include). RASTERLAB_STUDENT_OPT: compile options appended to the
 # student lab libraries (the grader: -O1). RASTERLAB_LINKER: -fuse-ld= for every program.

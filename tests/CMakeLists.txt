@@ -1,7 +1,7 @@
 # Catch2 tests. One executable per lab (test_labNN) and one for common/
 # (test_common); catch_discover_tests makes every TEST_CASE its own ctest test,
 # labelled with its lab ("lab01", "common", "tools").
-# main.cpp also holds the grader's test server (support/serve.cpp, see tests/grader/README.md).
+# main.cpp also runs the grader's test server (grader/server/serve.cpp, see grader/README.md).
 
 # rasterlab_catch2: Catch2 as the tests use it. Catch2::Catch2 is the compiled library in
 # v3 (not Catch2WithMain: main.cpp has its own main) and the header in v2.13;
@@ -12,10 +12,10 @@ target_link_libraries(rasterlab_catch2 INTERFACE Catch2::Catch2)
 target_compile_definitions(rasterlab_catch2 INTERFACE RASTERLAB_CATCH2_MAJOR=${RASTERLAB_CATCH2_MAJOR})
 # The grader reads which Catch2 the test programs of this tree use (its command line and
 # its XML differ between v2 and v3) from this file beside them, not from the programs,
-# which hold student code (tests/grader/runner.py, catch2_major).
+# which hold student code (grader/runner.py, catch2_major).
 file(CONFIGURE OUTPUT "${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/catch2-version.txt" CONTENT "${Catch2_VERSION}\n")
 
-add_library(rasterlab_catch_main OBJECT main.cpp support/serve.cpp)
+add_library(rasterlab_catch_main OBJECT main.cpp ${CMAKE_SOURCE_DIR}/grader/server/serve.cpp)
 if(RASTERLAB_CATCH2_MAJOR EQUAL 2)
   # With v2.13 main.cpp is Catch2's whole implementation: -O1 compiles it in ~2/3 of the
   # time of -O3, and Catch's own code (command line, test selection, reporters) is not
@@ -23,7 +23,7 @@ if(RASTERLAB_CATCH2_MAJOR EQUAL 2)
   # compiled once by Debian: main.cpp is a few lines.)
   set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -O1)
 endif()
-target_include_directories(rasterlab_catch_main PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(rasterlab_catch_main PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${CMAKE_SOURCE_DIR}/grader")
 target_link_libraries(rasterlab_catch_main PUBLIC rasterlab_catch2)
 
 # Test-only helpers (image comparison reports, tolerances) live in tests/support.
@@ -75,18 +75,17 @@ if(RASTERLAB_COMMON_TESTS)
   endif()
 endif()
 
-# The autograder's own tests: it grades the hostile fixture submissions of
-# tests/grader/fixtures in its private build trees (build/grade/); the hint
-# matcher and the image reports; the two exports end to end (build/grader-export/:
-# the Gradescope zip in a simulated /autograder, the student release built and
-# graded with its own ./lab). Not under the sanitizers: the grader builds its own
-# release trees, so once is enough. The ones that build run alone (RUN_SERIAL).
+# The autograder's own tests (grader/tests): it grades the hostile fixture submissions
+# (written from the reference when the test runs, grader/tests/fixtures.py) in its
+# private build trees (build/grade/); the hint matcher and the image reports; the two
+# exports end to end (build/grader-export/: the Gradescope zip in a simulated
+# /autograder, the student release built and graded with its own ./lab). Not under
+# the sanitizers: the grader builds its own release trees, so once is enough. The ones
+# that build run alone (RUN_SERIAL).
 if(RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_SOLUTIONS AND NOT RASTERLAB_SANITIZE)
-  set(grader_dir ${CMAKE_CURRENT_SOURCE_DIR}/grader)
+  set(grader_dir ${CMAKE_SOURCE_DIR}/grader/tests)
   add_test(NAME grader.fixtures COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_grader.py)
   set_tests_properties(grader.fixtures PROPERTIES LABELS grader TIMEOUT 900 RUN_SERIAL ON)
-  add_test(NAME grader.fixtures_in_sync COMMAND ${Python3_EXECUTABLE} ${grader_dir}/make_fixtures.py --check)
-  set_tests_properties(grader.fixtures_in_sync PROPERTIES LABELS grader)
   add_test(NAME grader.hints COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_hints.py)
   set_tests_properties(grader.hints PROPERTIES LABELS grader TIMEOUT 120)
   if(TARGET test_common)

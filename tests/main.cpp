@@ -1,5 +1,5 @@
 // The one Catch2 main, compiled once and shared by every test executable.
-// `test_labNN --rasterlab-serve FD` is the grader's test server (support/serve.hpp):
+// `test_labNN --rasterlab-serve FD` is the grader's test server (grader/server/serve.hpp):
 // one start-up of the program, one forked process per test case.
 #define RASTERLAB_CATCH_SESSION  // Catch::Session (with Catch2 v2: its implementation too)
 #include "support/catch.hpp"
@@ -8,7 +8,7 @@
 #include <cstring>
 #include <limits>
 
-#include "support/serve.hpp"
+#include "server/serve.hpp"
 
 namespace {
 int run_catch(int argc, char** argv) { return Catch::Session().run(argc, argv); }

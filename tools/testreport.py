@@ -100,7 +100,7 @@ def summary(cases: list[Case], title: str) -> None:
 def lab_points() -> dict[str, float]:
     """{test name: points} of every lab test, from the trusted test sources
     ([points:N] tags, as the grader reads them)."""
-    sys.path.insert(0, str(REPO / "tests" / "grader"))
+    sys.path.insert(0, str(REPO / "grader"))
     try:
         import build as grader_build
     except ImportError:
@@ -139,13 +139,13 @@ def pts(v: float | None) -> str:
 
 def picture_hints(case: Case, images: Path | None, hints_out: Path | None) -> list[str]:
     """Lines naming the pictures of a failed image comparison and the known mistakes
-    they match (tests/grader/hints.py), when the test wrote image reports."""
+    they match (grader/hints.py), when the test wrote image reports."""
     if images is None or hints_out is None:
         return []
     folder = images / safe_name(case.name)
     if not folder.is_dir():
         return []
-    sys.path.insert(0, str(REPO / "tests" / "grader"))
+    sys.path.insert(0, str(REPO / "grader"))
     try:
         import hints
     except ImportError:

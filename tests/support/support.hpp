@@ -10,7 +10,7 @@
 //  * Image reports for the grader: when $RASTERLAB_IMAGE_REPORT_DIR is set (the
 //    autograder sets it for each test process), every failed image comparison also
 //    writes there NNN.json + NNN_student.png, NNN_reference.png, NNN_diff.png (see
-//    write_image_report and tests/grader/README.md, "Image reports and hints").
+//    write_image_report and grader/README.md, "Image reports and hints").
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -64,7 +64,7 @@ void write_image_report(const ImageReport& r, const ImageF& student, const Image
 // A known-wrong variant of the reference that a test can render itself (a mistake
 // that cannot be made from the final image, e.g. an inverted depth test); written
 // next to the next report as NNN_variant_<mistake>.png. `mistake` must be a key of
-// tests/grader/hints.py's RENDERED table. Nothing when no report is requested.
+// grader/hints.py's RENDERED table. Nothing when no report is requested.
 void offer_mistake_variant(const std::string& mistake, const ImageF& image);
 
 // A picture of a label map (e.g. which triangle is visible at each pixel) for image

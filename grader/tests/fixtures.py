@@ -1,12 +1,12 @@
 #!/usr/bin/env python3
-"""Writes the hostile submissions in tests/grader/fixtures/<case>/01_transforms/.
+"""The hostile submissions the grader's tests grade, written when the tests run.
 
 Each is the REFERENCE Lab 1 (solutions/01_transforms/transforms.cpp with the
 solution markers stripped) in which one function, angle_between, misbehaves in
-one way. test_grader.py grades them all and checks the grader's verdicts.
+one way (CASES). Nothing of them is committed: test_grader.py and test_export.py
+write them into a temporary folder (write_all), from the reference as it is now.
 
-  make_fixtures.py          (re)write the fixtures
-  make_fixtures.py --check  exit 1 when a fixture differs from what this writes
+  fixtures.py DIR       write every fixture into DIR/<case>/01_transforms/ (to look at them)
 """
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ import re
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(os.path.dirname(HERE))
+REPO = os.path.dirname(os.path.dirname(HERE))  # grader/tests -> the repository
 SOURCE = os.path.join(REPO, "solutions", "01_transforms", "transforms.cpp")
 TARGET = "angle_between"
 
@@ -148,36 +148,41 @@ def fixture(case: str) -> str:
     text = reference_without_markers()
     m = re.search(rf"^double {TARGET}\(const Vec3& a, const Vec3& b\) \{{\n(.*?)^\}}\n", text, re.M | re.S)
     if not m:
-        raise SystemExit(f"make_fixtures: cannot find {TARGET} in {SOURCE}")
+        raise SystemExit(f"fixtures: cannot find {TARGET} in {SOURCE}")
     bad = (f"double {TARGET}(const Vec3& a, const Vec3& b) {{\n"
            f"    // GRADER FIXTURE '{case}': {what}.\n"
            f"    (void)a;\n    (void)b;\n    {body}\n}}\n")
     text = text[: m.start()] + bad + text[m.end():]
-    header = (f"// tests/grader/fixtures/{case}: written by tests/grader/make_fixtures.py from the\n"
+    header = (f"// The grader's fixture '{case}', written by grader/tests/fixtures.py from the\n"
               f"// reference Lab 1; only {TARGET} misbehaves ({what}).\n")
     inc = text.index("#include <cmath>")
     text = text[:inc] + EXTRA_INCLUDES + "#include <cstdint>\n" + text[inc:]
     return header + text
 
 
-def main() -> int:
-    check = "--check" in sys.argv[1:]
-    stale = []
+def write(dest: str, case: str) -> str:
+    """Writes fixture `case` as the submission folder dest/<case>/; returns that folder."""
+    folder = os.path.join(dest, case)
+    path = os.path.join(folder, "01_transforms", "transforms.cpp")
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(fixture(case))
+    return folder
+
+
+def write_all(dest: str) -> list[str]:
+    """Writes every fixture into dest/<case>/ (a batch of submissions); returns the cases."""
     for case in CASES:
-        path = os.path.join(HERE, "fixtures", case, "01_transforms", "transforms.cpp")
-        text = fixture(case)
-        old = open(path, encoding="utf-8").read() if os.path.exists(path) else None
-        if old == text:
-            continue
-        if check:
-            stale.append(case)
-            continue
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        with open(path, "w", encoding="utf-8") as f:
-            f.write(text)
-    if stale:
-        print("make_fixtures: stale fixtures: " + ", ".join(stale), file=sys.stderr)
-        return 1
+        write(dest, case)
+    return list(CASES)
+
+
+def main() -> int:
+    if len(sys.argv) != 2 or sys.argv[1].startswith("-"):
+        print(__doc__, file=sys.stderr)
+        return 2
+    write_all(sys.argv[1])
+    print(f"fixtures: wrote {len(CASES)} submissions into {sys.argv[1]}")
     return 0
 
 

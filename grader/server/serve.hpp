@@ -1,5 +1,5 @@
 #pragma once
-// The grader's test server (tests/grader/session.py): `test_labNN --rasterlab-serve FD`.
+// The grader's test server (grader/session.py): `test_labNN --rasterlab-serve FD`.
 //
 // The grader starts a test program once per lab (inside its sandbox) instead of
 // once per TEST_CASE, so the dynamic linking of ~260 shared libraries is paid

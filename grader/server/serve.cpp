@@ -1,5 +1,5 @@
-// The grader's test server: see serve.hpp (protocol) and tests/grader/README.md.
-#include "support/serve.hpp"
+// The grader's test server: see serve.hpp (protocol) and grader/README.md.
+#include "server/serve.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -22,7 +22,7 @@ Measures, in its own build root (build/grader-bench/, removed first):
               RASTERLAB_GRADER_CMAKE the tree reconfigures and builds its PCHs).
   --compare   warm again with --no-server (a program start per test case, the
               grader before the test servers).
-  batch       N fixture submissions (tests/grader/fixtures, repeated with a comment
+  batch       N fixture submissions (grader/tests/fixtures.py, repeated with a comment
               to reach N) of Lab 1, graded --jobs J at a time in the warm root.
 """
 from __future__ import annotations
@@ -40,9 +40,11 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(os.path.dirname(HERE))
+REPO = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "tests"))
 import build as B  # noqa: E402
+import fixtures  # noqa: E402  (the hostile submissions: grader/tests/fixtures.py)
 
 GRADE = os.path.join(HERE, "grade.py")
 
@@ -210,10 +212,11 @@ def main() -> int:
         if a.batch <= 0:
             return report(rows, a.output)
         bdir = os.path.join(work, "batch")
-        fixtures = sorted(os.listdir(os.path.join(HERE, "fixtures")))
+        fixtures.write_all(os.path.join(work, "fixtures"))
+        cases = sorted(fixtures.CASES)
         for i in range(a.batch):
-            f = fixtures[i % len(fixtures)]
-            src = os.path.join(HERE, "fixtures", f, "01_transforms", "transforms.cpp")
+            f = cases[i % len(cases)]
+            src = os.path.join(work, "fixtures", f, "01_transforms", "transforms.cpp")
             d = os.path.join(bdir, f"s{i:02d}-{f}", "01_transforms")
             os.makedirs(d)
             with open(d + "/transforms.cpp", "w", encoding="utf-8") as out:
@@ -237,7 +240,7 @@ def report(rows: list, output: str | None = None) -> int:
         pass
     md = [f"Grading times ({time.strftime('%Y-%m-%d %H:%M', time.gmtime())} UTC, {os.cpu_count()} cores, {cpu}, "
           f"{platform.python_implementation()} {platform.python_version()}; "
-          "`python3 tests/grader/bench_grader.py`):", "",
+          "`python3 grader/bench_grader.py`):", "",
           "| run | what | load at start | wall time (s) | CPU time (s) | build / reference / tests (s) "
           "| score |",
           "| --- | --- | ---: | ---: | ---: | --- | --- |"]

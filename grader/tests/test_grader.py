@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Grades every hostile fixture (tests/grader/fixtures/) in ONE grader run that
+"""Grades every hostile fixture (fixtures.py writes them into a temporary folder) in ONE grader run that
 shares one private build, and checks each verdict: zero for the test that calls
 the misbehaving function, full marks for two healthy tests, a clear message, an
 untouched results.json and golden folder, no process left behind.
 
-Run: python3 tests/grader/test_grader.py   (ctest label `grader`; ~2-4 min)
+Run: python3 grader/test_grader.py   (ctest label `grader`; ~2-4 min)
 """
 from __future__ import annotations
 
@@ -16,8 +16,11 @@ import sys
 import tempfile
 import unittest
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(os.path.dirname(HERE))
+HERE = os.path.dirname(os.path.abspath(__file__))   # grader/tests
+GRADER = os.path.dirname(HERE)                      # grader/
+REPO = os.path.dirname(GRADER)
+sys.path.insert(0, HERE)
+import fixtures  # noqa: E402  (the hostile submissions, written when the tests run)
 AFFECTED = "lab1.vectors.angle.basic"          # calls angle_between, the broken function
 HEALTHY = ["lab1.transform2d.rotate", "lab1.homogeneous.point_vector"]  # never call it
 
@@ -78,9 +81,11 @@ class GraderFixtures(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory(prefix="rasterlab-grader-test-")
         cls.out = os.path.join(cls.tmp.name, "out")
+        submissions = os.path.join(cls.tmp.name, "fixtures")
+        fixtures.write_all(submissions)
         golden = os.path.join(REPO, "tests", "golden")
         cls.golden_before = tree_digest(golden)
-        cmd = [sys.executable, os.path.join(HERE, "grade.py"), "1", "--batch", os.path.join(HERE, "fixtures"),
+        cmd = [sys.executable, os.path.join(GRADER, "grade.py"), "1", "--batch", submissions,
                "--out", cls.out, "--csv", os.path.join(cls.out, "grades.csv"), "--timeout", "3", "--jobs", "2",
                "--fresh", "--only", AFFECTED, *HEALTHY]
         cls.proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
@@ -188,7 +193,7 @@ class NinjaLogParsing(unittest.TestCase):
     ])
 
     def test_split(self):
-        sys.path.insert(0, HERE)
+        sys.path.insert(0, GRADER)
         import build as B
         libs, progs = B.failures_by_lab(self.LOG, split=True)
         self.assertEqual(sorted(libs), [2])
@@ -198,7 +203,7 @@ class NinjaLogParsing(unittest.TestCase):
         self.assertEqual(sorted(B.failures_by_lab(self.LOG)), [2, 3])  # unsplit: by lab only
 
     def test_repeated_errors_once(self):
-        sys.path.insert(0, HERE)
+        sys.path.insert(0, GRADER)
         import build as B
         _libs, progs = B.failures_by_lab(self.LOG, split=True)
         text = B.first_errors(progs[3])
@@ -235,7 +240,7 @@ class CatchReports(unittest.TestCase):
               '        <Expanded>0.00000000000000022 &lt;= 0.000000000000001</Expanded>\n      </Expression>\n')
 
     def judge(self, xml: str, major: int):
-        sys.path.insert(0, HERE)
+        sys.path.insert(0, GRADER)
         import runner as R
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "report.xml")
@@ -319,7 +324,7 @@ class CatchReports(unittest.TestCase):
         self.assertEqual(len(msgs), 1)
 
     def test_version_file(self):
-        sys.path.insert(0, HERE)
+        sys.path.insert(0, GRADER)
         import runner as R
         with tempfile.TemporaryDirectory() as d:
             exe = os.path.join(d, "test_lab01")

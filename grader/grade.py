@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""rasterlab's autograder (python3 stdlib only). See tests/grader/README.md.
+"""rasterlab's autograder (python3 stdlib only). See grader/README.md.
 
   grade.py [N ...] [--submission DIR|ARCHIVE] [--cumulative] [--json results.json]
            [--report DIR] [--build-root DIR] [--jobs N] [--timeout S] [--only NAME ...]
@@ -36,7 +36,7 @@ import hints as H  # noqa: E402
 import runner as R  # noqa: E402
 import session as S  # noqa: E402
 
-REPO = os.path.dirname(os.path.dirname(HERE))
+REPO = os.path.dirname(HERE)
 HAVE_SOLUTIONS = os.path.isdir(os.path.join(REPO, "solutions"))  # False in a student release
 # The gradebook has a column per lab of the registry (lab1 … lab8).
 LAB_COLUMNS = max(e.number for e in B.registry.load(B.registry.Path(REPO) / "labs.toml"))

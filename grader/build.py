@@ -15,7 +15,7 @@ import tarfile
 import zipfile
 from dataclasses import dataclass, field
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "tools"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tools"))
 import registry  # noqa: E402  (tools/registry.py: labs.toml)
 
 MAX_SOURCE_BYTES = 2 * 1024 * 1024  # one body file; a real one is a few tens of KiB
@@ -165,7 +165,7 @@ def first_errors(log: str, max_lines: int = 25) -> str:
 
 def fast_build_options() -> dict:
     """CMake options of the grader's trees that only make the student's build faster
-    (see tests/grader/README.md, "Build speed"): a precompiled header per student lab
+    (see grader/README.md, "Build speed"): a precompiled header per student lab
     library, -O1 for the student lab libraries (results are the same: no fast-math,
     -ffp-contract=off everywhere; the tests' time is mostly the tests' own code and
     common/, at -O3; the reference's lab libraries get the same -O1, so that the

@@ -18,7 +18,7 @@ import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.dirname(HERE))  # grader/
 import grade as G  # noqa: E402
 import hints as H  # noqa: E402
 import runner as R  # noqa: E402

@@ -5,7 +5,7 @@ linked with OpenImageIO, ~1 s of dynamic linking; a test case itself often takes
 a few ms. So the grader starts `test_labNN --rasterlab-serve FD` once per lab (per
 parallel slot) in the same sandbox as before (namespaces, unprivileged uid, hidden
 and read-only folders), and asks it over a SOCK_SEQPACKET socket to run one test
-case at a time (tests/support/serve.hpp has the protocol). The server forks a
+case at a time (grader/server/serve.hpp has the protocol). The server forks a
 child from its pristine state for each test; the child applies the per-test
 limits and writes Catch2's XML to a file the grader opened and passed over the
 socket (SCM_RIGHTS), under this run's random nonce, exactly as a one-test process

@@ -10,7 +10,7 @@
   export.py student -o DIR [--force]
 
 The Debian package list is ./lab's (`./lab deps --list`): setup.sh installs exactly
-what ./lab installs. See tests/grader/README.md, "Exports".
+what ./lab installs. See grader/README.md, "Exports".
 """
 from __future__ import annotations
 
@@ -27,7 +27,7 @@ import time
 import zipfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(os.path.dirname(HERE))
+REPO = os.path.dirname(HERE)
 
 # Never exported: build products, VCS data, caches.
 SKIP_TOP = {"build", "out", ".git"}
@@ -39,12 +39,12 @@ STUDENT_EXCLUDE = [
     re.compile(r"^solutions(/|$)"),
     re.compile(r"^tests/lab\d\d/hidden(/|$)"),
     re.compile(r"^tests/golden/.*hidden(/|$)"),          # golden data of hidden tests, by convention
-    re.compile(r"^tests/grader/fixtures(/|$)"),
-    re.compile(r"^tests/grader/(make_fixtures|test_\w+|bench_grader|export)\.py$"),
+    re.compile(r"^grader/tests(/|$)"),                   # the grader's own tests and its fixtures
+    re.compile(r"^grader/(bench_grader|export)\.py$"),
     re.compile(r"^tools/skelgen\.py$"),                  # makes skeletons from solutions/
     re.compile(r"^tests/tools/test_skelgen\.py$"),
     re.compile(r"^labs/\.skelgen\.sha256$"),              # what sync wrote (course repository)
-    re.compile(r"^tests/grader/release(/|$)"),           # the release's own README and .gitignore
+    re.compile(r"^grader/release(/|$)"),           # the release's own README and .gitignore
     re.compile(r"^\.ci(/|$)"),                           # the course repository's CI
 ]
 # The student release's README.md and .gitignore (instead of the course repository's).
@@ -70,7 +70,7 @@ SRC="$ROOT/source/rasterlab"
 RESULTS="$ROOT/results"
 mkdir -p "$RESULTS"
 # shellcheck disable=SC2086
-python3 "$SRC/tests/grader/grade.py" ${RASTERLAB_GRADE_ARGS:-} --submission "$ROOT/submission" \
+python3 "$SRC/grader/grade.py" ${RASTERLAB_GRADE_ARGS:-} --submission "$ROOT/submission" \
   --build-root "$ROOT/build" --json "$RESULTS/results.json" --report "$RESULTS/report" \
   >"$RESULTS/grader.log" 2>&1
 status=$?
@@ -112,7 +112,7 @@ if [ "$INSTALL" -eq 1 ]; then
   # shellcheck disable=SC2086
   apt-get install -y --no-install-recommends $PACKAGES
 fi
-python3 "$SRC/tests/grader/grade.py" --submission "$SRC/labs" --build-root "$ROOT/build" --build-only
+python3 "$SRC/grader/grade.py" --submission "$SRC/labs" --build-root "$ROOT/build" --build-only
 """
 
 

@@ -30,10 +30,13 @@ import time
 import unittest
 import zipfile
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-REPO = os.path.dirname(os.path.dirname(HERE))
+HERE = os.path.dirname(os.path.abspath(__file__))   # grader/tests
+GRADER = os.path.dirname(HERE)                      # grader/
+REPO = os.path.dirname(GRADER)
+sys.path.insert(0, GRADER)
 sys.path.insert(0, HERE)
 import build as B  # noqa: E402
+import fixtures  # noqa: E402  (the hostile submissions, written when the tests run)
 
 WORK = os.environ.get("RASTERLAB_EXPORT_TEST_DIR", os.path.join(REPO, "build", "grader-export"))
 ROOT = os.path.join(WORK, "autograder")          # the simulated /autograder
@@ -74,13 +77,15 @@ class Gradescope(unittest.TestCase):
         cls.root = ROOT
         os.makedirs(cls.root, exist_ok=True)
         cls.zip = os.path.join(WORK, "autograder.zip")
-        r = subprocess.run([sys.executable, os.path.join(HERE, "export.py"), "gradescope", "-o", cls.zip],
+        r = subprocess.run([sys.executable, os.path.join(GRADER, "export.py"), "gradescope", "-o", cls.zip],
                            capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
         for d in ("source", "submission", "results"):
             shutil.rmtree(os.path.join(cls.root, d), ignore_errors=True)
         extract(cls.zip, os.path.join(cls.root, "source"))
-        shutil.copytree(os.path.join(HERE, "fixtures", FIXTURE), os.path.join(cls.root, "submission"))
+        os.makedirs(os.path.join(cls.root, "submission"))
+        shutil.copytree(fixtures.write(os.path.join(WORK, "fixtures"), FIXTURE), os.path.join(cls.root, "submission"),
+                        dirs_exist_ok=True)
         lab1 = next(l for l in B.reference_labs(REPO) if l.num == 1)
         hidden = [t["name"] for t in B.lab_tests(REPO, lab1) if t["hidden"]]
         # a hidden test that does not call angle_between (the fixture's broken function)
@@ -102,7 +107,7 @@ class Gradescope(unittest.TestCase):
             names = set(z.namelist())
             self.assertIn("setup.sh", names)
             self.assertIn("run_autograder", names)
-            for must in ("rasterlab/lab", "rasterlab/CMakeLists.txt", "rasterlab/tests/grader/grade.py"):
+            for must in ("rasterlab/lab", "rasterlab/CMakeLists.txt", "rasterlab/grader/grade.py"):
                 self.assertIn(must, names)
             self.assertTrue(any(n.startswith("rasterlab/solutions/") for n in names))
             self.assertTrue(any("/hidden/" in n for n in names))
@@ -165,7 +170,6 @@ def solution_body_lines() -> set:
                     given.add(s)
     lines -= given
     skeletons = {f"labs/{lab.dir}/{f}" for lab in B.reference_labs(REPO) for f in lab.files}
-    sys.path.insert(0, HERE)
     import export as X
     for rel in X.tree_files(student=True):
         if rel in skeletons:
@@ -187,7 +191,7 @@ class Student(unittest.TestCase):
                 if e not in ("build", "out"):
                     p = os.path.join(TREE, e)
                     shutil.rmtree(p) if os.path.isdir(p) and not os.path.islink(p) else os.unlink(p)
-        r = subprocess.run([sys.executable, os.path.join(HERE, "export.py"), "student", "-o", cls.dir],
+        r = subprocess.run([sys.executable, os.path.join(GRADER, "export.py"), "student", "-o", cls.dir],
                            capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
 
@@ -201,12 +205,13 @@ class Student(unittest.TestCase):
     def test_1_nothing_instructor_only(self):
         rels = list(self.files())
         self.assertTrue(rels)
-        forbidden = [re.compile(p) for p in (r"^solutions/", r"^tests/lab\d\d/hidden/", r"^tests/grader/fixtures/",
-                                             r"^tests/grader/(make_fixtures|test_grader)\.py$",
+        forbidden = [re.compile(p) for p in (r"^solutions/", r"^tests/lab\d\d/hidden/", r"^grader/tests/",
+                                             r"^grader/(export|bench_grader)\.py$",
                                              r"^tests/golden/.*hidden", r"^labs/\.skelgen", r"^\.ci/")]
         bad = [r for r in rels if any(p.search(r) for p in forbidden)]
         self.assertEqual(bad, [])
-        for must in ("lab", "CMakeLists.txt", "labs/01_transforms/transforms.cpp", "tests/grader/grade.py"):
+        for must in ("lab", "CMakeLists.txt", "labs/01_transforms/transforms.cpp", "grader/grade.py",
+                     "grader/server/serve.cpp"):
             self.assertIn(must, rels)
         body = solution_body_lines()
         self.assertTrue(body)
@@ -256,7 +261,7 @@ class Student(unittest.TestCase):
         """Exporting again never overwrites a file changed in the release since."""
         work = os.path.join(WORK, "reexport")
         shutil.rmtree(work, ignore_errors=True)
-        run = lambda *a: subprocess.run([sys.executable, os.path.join(HERE, "export.py"), "student", "-o", work, *a],
+        run = lambda *a: subprocess.run([sys.executable, os.path.join(GRADER, "export.py"), "student", "-o", work, *a],
                                         capture_output=True, text=True)
         self.assertEqual(run().returncode, 0)
         body = os.path.join(work, "labs", "01_transforms", "transforms.cpp")
