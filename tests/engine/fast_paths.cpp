@@ -14,7 +14,9 @@
 #include "04_antialiasing/antialiasing.hpp"
 #include "05_visibility/visibility.hpp"
 #include "rasterlab/engine/fast/depth_test_sse2.hpp"
+#if defined(__SSE2__)
 #include "rasterlab/engine/fast/resolve_sse2.hpp"
+#endif
 
 using namespace rasterlab;
 
@@ -34,6 +36,7 @@ float awkward(std::mt19937& rng) {
 
 }  // namespace
 
+#if defined(__SSE2__)
 TEST_CASE("engine.fast.resolve_sse2_is_lab4_resolve", "[engine]") {
     std::mt19937 rng(1234);
     int cases = 0;
@@ -50,6 +53,7 @@ TEST_CASE("engine.fast.resolve_sse2_is_lab4_resolve", "[engine]") {
         }
     CHECK(cases == 16 * 400);
 }
+#endif
 
 TEST_CASE("engine.fast.depth_test_sse2_is_lab5_depth_test_tile", "[engine][extreme]") {
     std::mt19937 rng(99);

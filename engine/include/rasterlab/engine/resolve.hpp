@@ -16,7 +16,8 @@
 
 #include "04_antialiasing/antialiasing.hpp"
 
-#if RASTERLAB_FAST_LAB04
+#if RASTERLAB_FAST_LAB04 && defined(__SSE2__)
+#define RASTERLAB_FAST_RESOLVE 1
 #include "rasterlab/engine/fast/resolve_sse2.hpp"
 #endif
 
@@ -24,7 +25,7 @@ namespace rasterlab::engine {
 
 // The mean of a pixel's samples (Lab4.T3).
 inline glm::vec4 resolve(std::span<const glm::vec4> samples) {
-#if RASTERLAB_FAST_LAB04
+#if RASTERLAB_FAST_RESOLVE
     return fast::resolve_sse2(samples);
 #else
     return lab4::resolve(samples);
