@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 namespace rasterlab {
@@ -65,6 +67,44 @@ float srgb16_to_linear(std::uint16_t code) {
 std::uint8_t linear_to_srgb8(float linear) {
     if (std::isnan(linear)) return 0;
     return quantise<std::uint8_t>(encode_curve(linear), 255.0);
+}
+
+std::uint8_t linear_to_srgb8_fast(float linear) {
+    // starts[k] = the least float x >= 0 with linear_to_srgb8(x) >= k + 1 (k = 0..254), by
+    // bisection over the bit patterns (non-negative floats order as their bits); first[b] = the
+    // code of the least float of bucket b = the float's top 13 bits (exponent and 4 mantissa
+    // bits). linear_to_srgb8 is monotonic, so the code of x in bucket b is first[b] plus the
+    // number of starts in (bucket start, x]: a few steps at most.
+    struct Tables {
+        std::array<float, 255> starts{};
+        std::array<std::uint8_t, 2048> first{};
+    };
+    static const Tables tab = [] {
+        Tables t;
+        const auto of_bits = [](std::uint32_t b) {
+            float f;
+            std::memcpy(&f, &b, sizeof f);
+            return f;
+        };
+        const std::uint32_t one = 0x3f800000u;  // 1.0f: linear_to_srgb8(1) = 255
+        for (int k = 1; k <= 255; ++k) {
+            std::uint32_t lo = 0, hi = one;
+            while (lo < hi) {
+                const std::uint32_t mid = lo + (hi - lo) / 2;
+                if (linear_to_srgb8(of_bits(mid)) >= k) hi = mid;
+                else lo = mid + 1;
+            }
+            t.starts[static_cast<std::size_t>(k - 1)] = of_bits(lo);
+        }
+        for (std::uint32_t b = 0; b < t.first.size(); ++b) t.first[b] = linear_to_srgb8(of_bits(b << 19));
+        return t;
+    }();
+    if (!(linear > 0.0f && linear < 1.0f)) return linear_to_srgb8(linear);  // NaN, <= 0, >= 1: the plain function
+    std::uint32_t bits;
+    std::memcpy(&bits, &linear, sizeof bits);
+    unsigned c = tab.first[bits >> 19];  // 0 < linear < 1: bits < 0x3f800000, so bits >> 19 < 2032
+    while (c < 255 && linear >= tab.starts[c]) ++c;
+    return static_cast<std::uint8_t>(c);
 }
 
 std::uint16_t linear_to_srgb16(float linear) {

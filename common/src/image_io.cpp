@@ -1,7 +1,9 @@
 #include "rasterlab/image_io.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -197,13 +199,17 @@ void check_writable_image(const fs::path& path, const Image<T>& img) {
 }
 
 // `format` names the OpenImageIO writer, so the file's extension does not pick it.
+// `proxy`: write into it (memory) instead of the file (path then only names it).
 void write_raw(const fs::path& path, const char* format, int width, int height, int channels,
-               OIIO::TypeDesc type, const void* file_rows, const char* colorspace) {
+               OIIO::TypeDesc type, const void* file_rows, const char* colorspace,
+               OIIO::Filesystem::IOProxy* proxy = nullptr, int compression = -1) {
     OIIO::geterror();
     auto out = OIIO::ImageOutput::create(format);
     if (!out)
         throw InputError(path.string(), with_detail(std::string("no ") + format + " writer",
                                                     OIIO::geterror()));
+    if (proxy && (!out->supports("ioproxy") || !out->set_ioproxy(proxy)))
+        throw InputError(path.string(), std::string("the ") + format + " writer cannot write to memory");
     OIIO::ImageSpec spec(width, height, channels, type);
     if (channels == 1) spec.channelnames = {"Y"};
     if (channels == 2) {
@@ -213,6 +219,10 @@ void write_raw(const fs::path& path, const char* format, int width, int height, 
     spec.attribute("oiio:UnassociatedAlpha", 1);  // write alpha as given, no un-premultiply
     if (colorspace) spec.attribute("oiio:ColorSpace", colorspace);
     if (std::strcmp(format, "openexr") == 0) spec.attribute("compression", "zip");  // lossless
+    if (compression >= 0 && std::strcmp(format, "png") == 0) {  // quick: a zlib level and no row filter (PNG_FILTER_NONE)
+        spec.attribute("png:compressionLevel", std::min(compression, 9));
+        spec.attribute("png:filter", 8);
+    }
     if (!out->open(path.string(), spec)) {
         const std::string detail = out->geterror();
         throw InputError(path.string(), with_detail("cannot open for writing", detail));
@@ -251,11 +261,20 @@ Image8 read_image8(const fs::path& path) {
     return from_file_rows<std::uint8_t, std::uint8_t>(raw, [](std::uint8_t v, int) { return v; });
 }
 
-void write_png(const fs::path& path, const ImageF& img, const PngOptions& opt) {
+namespace {
+
+// write_png's encoding, into the file `path` or (proxy) into memory.
+void png_out(const fs::path& path, const ImageF& img, const PngOptions& opt, OIIO::Filesystem::IOProxy* proxy) {
     if (opt.bits != 8 && opt.bits != 16)
         throw InputError(path.string(),
                          "PNG bit depth " + std::to_string(opt.bits) + " (8 or 16 are supported)");
-    check_writable_image(path, img);
+    if (proxy) {
+        if (img.width() <= 0 || img.height() <= 0 || img.channels() < 1 || img.channels() > 4)
+            throw InputError(path.string(), "cannot encode an image of " + std::to_string(img.width()) + "x" +
+                                                std::to_string(img.height()) + "x" + std::to_string(img.channels()));
+    } else {
+        check_writable_image(path, img);
+    }
     const bool srgb = opt.enc == Encoding::srgb;
     const char* cs = srgb ? "sRGB" : nullptr;  // data images carry no colour-space tag
     const int ch = img.channels();
@@ -270,14 +289,55 @@ void write_png(const fs::path& path, const ImageF& img, const PngOptions& opt) {
         return q;
     };
     if (opt.bits == 8) {
-        const Image8 q = encode(linear_to_srgb8, to_unorm8);
+        const Image8 q = encode(linear_to_srgb8_fast, to_unorm8);
         const auto rows = to_file_rows(q);
-        write_raw(path, "png", q.width(), q.height(), ch, OIIO::TypeDesc::UINT8, rows.data(), cs);
+        write_raw(path, "png", q.width(), q.height(), ch, OIIO::TypeDesc::UINT8, rows.data(), cs, proxy, opt.compression);
     } else {
         const Image16 q = encode(linear_to_srgb16, to_unorm16);
         const auto rows = to_file_rows(q);
-        write_raw(path, "png", q.width(), q.height(), ch, OIIO::TypeDesc::UINT16, rows.data(), cs);
+        write_raw(path, "png", q.width(), q.height(), ch, OIIO::TypeDesc::UINT16, rows.data(), cs, proxy, opt.compression);
     }
+}
+
+}  // namespace
+
+void write_png(const fs::path& path, const ImageF& img, const PngOptions& opt) { png_out(path, img, opt, nullptr); }
+
+std::vector<unsigned char> encode_png(const ImageF& img, const PngOptions& opt) {
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput proxy(bytes);
+    png_out("(PNG in memory)", img, opt, &proxy);
+    return bytes;
+}
+
+void write_gif(const fs::path& path, const std::vector<Image8>& frames, int frames_per_second) {
+    if (frames.empty()) throw InputError(path.string(), "no frames to write");
+    if (frames_per_second < 1 || frames_per_second > 100)
+        throw InputError(path.string(), "frames per second " + std::to_string(frames_per_second) + " (1 to 100)");
+    for (const Image8& f : frames) {
+        if (f.width() != frames[0].width() || f.height() != frames[0].height() || f.channels() != frames[0].channels())
+            throw InputError(path.string(), "the frames differ in size or channels");
+        check_writable_image(path, f);
+    }
+    OIIO::geterror();
+    auto out = OIIO::ImageOutput::create("gif");
+    if (!out) throw InputError(path.string(), with_detail("no gif writer", OIIO::geterror()));
+    if (!out->supports("multiimage") || !out->supports("appendsubimage"))
+        throw InputError(path.string(), "this OpenImageIO's gif writer cannot write an animation");
+    OIIO::ImageSpec spec(frames[0].width(), frames[0].height(), frames[0].channels(), OIIO::TypeDesc::UINT8);
+    const int fps[2] = {frames_per_second, 1};
+    spec.attribute("FramesPerSecond", OIIO::TypeRational, fps);
+    spec.attribute("oiio:LoopCount", 0);  // forever
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const bool opened = i == 0 ? out->open(path.string(), spec)
+                                   : out->open(path.string(), spec, OIIO::ImageOutput::AppendSubimage);
+        if (!opened) throw InputError(path.string(), with_detail("cannot open for writing", out->geterror()));
+        const auto rows = to_file_rows(frames[i]);
+        if (!out->write_image(OIIO::TypeDesc::UINT8, rows.data()))
+            throw InputError(path.string(), with_detail("write failed", out->geterror()));
+    }
+    if (!out->close()) throw InputError(path.string(), with_detail("write failed", out->geterror()));
 }
 
 void write_png8(const fs::path& path, const Image8& img) {

@@ -203,7 +203,7 @@ RenderPlan make_render_plan(const Scene& scene, const RenderOptions& o, const st
         p.passes.emplace_back(fmt::format("post-process: {} on the finished image", aa.method));
         p.buffers.push_back(fmt::format("post-process output RGBA32F {}x{}", o.width, o.height));
     }
-    const DepthNeed need = scene_depth_need(scene);
+    const DepthNeed need = o.depth_unavailable.empty() ? scene_depth_need(scene) : DepthNeed{false, o.depth_unavailable};
     p.depth = need.needed;
     if (p.depth) {
         p.passes[0] += ", depth test LESS (window depth, Lab 5)";

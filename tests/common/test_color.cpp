@@ -154,3 +154,45 @@ TEST_CASE("common.color.image.empty", "[common][extreme]") {
     CHECK(z.empty());
     CHECK(z.height() == 5);
 }
+
+// linear_to_srgb8_fast (write_png's encoder) is linear_to_srgb8 without the pow:
+// the same code for every float. Checked here where codes change (every step,
+// and 64 floats either side of it), at the ends, and at 200,000 floats spread
+// over [0, 1]; an exhaustive run over all 1,065,353,217 floats of [0, 1] also
+// found no difference (issue 20's notes). (__builtin_memcpy: no header needed.)
+TEST_CASE("common.color.srgb8_fast.same_codes", "[common]") {
+    auto bits = [](float f) {
+        std::uint32_t b;
+        __builtin_memcpy(&b, &f, sizeof b);
+        return b;
+    };
+    auto of_bits = [](std::uint32_t b) {
+        float f;
+        __builtin_memcpy(&f, &b, sizeof f);
+        return f;
+    };
+    long long checked = 0, differ = 0;
+    auto same = [&](float x) {
+        ++checked;
+        differ += linear_to_srgb8(x) != linear_to_srgb8_fast(x);
+    };
+    // Every step: the first float of each code, found independently by scanning upward in ulps from the
+    // inverse of the curve (ref_decode of the code's lower edge) is within a few ulps of a change.
+    int steps = 0;
+    for (int k = 1; k <= 255; ++k) {
+        float x = static_cast<float>(k == 1 ? 0.5 / 255.0 / 12.92 : ref_decode((k - 0.5) / 255.0));
+        std::uint32_t b = bits(x);
+        while (b > 0 && linear_to_srgb8(of_bits(b)) >= k) --b;  // down to the last float of code k - 1
+        while (linear_to_srgb8(of_bits(b)) < k) ++b;              // up to the first of code k
+        steps += linear_to_srgb8(of_bits(b)) == k && linear_to_srgb8(of_bits(b - 1)) == k - 1;
+        for (std::uint32_t d = b - 64; d <= b + 64; ++d) same(of_bits(d));
+    }
+    CHECK(steps == 255);
+    for (const float x : {0.0f, -0.0f, -1.0f, 1.0f, 0.99999994f, 1e-45f, 1e-30f, 2.0f, 1e30f,
+                          std::numeric_limits<float>::infinity(), -std::numeric_limits<float>::infinity(),
+                          std::numeric_limits<float>::quiet_NaN()})
+        same(x);
+    for (int i = 0; i <= 200000; ++i) same(static_cast<float>(i) / 200000.0f);
+    CAPTURE(checked);
+    CHECK(differ == 0);
+}

@@ -394,3 +394,58 @@ TEST_CASE("common.image_io.extreme.one_pixel_and_non_finite", "[common][extreme]
     CHECK(back.at(0, 0, 1) == inf);
     CHECK(back.at(0, 0, 2) == -inf);
 }
+
+// encode_png is write_png into memory: the same bytes with the default settings;
+// a quick compression level gives other bytes but, read back (OpenCV, an
+// independent PNG reader), the same pixels.
+TEST_CASE("common.image_io.encode_png.same_as_write_png", "[common]") {
+    ImageF img(37, 23, 4);
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x)
+            for (int c = 0; c < 4; ++c) img.at(x, y, c) = c == 3 ? 1.0f : static_cast<float>((x * 7 + y * 13 + c * 29) % 97) / 96.0f;
+    const fs::path path = image_scratch("encode.png");
+    write_png(path, img);
+    std::ifstream f(path, std::ios::binary);
+    const std::vector<unsigned char> file((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    CHECK(encode_png(img) == file);
+    for (const int level : {0, 1, 9}) {
+        const std::vector<unsigned char> quick = encode_png(img, PngOptions{8, Encoding::srgb, level});
+        const cv::Mat a = cv::imdecode(cv::Mat(1, static_cast<int>(quick.size()), CV_8U, const_cast<unsigned char*>(quick.data())),
+                                       cv::IMREAD_UNCHANGED);
+        const cv::Mat b = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+        REQUIRE(a.size() == b.size());
+        REQUIRE(a.type() == b.type());
+        CAPTURE(level);
+        CHECK(cv::norm(a, b, cv::NORM_INF) == 0.0);
+    }
+    CHECK_THROWS_AS(encode_png(ImageF(0, 0, 4)), InputError);
+}
+
+// write_gif: an animated GIF, one image per frame (OpenCV reads the first; the file has one
+// graphic control block per frame), and bad frame lists are InputErrors naming the file.
+TEST_CASE("common.image_io.write_gif", "[common]") {
+    std::vector<Image8> frames;
+    for (int k = 0; k < 3; ++k) {
+        Image8 f(16, 8, 4);
+        for (int y = 0; y < 8; ++y)
+            for (int x = 0; x < 16; ++x) {
+                f.at(x, y, 0) = static_cast<std::uint8_t>(80 * k);
+                f.at(x, y, 1) = static_cast<std::uint8_t>(16 * x);
+                f.at(x, y, 2) = static_cast<std::uint8_t>(30 * y);
+                f.at(x, y, 3) = 255;
+            }
+        frames.push_back(f);
+    }
+    const fs::path path = image_scratch("anim.gif");
+    write_gif(path, frames, 10);
+    std::ifstream f(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    CHECK(bytes.rfind("GIF89a", 0) == 0);
+    std::size_t gce = 0;
+    for (std::size_t p = bytes.find("\x21\xf9\x04"); p != std::string::npos; p = bytes.find("\x21\xf9\x04", p + 1)) ++gce;
+    CHECK(gce == 3);
+    CHECK_THROWS_WITH(write_gif(path, {}, 10), Catch::Contains("anim.gif") && Catch::Contains("no frames"));
+    CHECK_THROWS_WITH(write_gif(path, frames, 0), Catch::Contains("frames per second"));
+    frames[1] = Image8(8, 8, 4);
+    CHECK_THROWS_WITH(write_gif(path, frames, 10), Catch::Contains("differ in size"));
+}

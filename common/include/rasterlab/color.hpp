@@ -30,6 +30,13 @@ float srgb16_to_linear(std::uint16_t code);
 // Linear float -> sRGB code (clamped, rounded to nearest; NaN -> 0).
 std::uint8_t linear_to_srgb8(float linear);
 std::uint16_t linear_to_srgb16(float linear);
+// linear_to_srgb8 without a pow per value, for whole pictures (write_png):
+// the 255 floats at which each code begins, found once by bisection on
+// linear_to_srgb8 itself (monotonic), and the code at the start of each of 2048
+// buckets of the float's top bits; a value takes its bucket's code and steps
+// over the few starts between. The same code as linear_to_srgb8 for every float
+// (tested at every step; checked once over all floats in [0, 1]).
+std::uint8_t linear_to_srgb8_fast(float linear);
 
 // Plain quantisation without a curve (data images, alpha): code = round(clamp(v) * max).
 std::uint8_t to_unorm8(float v);

@@ -13,6 +13,7 @@
 //    supported), a missing output directory, a failed write. Directories are not
 //    created on write: a missing one is reported.
 #include <filesystem>
+#include <vector>
 
 #include "rasterlab/image.hpp"
 
@@ -26,6 +27,8 @@ enum class Encoding {
 struct PngOptions {
     int bits = 8;                    // 8 or 16
     Encoding enc = Encoding::srgb;   // linear: clamp to [0, 1], no curve
+    int compression = -1;            // 0..9: that zlib level and no row filter (quick); -1: OpenImageIO's defaults.
+                                     // The same pixels either way; only -1 gives write_png's usual bytes.
 };
 
 // Any format OpenImageIO reads (PNG, JPEG, EXR, HDR, ...), to linear float.
@@ -36,6 +39,10 @@ ImageF read_image(const std::filesystem::path& path, Encoding enc = Encoding::sr
 Image8 read_image8(const std::filesystem::path& path);
 
 void write_png(const std::filesystem::path& path, const ImageF& img, const PngOptions& opt = {});
+// The bytes write_png would write (the same encoder and settings), in memory.
+std::vector<unsigned char> encode_png(const ImageF& img, const PngOptions& opt = {});
+// An animated GIF (looping forever) of 8-bit sRGB frames of one size, 1..100 frames per second.
+void write_gif(const std::filesystem::path& path, const std::vector<Image8>& frames, int frames_per_second);
 void write_png8(const std::filesystem::path& path, const Image8& img);
 // Full 32-bit float channels (never half), lossless compression: bit-exact round trip.
 void write_exr(const std::filesystem::path& path, const ImageF& img);

@@ -116,6 +116,9 @@ struct RenderOptions {
     std::string cull_reason;  // why this cull mode, when the program chose it (empty: the option)
     AntialiasingOptions aa;
     ShadingPlan shading;
+    // Non-empty: no depth buffer, for this reason (rasterlab_view's fallback when
+    // Lab 5's z-buffer is unfinished), whatever scene_depth_need says.
+    std::string depth_unavailable;
 };
 
 // Decided from the scene and the options before any work is done: what runs,
