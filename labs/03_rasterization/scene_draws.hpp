@@ -41,6 +41,23 @@ inline void walk(const Scene& s, int node, const glm::mat4& parent, std::vector<
     for (int c : n.children) walk(s, c, world, meshes, cameras);
 }
 
+// One DrawCall per primitive of every placed mesh, in the walk's order.
+inline void add_draws(const Scene& scene, const std::vector<Instance>& meshes, const glm::mat4& view,
+                      const glm::mat4& proj, SceneView& out) {
+    for (const auto& m : meshes) {
+        const glm::dmat4 mvp = glm::dmat4(proj) * glm::dmat4(view) * glm::dmat4(m.world);
+        for (const Primitive& p : scene.meshes[static_cast<std::size_t>(m.mesh)].primitives) {
+            DrawCall d;
+            d.positions = p.positions;
+            d.indices = p.indices;
+            d.mvp = mvp;
+            d.color = p.material >= 0 ? scene.materials[static_cast<std::size_t>(p.material)].base_color_factor
+                                      : glm::vec4(1.0f);
+            out.draws.push_back(d);
+        }
+    }
+}
+
 }  // namespace detail
 
 // camera: index into scene.cameras, or -1 for the first camera met in the node
@@ -111,18 +128,31 @@ inline SceneView flatten_scene(const Scene& scene, int width, int height, int ca
                                  "(centre {:.3g} {:.3g} {:.3g}, radius {:.3g}), fovY 45 deg",
                                  centre.x, centre.y, centre.z, radius);
     }
-    for (const auto& m : meshes) {
-        const glm::dmat4 mvp = glm::dmat4(proj) * glm::dmat4(view) * glm::dmat4(m.world);
-        for (const Primitive& p : scene.meshes[static_cast<std::size_t>(m.mesh)].primitives) {
-            DrawCall d;
-            d.positions = p.positions;
-            d.indices = p.indices;
-            d.mvp = mvp;
-            d.color = p.material >= 0 ? scene.materials[static_cast<std::size_t>(p.material)].base_color_factor
-                                      : glm::vec4(1.0f);
-            out.draws.push_back(d);
-        }
-    }
+    detail::add_draws(scene, meshes, view, proj, out);
+    return out;
+}
+
+// An explicit camera (rasterlab_render --eye/--target/...; rasterlab_view's
+// orbit): a perspective camera at `eye` looking at `target`, `up` the up
+// direction, vertical field of view fovy (radians), near and far plane
+// distances 0 < znear < zfar. The matrices are Lab 2's (view_matrix, m_clip).
+struct LookAt {
+    glm::vec3 eye{0.0f, 0.0f, 1.0f}, target{0.0f}, up{0.0f, 1.0f, 0.0f};
+    float fovy = 0.7853981634f;
+    float znear = 0.1f, zfar = 100.0f;
+};
+
+// The scene's draws seen by an explicit camera; `camera` describes it (for --explain).
+inline SceneView flatten_scene(const Scene& scene, int width, int height, const LookAt& cam, std::string camera) {
+    std::vector<detail::Instance> meshes;
+    std::vector<std::pair<int, glm::mat4>> cams;
+    for (int r : scene.roots) detail::walk(scene, r, glm::mat4(1.0f), meshes, cams);
+    const float aspect = static_cast<float>(width) / static_cast<float>(height);
+    const glm::mat4 view = lab2::view_matrix(cam.eye, cam.target - cam.eye, cam.up);
+    const glm::mat4 proj = lab2::m_clip(cam.fovy, aspect, -cam.znear, -cam.zfar);
+    SceneView out;
+    out.camera = std::move(camera);
+    detail::add_draws(scene, meshes, view, proj, out);
     return out;
 }
 

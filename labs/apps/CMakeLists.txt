@@ -195,6 +195,28 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
     EXPECT "HDR to display: reinhard" "${finite}")
   rasterlab_render_check(output_bad_extension CODE 2 ARGS --scene benchmark -o "${out}/x.jpg"
     EXPECT "^rasterlab_render: -o: .*x.jpg. must end in .png or .exr")
+  # An explicit camera (--eye, --target, ...: what ./lab view reports); near and far fitted when not given;
+  # bad cameras are bad options (exit 2, one line naming the option).
+  rasterlab_render_check(look_at ARGS --scene benchmark ${small} --eye 0,3,8 --target 0,0.5,0 --up 0,1,0 --fov 40 --near 0.5 --far 50
+                         -o "${out}/look_at.png"
+    EXPECT "camera +explicit: --eye 0,3,8 --target 0,0.5,0 --up 0,1,0 --fov 40 --near 0.5 --far 50 \\(perspective, viewport aspect 1.7778\\)$"
+           "eye \\(-?0, 3, 8\\)" "${finite}")
+  rasterlab_render_check(look_at_fitted ARGS --scene benchmark ${small} --eye 0,3,8 --target 0,0,0 -o "${out}/look_at_fitted.png"
+    EXPECT "camera +explicit: --eye 0,3,8 --target 0,0,0 \\(perspective.*near 0.0141774 and far 29.5124 fitted to the scene.s bounds" "${finite}")
+  foreach(bad "eye_only;--eye;1,2,3;--eye: needs --target too"
+              "same_point;--eye;1,2,3;--target;1,2,3;--target: .1,2,3. is the same point as --eye"
+              "up_parallel;--eye;0,5,0;--target;0,0,0;--up: .0,1,0 \\(the default\\). is parallel to the view direction"
+              "fov;--eye;0,3,8;--target;0,0,0;--fov;180;--fov: .180. is not a vertical field of view"
+              "near_only;--eye;0,3,8;--target;0,0,0;--near;1;--near: needs --far too"
+              "far_first;--eye;0,3,8;--target;0,0,0;--near;5;--far;2;--far: 2 is not beyond --near 5"
+              "with_camera;--camera;0;--eye;0,3,8;--target;0,0,0;--camera: not with --eye and --target"
+              "fov_alone;--fov;45;--fov: only with --eye and --target"
+              "not_a_point;--eye;0,3;--target;0,0,0;--eye: .0,3. is not X,Y,Z")
+    list(POP_FRONT bad name)
+    list(POP_BACK bad expect)
+    rasterlab_render_check(look_at_bad_${name} CODE 2 ARGS --scene benchmark ${bad} -o "${out}/x.png"
+      EXPECT "^rasterlab_render: ${expect}")
+  endforeach()
   # MSAA with lighting and textures: shaded once per pixel, depth per sample.
   rasterlab_render_check(msaa_lit ARGS --scene benchmark ${small} --aa msaa4 -o "${out}/bench_msaa_lit.png"
     EXPECT "shaded once per pixel \\(msaa4\\)" "depth float32 96x54x4 \\(one per sample\\)" "${phong_attr}" "${finite}")

@@ -32,6 +32,12 @@
 //   --width W, --height H   image size (default 1920x1080, 1..16384)
 //   --camera N          the file's camera N (default: the first placed camera,
 //                       or a default view of the scene's bounds)
+//   --eye X,Y,Z --target X,Y,Z [--up X,Y,Z --fov DEG --near N --far F]
+//                       an explicit perspective camera at eye looking at target
+//                       (up default 0,1,0; vertical field of view default 45
+//                       degrees; near and far plane distances, both or neither:
+//                       default fitted to the scene's bounds). rasterlab_view
+//                       reports its orbit camera with these options.
 //   --threads N         worker threads (default: one per hardware thread)
 //   --cull back|none    back-face culling (default: back, or none when a drawn
 //                       material is double-sided; counter-clockwise = front)
@@ -72,6 +78,7 @@
 #include "03_rasterization/scene_draws.hpp"
 #include "04_antialiasing/methods.hpp"
 #include "05_visibility/render_scene.hpp"
+#include "apps/render_args.hpp"
 #include "apps/scene_render.hpp"
 #include "apps/scene_shading.hpp"
 #include "rasterlab/error.hpp"
@@ -86,129 +93,9 @@ namespace {
 
 using namespace rasterlab;
 
-struct Args {
-    std::string scene;  // a path, or "benchmark" with --scene
-    bool procedural = false;
-    std::string output;
-    bool exr = false, linear = false, cull_given = false;
-    RenderOptions options;
-    lab4::Method method = lab4::find_method("none");
-    apps::ShadingOptions shading;
-    apps::ShadowOptions shadows;
-    std::string env;
-    glm::vec4 background{0.05f, 0.06f, 0.08f, 1.0f};  // linear
-    bool explain = false, stats = false;
-};
-
-// --background R,G,B: three finite numbers in [0, 1] (linear).
-glm::vec4 parse_background(std::string_view text) {
-    glm::vec4 c(1.0f);
-    std::size_t start = 0;
-    for (int k = 0; k < 3; ++k) {
-        const std::size_t comma = k < 2 ? text.find(',', start) : text.size();
-        if (comma == std::string_view::npos) break;
-        const std::string part(text.substr(start, comma - start));
-        char* end = nullptr;
-        const double v = std::strtod(part.c_str(), &end);
-        if (part.empty() || end != part.c_str() + part.size() || !(v >= 0.0 && v <= 1.0)) break;
-        c[k] = static_cast<float>(v);
-        start = comma + 1;
-        if (k == 2) return c;
-    }
-    throw OptionError{fmt::format("--background: '{}' is not R,G,B with each in [0, 1] (linear)", text)};
-}
-
-std::string lower(std::string_view s) {
-    std::string r(s);
-    for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return r;
-}
-
-Args parse(int argc, char** argv) {
-    Args a;
-    for (int i = 1; i < argc; ++i) {
-        const std::string_view arg = argv[i];
-        auto value = [&]() -> std::string_view {
-            if (i + 1 >= argc) throw OptionError{fmt::format("{}: needs a value", arg)};
-            return argv[++i];
-        };
-        // A lab's table lookup (InputError naming the option) as a bad option.
-        auto lookup = [](auto&& find) {
-            try {
-                return find();
-            } catch (const InputError& e) {
-                throw OptionError{e.what()};
-            }
-        };
-        if (arg == "-o" || arg == "--output") a.output = value();
-        else if (arg == "--width") a.options.width = parse_int_option(arg, value(), 1, 16384);
-        else if (arg == "--height") a.options.height = parse_int_option(arg, value(), 1, 16384);
-        else if (arg == "--camera") a.options.camera = parse_int_option(arg, value(), 0, 1 << 20);
-        else if (arg == "--threads") a.options.threads = parse_int_option(arg, value(), 1, 256);
-        else if (arg == "--cull") {
-            const std::string_view v = value();
-            if (v == "back") a.options.cull = CullMode::back;
-            else if (v == "none") a.options.cull = CullMode::none;
-            else throw OptionError{fmt::format("--cull: '{}' is not one of back, none", v)};
-            a.cull_given = true;
-        } else if (arg == "--aa") {
-            const std::string_view v = value();
-            a.method = lookup([&] { return lab4::find_method(v, "--aa"); });
-        } else if (arg == "--filter") {
-            const std::string_view v = value();
-            a.shading.filter = lookup([&] { return &lab7::find_filter(v, "--filter"); });
-        } else if (arg == "--shading") {
-            const std::string_view v = value();
-            if (v == "phong") a.shading.lighting = apps::Lighting::phong;
-            else if (v == "gouraud") a.shading.lighting = apps::Lighting::gouraud;
-            else if (v == "flat") a.shading.lighting = apps::Lighting::flat;
-            else if (v == "unlit") a.shading.lighting = apps::Lighting::unlit;
-            else throw OptionError{fmt::format("--shading: '{}' is not one of phong, gouraud, flat, unlit", v)};
-        } else if (arg == "--tone-map" || arg == "--tonemap") {
-            const std::string_view v = value();
-            if (v == "clamp") a.shading.tone = lab6::ToneMap::clamp;
-            else if (v == "reinhard") a.shading.tone = lab6::ToneMap::reinhard;
-            else throw OptionError{fmt::format("{}: '{}' is not one of clamp, reinhard", arg, v)};
-        } else if (arg == "--shadows") {
-            const std::string_view v = value();
-            lookup([&] {
-                apps::parse_shadows(v, a.shadows);
-                return 0;
-            });
-        } else if (arg == "--shadow-res")
-            a.shadows.resolution = parse_int_option(arg, value(), 1, apps::kMaxShadowResolution);
-        else if (arg == "--linear" || arg == "--linear-output") a.linear = true;
-        else if (arg == "--background") a.background = parse_background(value());
-        else if (arg == "--env") {
-            a.env = value();
-            if (a.env.empty()) throw OptionError{"--env: needs a file (lat-long EXR/HDR/PNG) or a directory (six cube faces)"};
-        }
-        else if (arg == "--scene") {
-            const std::string_view v = value();
-            if (v != "benchmark") throw OptionError{fmt::format("--scene: '{}' is not a procedural scene (known: benchmark)", v)};
-            if (!a.scene.empty()) throw OptionError{"--scene: a scene file was given too"};
-            a.scene = v;
-            a.procedural = true;
-        } else if (arg == "--explain") a.explain = true;
-        else if (arg == "--stats") a.stats = true;
-        else if (arg == "-h" || arg == "--help") throw OptionError{""};
-        else if (!arg.empty() && arg[0] == '-') throw OptionError{fmt::format("{}: unknown option", arg)};
-        else {
-            if (!a.scene.empty()) throw OptionError{fmt::format("{}: only one scene may be given (already: {})", arg, a.scene)};
-            a.scene = arg;
-        }
-    }
-    if (a.scene.empty()) throw OptionError{"SCENE: no scene given (a .gltf/.glb file or --scene benchmark)"};
-    if (a.output.empty()) throw OptionError{"-o: no output file given"};
-    const std::string ext = lower(std::filesystem::path(a.output).extension().string());
-    if (ext != ".png" && ext != ".exr")
-        throw OptionError{fmt::format("-o: '{}' must end in .png or .exr", a.output)};
-    a.exr = ext == ".exr";
-    return a;
-}
-
 constexpr const char* kUsage =
     "usage: rasterlab_render SCENE.gltf|--scene benchmark -o OUT.png|OUT.exr [--width W --height H --camera N\n"
+    "                        --eye X,Y,Z --target X,Y,Z --up X,Y,Z --fov DEG --near N --far F\n"
     "                        --threads N --cull back|none --aa METHOD --shading MODE --filter NAME\n"
     "                        --shadows none|hard|pcf1|pcf3|pcf5|pcf7 --shadow-res N\n"
     "                        --tone-map clamp|reinhard --linear --background R,G,B --env FILE|DIR\n"
@@ -221,9 +108,9 @@ constexpr const char* kUsage =
 }  // namespace
 
 int main(int argc, char** argv) {
-    Args args;
+    apps::RenderArgs args;
     try {
-        args = parse(argc, argv);
+        args = apps::parse_render_args(argc, argv);
     } catch (const OptionError& e) {
         if (e.message.empty()) {
             std::fputs(kUsage, stdout);
@@ -247,15 +134,7 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "rasterlab_render: %s: warning: not supported, ignored (the rest is drawn): %s\n",
                          args.procedural ? "--scene benchmark" : args.scene.c_str(), list.c_str());
         }
-        apps::RenderRequest rq;
-        rq.options = args.options;
-        apps::set_method(rq, args.method);
-        rq.shading = args.shading;
-        rq.shadows = args.shadows;
-        rq.env = args.env;
-        rq.background = args.background;
-        rq.cull_given = args.cull_given;
-        rq.scene_name = args.procedural ? "--scene benchmark" : args.scene;
+        apps::RenderRequest rq = apps::make_request(args, args.procedural ? "--scene benchmark" : args.scene);
         rq.write_pass = args.exr ? "write: OpenEXR float32, linear"
                                  : (args.linear ? "write: PNG 8-bit, linear (clamped to [0, 1], no sRGB curve; --linear)"
                                                 : "write: PNG 8-bit, sRGB-encoded");
@@ -263,7 +142,7 @@ int main(int argc, char** argv) {
         try {
             result = apps::render_scene(scene, rq, std::move(load_report));
         } catch (const InputError& e) {
-            if (e.where() == "--camera") {
+            if (e.where() == "--camera" || e.where() == "--eye") {
                 std::fprintf(stderr, "rasterlab_render: %s\n", e.what());
                 return 2;
             }

@@ -20,7 +20,10 @@
 //   "uv interpolations (fragments)", "fragments lit (lighting evaluated)",
 //   "fragments unlit (base colour only)" (the last three: textured scenes, where
 //   SceneShader runs; 0 otherwise), "non-finite values in the picture".
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -50,6 +53,10 @@ struct RenderRequest {
     bool cull_given = false;       // --cull given: a double-sided material does not turn culling off
     std::string scene_name;        // for error messages ("FILE: reason")
     std::string write_pass;        // the plan's last pass (how the picture is written); "" = none
+    // An explicit camera (--eye, --target, ...; rasterlab_view's orbit) instead of
+    // options.camera; znear = zfar = 0: fitted to the scene's bounds (fit_near_far).
+    std::optional<lab3::LookAt> look_at;
+    std::string look_at_text;      // its options as given, for the plan's camera line
 };
 
 struct RenderResult {
@@ -142,40 +149,109 @@ inline void set_method(RenderRequest& rq, const lab4::Method& m) {
     aa.frames = m.kind == lab4::MethodKind::taa ? m.frames : 1;
 }
 
-// Renders `scene` (kept alive by the caller). A bad --camera is an InputError
-// whose where() is "--camera"; other scene problems name rq.scene_name.
-// `report`: what ran before (e.g. the load stage), continued in the result.
-inline RenderResult render_scene(const Scene& scene, RenderRequest rq, RunReport report_so_far = {}) {
-    RenderResult out;
-    out.report = std::move(report_so_far);
-    RunReport& report = out.report;
-    lab3::SceneView view = lab3::flatten_scene(scene, rq.options.width, rq.options.height, rq.options.camera);
+// The bounding sphere of every placed vertex in world space (through common's
+// node matrices); radius 0 for a scene without vertices.
+inline void world_bounds(const Scene& scene, glm::vec3& centre, float& radius) {
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+    struct Walk {
+        const Scene& s;
+        glm::vec3 &lo, &hi;
+        void operator()(int node, const glm::mat4& parent) const {
+            const Node& n = s.nodes[static_cast<std::size_t>(node)];
+            const glm::mat4 world = parent * node_local_matrix_glm(n);
+            if (n.mesh >= 0)
+                for (const Primitive& p : s.meshes[static_cast<std::size_t>(n.mesh)].primitives)
+                    for (const glm::vec3& v : p.positions) {
+                        const glm::vec3 q(world * glm::vec4(v, 1.0f));
+                        lo = glm::min(lo, q), hi = glm::max(hi, q);
+                    }
+            for (int c : n.children) (*this)(c, world);
+        }
+    };
+    const Walk walk{scene, lo, hi};
+    for (int r : scene.roots) walk(r, glm::mat4(1.0f));
+    centre = glm::vec3(0.0f);
+    radius = 0.0f;
+    if (lo.x <= hi.x) centre = 0.5f * (lo + hi), radius = 0.5f * glm::length(hi - lo);
+}
+
+// Near and far planes for a camera at `eye` that see the whole bounding sphere
+// (centre, radius): the margins of lab3::flatten_scene's default framing,
+//   near = max(d - 1.5 r, 0.001 d),  far = d + 1.5 r,  d = |eye - centre|
+// (rasterlab_view's page computes the same for its orbit camera).
+inline void fit_near_far(const glm::vec3& eye, const glm::vec3& centre, float radius, float& znear, float& zfar) {
+    const float r = std::max(radius, 1e-6f);
+    const float d = glm::length(eye - centre);
+    znear = std::max(d - 1.5f * r, 1e-3f * std::max(d, r));
+    zfar = d + 1.5f * r;
+}
+
+// Everything a frame needs before its main pass: render_scene's first half
+// (rasterlab_view's debug views draw the same prepared frame with their own
+// shaders). Keep the Scene alive; do not copy (shadow maps and textures are
+// pointed to).
+struct PreparedFrame {
+    RenderRequest rq;      // as used: culling turned off for double-sided materials, background under --env
+    lab3::SceneView view;  // the draws kept by the view-frustum culling
+    SceneShading shading;
+    SceneShadows shadows;
+    lab7::EnvironmentMap env;
+    glm::dmat4 vp{1.0};    // the camera's projection · view
+    RenderPlan plan;
+    const lab7::EnvironmentMap* env_or_null() const { return rq.env.empty() ? nullptr : &env; }
+};
+
+// The camera index build_scene_shading gets for an explicit camera: no file camera.
+inline constexpr int kExplicitCamera = -2;
+
+// Prepares `scene` (kept alive by the caller) for rq; stages and counters go to
+// `report`. A bad --camera is an InputError whose where() is "--camera"; other
+// scene problems name rq.scene_name.
+inline void prepare_frame(const Scene& scene, RenderRequest rq, RunReport& report, PreparedFrame& out) {
+    int camera = rq.options.camera;
+    if (rq.look_at) {  // an explicit camera (--eye, --target, ...)
+        lab3::LookAt c = *rq.look_at;
+        const float aspect = static_cast<float>(rq.options.width) / static_cast<float>(rq.options.height);
+        std::string how = fmt::format("explicit: {} (perspective, viewport aspect {:.4f})", rq.look_at_text, aspect);
+        if (!(c.znear > 0.0f)) {
+            glm::vec3 centre;
+            float radius;
+            world_bounds(scene, centre, radius);
+            fit_near_far(c.eye, centre, radius, c.znear, c.zfar);
+            how += fmt::format(", near {:.6g} and far {:.6g} fitted to the scene's bounds", c.znear, c.zfar);
+        }
+        out.view = lab3::flatten_scene(scene, rq.options.width, rq.options.height, c, how);
+        camera = kExplicitCamera;
+    } else {
+        out.view = lab3::flatten_scene(scene, rq.options.width, rq.options.height, rq.options.camera);
+    }
+    lab3::SceneView& view = out.view;
     for (lab3::DrawCall& d : view.draws) d.color.a = 1.0f;  // drawn opaque (no blending)
     long long submitted = 0;
     for (const lab3::DrawCall& d : view.draws) submitted += static_cast<long long>(d.indices.size() / 3);
     report.add_count("triangles submitted", submitted);
 
     const std::vector<char> visible = visible_draws(view.draws);
-    lab7::EnvironmentMap env;
+    lab7::EnvironmentMap& env = out.env;
     if (!rq.env.empty()) {
         ScopedStage stage(report, "load environment map");
         env = lab7::load_environment_map(rq.env);  // InputError naming the file
     }
-    SceneShading shading;
+    SceneShading& shading = out.shading;
     {
         ScopedStage stage(report, "vertex processing + textures");
         try {
             ShadingOptions so = rq.shading;
             so.environment = !rq.env.empty();
-            shading = build_scene_shading(scene, view, rq.options.camera, so, &visible);
+            shading = build_scene_shading(scene, view, camera, so, &visible);
         } catch (const InputError& e) {  // e.g. a bad light: name the file too
             throw InputError(rq.scene_name, e.what());
         }
     }
     // The camera's projection · view (for the environment's view rays), from the first draw.
-    const glm::dmat4 vp = view.draws.empty() || shading.instances.empty()
-                              ? glm::dmat4(1.0)
-                              : view.draws[0].mvp * glm::inverse(glm::dmat4(shading.instances[0].world));
+    out.vp = view.draws.empty() || shading.instances.empty()
+                 ? glm::dmat4(1.0)
+                 : view.draws[0].mvp * glm::inverse(glm::dmat4(shading.instances[0].world));
     {  // the culled draws go (build_scene_shading dropped their shading the same way)
         std::size_t j = 0;
         for (std::size_t i = 0; i < view.draws.size(); ++i)
@@ -189,9 +265,8 @@ inline RenderResult render_scene(const Scene& scene, RenderRequest rq, RunReport
         rq.options.cull = CullMode::none;
         rq.options.cull_reason = "a drawn material is double-sided; --cull back overrides";
     }
-    const SceneShadows shadows =
-        build_scene_shadows(shading, rq.shadows, rq.shading.lighting, rq.options.cull, rq.options.threads,
-                            shading.any_lit && !scene_depth_need(scene).needed, shading.plan, report);
+    out.shadows = build_scene_shadows(shading, rq.shadows, rq.shading.lighting, rq.options.cull, rq.options.threads,
+                                      shading.any_lit && !scene_depth_need(scene).needed, shading.plan, report);
     if (!rq.env.empty()) {
         const bool cube = env.kind == lab7::EnvironmentMap::Kind::cube;
         shading.plan.passes.insert(shading.plan.passes.begin(),
@@ -210,19 +285,36 @@ inline RenderResult render_scene(const Scene& scene, RenderRequest rq, RunReport
     if (!rq.write_pass.empty()) rq.options.shading.passes.push_back(rq.write_pass);
     out.plan = make_render_plan(scene, rq.options, view.camera);
     record_left_out(out.plan, report);
+    out.rq = std::move(rq);
+}
 
-    out.image = detail::render_shaded(out.plan, rq, view.draws, report, shading, shadows, rq.env.empty() ? nullptr : &env);
+// After the main pass: the environment under the picture, the last counters.
+inline void finish_frame(const PreparedFrame& f, ImageF& image, RunReport& report) {
     long long env_lookups = 0;
-    if (!rq.env.empty()) {
+    if (!f.rq.env.empty()) {
         ScopedStage stage(report, "background: environment map");
-        env_lookups = composite_environment(out.image, env, vp, rq.shading.tone);
+        env_lookups = composite_environment(image, f.env, f.vp, f.rq.shading.tone);
     }
     report.add_count("environment lookups (pixels)", env_lookups);
     report.add_count("triangles reaching setup",
                      report.count("triangles in") - report.count("triangles outside the view volume"));
     long long bad = 0;
-    for (std::size_t i = 0; i < out.image.size(); ++i) bad += !std::isfinite(out.image.data()[i]);
+    for (std::size_t i = 0; i < image.size(); ++i) bad += !std::isfinite(image.data()[i]);
     report.add_count("non-finite values in the picture", bad);
+}
+
+// Renders `scene` (kept alive by the caller). A bad --camera is an InputError
+// whose where() is "--camera"; other scene problems name rq.scene_name.
+// `report`: what ran before (e.g. the load stage), continued in the result.
+inline RenderResult render_scene(const Scene& scene, RenderRequest rq, RunReport report_so_far = {}) {
+    RenderResult out;
+    out.report = std::move(report_so_far);
+    RunReport& report = out.report;
+    PreparedFrame f;
+    prepare_frame(scene, std::move(rq), report, f);
+    out.image = detail::render_shaded(f.plan, f.rq, f.view.draws, report, f.shading, f.shadows, f.env_or_null());
+    finish_frame(f, out.image, report);
+    out.plan = std::move(f.plan);
     return out;
 }
 

@@ -170,13 +170,14 @@ inline std::string mib(std::size_t bytes) { return fmt::format("{:.2f} MiB", sta
 }  // namespace detail
 
 // The eye and gaze of the camera lab3::flatten_scene chose: a file camera's
-// node (glTF: it looks down −Z), or else the default framing, recovered from
+// node (glTF: it looks down −Z; camera −1 = the first placed one), or else (no
+// file camera, or an explicit one: camera kExplicitCamera = −2) recovered from
 // the projection: the eye is the point that perspective maps to x = y = w = 0.
 inline CameraPose camera_pose(const std::vector<detail::Placed>& cams, int camera,
                               const std::vector<lab3::DrawCall>& draws, const glm::mat4& world0) {
     CameraPose pose;
     for (const detail::Placed& c : cams)
-        if (camera < 0 || c.index == camera) {
+        if (camera == -1 || c.index == camera) {
             pose.eye = glm::vec3(c.world[3]);
             const glm::vec3 g = -glm::vec3(c.world[2]);
             pose.gaze = glm::length(g) > 0.0f ? glm::normalize(g) : glm::vec3(0, 0, -1);
