@@ -11,7 +11,8 @@
 // with Lab 5's z-buffer (one depth per sample for SSAA/MSAA; MSAA shades once
 // per pixel); without one none is allocated ("depth buffer allocations" 0).
 //
-// Shading: Blinn-Phong from each glTF material (lab6::material_from_gltf), lit
+// Shading: Blinn-Phong from each glTF material (lab6::material_from_gltf, with
+// metals given a diffuse share so that their form shows: apps::render_material), lit
 // by the KHR_lights_punctual lights the node tree places, or, when it places
 // none, a headlight (directional, 1 lux along the gaze); ambient 0.1 always.
 // KHR_materials_unlit materials are drawn with their base colour. Base-colour

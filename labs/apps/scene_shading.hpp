@@ -17,7 +17,8 @@
 //                          FlatShader (rasterlab_render picks).
 //
 // Textured AND lit: glTF's base colour is factor × texel, and Lab 6 maps the
-// base colour to Blinn-Phong coefficients (material_from_gltf). That mapping
+// base colour to Blinn-Phong coefficients (material_from_gltf; the renderer's
+// render_material below adjusts metals and stays affine). That mapping
 // is affine in the base colour per channel (k_d = base·(1−m), k_a = k_d,
 // k_s = 0.04·(1−m) + base·m), so with m0 = the material of base 0 and m1 =
 // the material of base = factor, the material of base = factor × t is exactly
@@ -72,6 +73,35 @@ struct ShadingOptions {
 // Lab 7's reflect_incident, tinted by its base colour (a metal's reflectance,
 // glTF's F0 = base colour): L = base ⊙ env(r) (+ emissive); no Blinn-Phong.
 inline bool is_mirror(const Material& m) { return !m.unlit && m.metallic >= 0.99f && m.roughness <= 0.01f; }
+
+// The renderer's glTF material: Lab 6's material_from_gltf (the notes'
+// Blinn-Phong terms, which Lab 6's own tasks and tests keep), with one change for
+// metals. A metal's only term there is its specular lobe (k_d = 0): at roughness
+// 1 the lobe has p = 0 and is the same on every face turned to the light, at
+// roughness 0 it has p = 10^4 and lights a few pixels, so a metal draws as a
+// cut-out of one shade (glTF's default material, metallic 1 and roughness 1,
+// which many exporters leave, is one). A glTF viewer shows the form of a metal
+// through what it reflects (an environment, a broad microfacet lobe weighted by
+// n.l); Blinn-Phong has no such term, so the renderer moves a share w of the
+// metal's reflectance from the lobe into the diffuse term:
+//     w = metallic * (1/4 + 3/4 alpha),  alpha = roughness^2 (glTF's alpha),
+//     k_d += base * w,  k_s -= base * w,  k_a = k_d,  p unchanged:
+// all of it for a fully rough metal (a lobe as broad as Lambert's), a quarter
+// for a mirror (a stand-in for the environment it would reflect). The mapping
+// stays affine in the base colour (the textured blend below relies on it), and a
+// dielectric (metallic 0, w = 0) gets exactly Lab 6's material, bit for bit.
+inline lab6::BlinnPhongMaterial render_material(const Material& m) {
+    lab6::BlinnPhongMaterial b = lab6::material_from_gltf(m);
+    const float metallic = std::min(1.0f, std::max(0.0f, m.metallic));
+    const float rough = std::min(1.0f, std::max(0.0f, m.roughness));
+    const float w = metallic * (0.25f + 0.75f * rough * rough);
+    if (!(w > 0.0f)) return b;
+    const glm::vec3 share = glm::vec3(m.base_color_factor) * w;
+    b.k_d += share;
+    b.k_s = glm::max(b.k_s - share, glm::vec3(0.0f));
+    b.k_a = b.k_d;
+    return b;
+}
 
 // What the renderer uses when a scene places no light: a headlight (a
 // directional light travelling along the camera's gaze) of kHeadlightLux, and
@@ -326,7 +356,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 u.eye = pose.eye;
                 u.ambient = glm::vec3(kAmbient);
                 u.lights = out.lights;
-                u.material = lab6::material_from_gltf(mat);
+                u.material = render_material(mat);
                 u.frequency = freq;
                 u.double_sided = mat.double_sided;
                 d.lit = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
@@ -335,7 +365,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 if (d.tex.texture) {
                     Material black = mat;
                     black.base_color_factor = glm::vec4(0.0f, 0.0f, 0.0f, mat.base_color_factor.a);
-                    d.m0 = lab6::material_from_gltf(black);
+                    d.m0 = render_material(black);
                     if (freq == lab6::ShadingFrequency::gouraud) {
                         u.material = d.m0;
                         d.lit0 = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);

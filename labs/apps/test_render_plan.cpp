@@ -16,6 +16,7 @@
 
 #include "07_textures/bump.hpp"
 #include "apps/scene_render.hpp"
+#include "rasterlab/color.hpp"
 #include "rasterlab/gltf.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/metrics.hpp"
@@ -565,4 +566,96 @@ TEST_CASE("apps.render.env_background", "[apps]") {
     CHECK(left_out_has(no_env.r.plan, "reflections of 1 mirror draw"));
     // A missing file: an InputError naming it.
     CHECK_THROWS_WITH(render_with(f, apps::Lighting::phong, "/nonexistent/sky.exr"), Catch::Contains("/nonexistent/sky.exr"));
+}
+
+namespace {
+
+// A sphere of radius 1.5 at the origin (seen by base_scene's camera) with one
+// material, no light in the file: the renderer's headlight lights it.
+Scene lit_sphere(float metallic, float roughness) {
+    Scene s = base_scene();
+    Material m;
+    m.base_color_factor = {0.8f, 0.8f, 0.8f, 1.0f};
+    m.metallic = metallic;
+    m.roughness = roughness;
+    s.materials.push_back(m);
+    s.meshes.push_back(make_uv_sphere(48, 24, 1.5f, glm::vec3(0.0f), 0));
+    Node n;
+    n.name = "sphere";
+    n.mesh = 0;
+    s.nodes.push_back(n);
+    s.roots.push_back(static_cast<int>(s.nodes.size()) - 1);
+    return s;
+}
+
+struct Spread {
+    long long covered = 0;
+    int shades = 0;      // distinct 8-bit sRGB codes (as displayed) of the red channel over the covered pixels
+    float range = 0.0f;  // max - min of the red channel (linear)
+};
+
+Spread shade_spread(const ImageF& img) {
+    Spread sp;
+    std::vector<char> seen(256, 0);
+    float lo = 1e30f, hi = -1e30f;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            const float r = img.at(x, y, 0), g = img.at(x, y, 1), b = img.at(x, y, 2);
+            if (r == 0.05f && g == 0.06f && b == 0.08f) continue;  // the background (clear colour)
+            ++sp.covered;
+            lo = std::min(lo, r), hi = std::max(hi, r);
+            seen[linear_to_srgb8(r)] = 1;
+        }
+    for (char c : seen) sp.shades += c;
+    sp.range = sp.covered ? hi - lo : 0.0f;
+    return sp;
+}
+
+}  // namespace
+
+// Issue 20, item 8: glTF's default material (metallic 1, roughness 1) through
+// Lab 6's mapping has k_d = 0 and p = 0, so every face turned to the light gets
+// one value (a cut-out); the renderer's mapping (render_material) shows the
+// form at every corner of metallic x roughness, and leaves dielectrics alone.
+TEST_CASE("apps.render.material_shows_form", "[apps]") {
+    // Lab 6's mapping at the default material: the same colour for two different normals.
+    Material def;  // base 1, metallic 1, roughness 1
+    const lab6::BlinnPhongMaterial notes = lab6::material_from_gltf(def);
+    const std::vector<lab6::PunctualLight> head{[] {
+        lab6::PunctualLight l;
+        l.type = Light::Type::directional;
+        l.direction = glm::vec3(0.0f, 0.0f, -1.0f);
+        return l;
+    }()};
+    const lab6::Color a = lab6::blinn_phong({{0, 0, 1}, {0, 0, 1}}, {0, 0, 6}, notes, head, glm::vec3(0.1f));
+    const lab6::Color b = lab6::blinn_phong({{0.8f, 0, 0.6f}, glm::normalize(glm::vec3(0.8f, 0, 0.6f))}, {0, 0, 6}, notes, head,
+                                            glm::vec3(0.1f));
+    CHECK(a == b);  // the issue's cut-out: n.l = 1 and n.l = 0.6 give the same shade
+    const lab6::BlinnPhongMaterial ours = apps::render_material(def);
+    const lab6::Color c = lab6::blinn_phong({{0, 0, 1}, {0, 0, 1}}, {0, 0, 6}, ours, head, glm::vec3(0.1f));
+    const lab6::Color d = lab6::blinn_phong({{0.8f, 0, 0.6f}, glm::normalize(glm::vec3(0.8f, 0, 0.6f))}, {0, 0, 6}, ours, head,
+                                            glm::vec3(0.1f));
+    CHECK(c.x > d.x + 0.2f);  // Lambert's n.l: 1 against 0.6 of the base colour 1
+
+    // Dielectrics keep Lab 6's material bit for bit (the benchmark's metallic 0 among them).
+    for (const float r : {0.0f, 0.3f, 1.0f}) {
+        Material m;
+        m.base_color_factor = {0.8f, 0.4f, 0.2f, 1.0f};
+        m.metallic = 0.0f;
+        m.roughness = r;
+        const lab6::BlinnPhongMaterial x = lab6::material_from_gltf(m), y = apps::render_material(m);
+        CHECK(std::memcmp(&x, &y, sizeof x) == 0);
+    }
+
+    // The spread of shades over a lit sphere at the four corners of metallic x roughness.
+    for (const float metallic : {0.0f, 1.0f})
+        for (const float roughness : {0.0f, 1.0f}) {
+            CAPTURE(metallic, roughness);
+            const Run run = render_with(round_trip(lit_sphere(metallic, roughness), "sphere"), apps::Lighting::phong);
+            const Spread sp = shade_spread(run.r.image);
+            CAPTURE(sp.covered, sp.shades, sp.range);
+            CHECK(sp.covered > 1500);   // the sphere covers about a third of the 96x72 frame
+            CHECK(sp.shades >= 40);     // a gradient from the centre to the rim, not one shade
+            CHECK(sp.range >= 0.15f);
+        }
 }
