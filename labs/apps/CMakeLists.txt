@@ -15,6 +15,35 @@ add_executable(rasterlab_bench bench.cpp)
 target_link_libraries(rasterlab_bench PRIVATE lab08 rasterlab_common)  # variant d: Lab 8 (brings lab07..lab01)
 target_compile_options(rasterlab_bench PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 
+# rasterlab_view SCENE : the live view in a browser (view/server.cpp). Two programs: the HTTP
+# server (cpp-httplib, Debian's libcpp-httplib-dev, and common; it links NO lab, so student code
+# never runs in it) and the worker that draws the frames with the labs of the build
+# (view/worker.cpp). The page (view/page.html) is compiled into the server.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(RASTERLAB_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+endif()
+if(TARGET PkgConfig::RASTERLAB_HTTPLIB)
+  file(READ "${CMAKE_CURRENT_SOURCE_DIR}/view/page.html" RASTERLAB_VIEW_PAGE)
+  configure_file(view/page.inc.in "${CMAKE_CURRENT_BINARY_DIR}/view/view_page.inc" @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/view/page.html")
+  add_executable(rasterlab_view view/server.cpp)
+  target_include_directories(rasterlab_view PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/view" "${CMAKE_SOURCE_DIR}/labs")
+  target_link_libraries(rasterlab_view PRIVATE rasterlab_common PkgConfig::RASTERLAB_HTTPLIB Threads::Threads)
+  target_compile_options(rasterlab_view PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+  # The worker's code, compiled once; linked with the build's labs (and, for the view's
+  # tests, with other variants of one lab: below).
+  add_library(rasterlab_view_frame OBJECT view/worker.cpp)
+  target_link_libraries(rasterlab_view_frame PRIVATE lab08)
+  target_compile_options(rasterlab_view_frame PRIVATE ${RASTERLAB_STRICT_WARNINGS})
+  add_executable(rasterlab_view_worker $<TARGET_OBJECTS:rasterlab_view_frame>)
+  target_link_libraries(rasterlab_view_worker PRIVATE lab08 lab07 lab06 lab05 lab04 lab03 rasterlab_common)
+  set(RASTERLAB_HAVE_VIEW ON)
+else()
+  message(STATUS "rasterlab: cpp-httplib not found (Debian: libcpp-httplib-dev; ./lab deps installs it): rasterlab_view is not built")
+  set(RASTERLAB_HAVE_VIEW OFF)
+endif()
+
 # (rasterlab_figures is defined in the top CMakeLists.txt: it links every lab.)
 
 if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
@@ -277,6 +306,60 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
                      "${model}" "${out}/assimp_${tname}.png" ${expect})
     set_tests_properties(apps.assimp.${tname} PROPERTIES LABELS apps TIMEOUT 30)
   endforeach()
+endif()
+
+# rasterlab_view's tests (label view; also apps, so not under ASan). view.cli: its command line;
+# view.http: its HTTP answers, Ctrl-C, dropped frames (no browser); view.browser: Debian's
+# headless Chromium driven through chromium-driver (./lab test installs both; the test skips,
+# exit 77, only when they are not installed). The browser test also uses two worker variants
+# (reference builds only): Lab 3, 5 or 6 = its starter code (every body throws NotImplemented), and
+# Lab 6 = the reference with a hostile ambient_term (view/test_hostile.hpp: it crashes or hangs
+# on chosen colours). Both link the worker's objects compiled once; the lab's objects given
+# here define every Lab 6 symbol, so liblab06.a (still on the link line through lab07) is not used.
+if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_VIEW)
+  set(view_out "${CMAKE_CURRENT_BINARY_DIR}/view-test")
+  add_custom_target(checks_view)  # what the view's tests run (the top CMakeLists adds it to `checks`)
+  add_dependencies(checks_view rasterlab_view rasterlab_view_worker rasterlab_render)
+  add_test(NAME view.cli
+           COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_http.py" --cli
+                   --bin "$<TARGET_FILE_DIR:rasterlab_view>" --render $<TARGET_FILE:rasterlab_render> --out "${view_out}/cli")
+  add_test(NAME view.http
+           COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_http.py"
+                   --bin "$<TARGET_FILE_DIR:rasterlab_view>" --render $<TARGET_FILE:rasterlab_render> --out "${view_out}/http")
+  set_tests_properties(view.cli view.http PROPERTIES LABELS "apps;view" TIMEOUT 240)
+  if(RASTERLAB_HAVE_SOLUTIONS AND RASTERLAB_STUDENT_LABS STREQUAL "none")
+    foreach(lab 03_rasterization 05_visibility 06_shading)
+      string(SUBSTRING "${lab}" 0 2 num)
+      file(GLOB starter RELATIVE "${CMAKE_SOURCE_DIR}/solutions/${lab}" "${CMAKE_SOURCE_DIR}/solutions/${lab}/*.cpp")
+      list(TRANSFORM starter PREPEND "${CMAKE_SOURCE_DIR}/labs/${lab}/")
+      add_executable(rasterlab_view_worker_lab${num}_starter $<TARGET_OBJECTS:rasterlab_view_frame> ${starter})
+      target_compile_options(rasterlab_view_worker_lab${num}_starter PRIVATE ${RASTERLAB_STUDENT_WARNINGS})
+      target_link_libraries(rasterlab_view_worker_lab${num}_starter PRIVATE lab08 lab07 lab06 lab05 lab04 lab03 rasterlab_common)
+      add_dependencies(checks_view rasterlab_view_worker_lab${num}_starter)
+    endforeach()
+    file(READ "${CMAKE_SOURCE_DIR}/solutions/06_shading/shading.cpp" lab6_src)
+    set(hook "Color ambient_term(const Color& k_a, const Color& I_a) {\n")
+    string(REPLACE "Color ambient_term(const Color& k_a, const Color& I_a) {
+"
+           "Color ambient_term(const Color& k_a, const Color& I_a) {
+    rasterlab::view::hostile_ambient(k_a.x);
+"
+           lab6_hostile "${lab6_src}")
+    if(lab6_hostile STREQUAL lab6_src)
+      message(FATAL_ERROR "labs/apps: solutions/06_shading/shading.cpp has no '${hook}' (the view's hostile Lab 6)")
+    endif()
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/solutions/06_shading/shading.cpp")
+    file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/view/hostile_shading.cpp"
+         CONTENT "// Generated by labs/apps/CMakeLists.txt: the reference Lab 6 with a hostile ambient_term.\n#include \"apps/view/test_hostile.hpp\"\n${lab6_hostile}")
+    add_executable(rasterlab_view_worker_hostile $<TARGET_OBJECTS:rasterlab_view_frame>
+                   "${CMAKE_CURRENT_BINARY_DIR}/view/hostile_shading.cpp")
+    target_link_libraries(rasterlab_view_worker_hostile PRIVATE lab08 lab07 lab06 lab05 lab04 lab03 rasterlab_common)
+    add_dependencies(checks_view rasterlab_view_worker_hostile)
+    add_test(NAME view.browser
+             COMMAND ${Python3_EXECUTABLE} "${CMAKE_CURRENT_SOURCE_DIR}/view/test_view_browser.py"
+                     --bin "$<TARGET_FILE_DIR:rasterlab_view>" --render $<TARGET_FILE:rasterlab_render> --out "${view_out}/browser")
+    set_tests_properties(view.browser PROPERTIES LABELS "apps;view" TIMEOUT 300 SKIP_RETURN_CODE 77)
+  endif()
 endif()
 
 # test_render_plan: the render plan's rules, checked by counting the work the renderer does

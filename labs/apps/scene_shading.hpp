@@ -28,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <set>
 #include <span>
@@ -61,11 +62,25 @@ namespace rasterlab::apps {
 // Lab 6's shading frequencies.
 enum class Lighting { unlit, flat, gouraud, phong };
 
+// rasterlab_view's textures kept between frames: a texture prepared for a filter
+// is the same FilteredTexture (bit for bit) in every frame of one scene, so the
+// view decodes it and builds its mip chain (ripmap, table) once. Keep it with
+// its Scene; rasterlab_render has none.
+struct TextureCache {
+    std::map<std::pair<int, const lab7::FilterMethod*>, std::shared_ptr<lab7::FilteredTexture>> textures;
+    std::map<int, std::shared_ptr<ImageF>> normal_maps;
+};
+
 struct ShadingOptions {
     Lighting lighting = Lighting::phong;
     lab6::ToneMap tone = lab6::ToneMap::clamp;
     const lab7::FilterMethod* filter = nullptr;  // --filter; nullptr: from each texture's glTF sampler
     bool environment = false;  // --env given: mirror materials reflect it
+    // rasterlab_view's fallback when a lab function threw NotImplemented in the
+    // middle of a frame (its probe passed): non-empty = draw as if that lab were
+    // unfinished, with this reason ("lab 7: mip_level is not implemented").
+    std::string lab6_unavailable, lab7_unavailable, bump_unavailable;
+    TextureCache* cache = nullptr;  // rasterlab_view: textures prepared in an earlier frame
 };
 
 // A glTF material that is a perfect mirror (with --env): a smooth metal,
@@ -134,8 +149,8 @@ struct CameraPose {
 struct SceneShading {
     std::vector<SceneDraw> draws;            // one per DrawCall, when a texture is drawn (SceneShader)
     std::vector<lab6::LitDraw> lit;          // one per DrawCall otherwise (lab6::BlinnPhongShader)
-    std::vector<std::unique_ptr<lab7::FilteredTexture>> textures;  // per Scene::textures; null = not drawn
-    std::vector<std::unique_ptr<ImageF>> normal_maps;  // per Scene::textures, decoded linear; null = not a used normal map
+    std::vector<std::shared_ptr<lab7::FilteredTexture>> textures;  // per Scene::textures; null = not drawn
+    std::vector<std::shared_ptr<ImageF>> normal_maps;  // per Scene::textures, decoded linear; null = not a used normal map
     std::vector<lab6::PunctualLight> lights;
     bool headlight = false;                  // lights = the default headlight (the scene places none)
     // Every draw of the view, before culling, in its order: what the shadow
@@ -153,7 +168,7 @@ struct SceneShading {
     struct Built {
         long long draws_culled = 0, vertices_processed = 0, normals_computed = 0, textures_decoded = 0,
                   mip_chains = 0, ripmaps = 0, sats = 0, normal_maps_decoded = 0, tangents_computed = 0,
-                  tangents_from_file = 0;
+                  tangents_from_file = 0, reused = 0;
     } built;
     void add_counts(RunReport& report) const {
         report.add_count("draws culled (bounding box outside the view frustum)", built.draws_culled);
@@ -166,6 +181,7 @@ struct SceneShading {
         report.add_count("normal maps decoded", built.normal_maps_decoded);
         report.add_count("tangents computed (vertices)", built.tangents_computed);
         report.add_count("tangents from the file (vertices)", built.tangents_from_file);
+        if (built.reused > 0) report.add_count("textures reused from an earlier frame (the view's cache)", built.reused);
     }
 };
 
@@ -246,7 +262,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                                                                             : lab6::ShadingFrequency::phong;
     bool lighting = opt.lighting != Lighting::unlit;
     std::string lab6_missing;
-    if (lighting && !(lab6_missing = missing_lab6(freq, opt.tone)).empty()) {
+    if (lighting && !(lab6_missing = opt.lab6_unavailable.empty() ? missing_lab6(freq, opt.tone) : opt.lab6_unavailable).empty()) {
         lighting = false;
         plan.left_out.emplace_back("lighting", fmt::format("{}: Lab 6 is not finished, every draw is unlit", lab6_missing));
     }
@@ -316,7 +332,8 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 const Texture& tx = scene.textures[static_cast<std::size_t>(mat.base_color_texture)];
                 const lab7::FilterMethod& m = opt.filter ? *opt.filter : filter_of_sampler(tx.sampler);
                 std::string& missing = lab7_missing[static_cast<std::size_t>(&m - lab7::filters().data())];
-                if (missing.empty()) missing = missing_lab7(m) + "-";  // "-": probed
+                if (missing.empty())  // "-": probed
+                    missing = (opt.lab7_unavailable.empty() ? missing_lab7(m) : opt.lab7_unavailable) + "-";
                 if (tx.image < 0) ++n_bad_image;
                 else if (missing != "-") {
                     no_lab7.insert(missing.substr(0, missing.size() - 1));
@@ -324,14 +341,19 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 }
                 else {
                     auto& ft = out.textures[static_cast<std::size_t>(mat.base_color_texture)];
+                    if (!ft && opt.cache) {
+                        const auto it = opt.cache->textures.find({mat.base_color_texture, &m});
+                        if (it != opt.cache->textures.end()) ft = it->second, ++out.built.reused;
+                    }
                     if (!ft) {
-                        ft = std::make_unique<lab7::FilteredTexture>(
+                        ft = std::make_shared<lab7::FilteredTexture>(
                             lab7::texture_from_srgb8(scene.images[static_cast<std::size_t>(tx.image)].pixels), m,
                             lab7::WrapMode{tx.sampler.wrap_s, tx.sampler.wrap_t});
                         ++out.built.textures_decoded;
                         out.built.mip_chains += m.prepared == lab7::Prepared::mipmap;
                         out.built.ripmaps += m.prepared == lab7::Prepared::ripmap;
                         out.built.sats += m.prepared == lab7::Prepared::sat;
+                        if (opt.cache) opt.cache->textures[{mat.base_color_texture, &m}] = ft;
                     }
                     d.tex.uvs = prim.uvs;
                     d.tex.texture = ft.get();
@@ -389,15 +411,17 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 if (mat.normal_texture >= 0) {
                     const int nt = mat.normal_texture;
                     const Texture* ntx = nt < static_cast<int>(scene.textures.size()) ? &scene.textures[static_cast<std::size_t>(nt)] : nullptr;
-                    if (!bump_probed) bump_missing = missing_bump(), bump_probed = true;
+                    if (!bump_probed)
+                        bump_missing = opt.bump_unavailable.empty() ? missing_bump() : opt.bump_unavailable, bump_probed = true;
                     if (prim.uvs.empty()) ++n_nm_no_uv;
                     else if (freq != lab6::ShadingFrequency::phong) ++n_nm_frequency;
                     else if (!ntx || ntx->image < 0) ++n_nm_bad;
                     else if (bump_missing.empty()) {
                         auto& img = out.normal_maps[static_cast<std::size_t>(nt)];
+                        if (!img && opt.cache && opt.cache->normal_maps.count(nt)) img = opt.cache->normal_maps[nt], ++out.built.reused;
                         if (!img) {  // linear data, not colour: code / 255
                             const Image8& src = scene.images[static_cast<std::size_t>(ntx->image)].pixels;
-                            img = std::make_unique<ImageF>(src.width(), src.height(), 4);
+                            img = std::make_shared<ImageF>(src.width(), src.height(), 4);
                             const int ch = src.channels();
                             for (int y = 0; y < src.height(); ++y)
                                 for (int x = 0; x < src.width(); ++x)
@@ -405,6 +429,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                                         img->at(x, y, c) = c < ch ? static_cast<float>(src.at(x, y, c)) / 255.0f
                                                                   : (c == 3 ? 1.0f : 0.0f);
                             ++out.built.normal_maps_decoded;
+                            if (opt.cache) opt.cache->normal_maps[nt] = img;
                         }
                         d.normal_map = img.get();
                         d.normal_wrap = lab7::WrapMode{ntx->sampler.wrap_s, ntx->sampler.wrap_t};

@@ -41,6 +41,20 @@
 
 namespace rasterlab::apps {
 
+// rasterlab_view's shadow maps kept between frames: a light's map depends on
+// the light camera (the light and the casters' bounds), its size and the cull
+// mode, not on the eye, so a face whose light camera, size and cull mode are
+// those of an earlier frame is used again, bit for bit, instead of drawn. (A
+// face that sees no visible receiver is never read: it may keep an old map.)
+struct ShadowCache {
+    struct Light {
+        lab8::LightShadow shadow;
+        std::vector<char> valid;       // per face: maps[c] was drawn for ...
+        std::vector<CullMode> cull;    // ... this cull mode (and its camera and size)
+    };
+    std::vector<Light> lights;  // by SceneShading::lights index
+};
+
 // --shadows none|hard|pcfN, --shadow-res N.
 struct ShadowOptions {
     bool enabled = true;       // default: hard shadows for the lights that cast them
@@ -48,6 +62,8 @@ struct ShadowOptions {
     int resolution = 2048;     // shadow map side (the benchmark's variant d)
     lab8::ShadowBias bias{};   // constant 0.005 (window depth) and clamp 0.05; the slope term is set per light
                                // from its map (lab8::texel_slope_bias), then widened for PCF (lab8::pcf_bias)
+    std::string lab8_unavailable;  // rasterlab_view's fallback: non-empty = as if Lab 8 were unfinished, this reason
+    ShadowCache* cache = nullptr;  // rasterlab_view: maps drawn in an earlier frame
 };
 inline constexpr int kMaxShadowResolution = 8192;
 
@@ -145,7 +161,7 @@ inline SceneShadows build_scene_shadows(const SceneShading& sh, const ShadowOpti
                             "phong or flat)");
         return out;
     }
-    if (const std::string m = missing_lab8(o.pcf); !m.empty()) {
+    if (const std::string m = o.lab8_unavailable.empty() ? missing_lab8(o.pcf) : o.lab8_unavailable; !m.empty()) {
         skip("shadow pass", m + ": Lab 8 is not finished, lights cast no shadows");
         return out;
     }
@@ -201,7 +217,14 @@ inline SceneShadows build_scene_shadows(const SceneShading& sh, const ShadowOpti
             ++skipped;
             continue;
         }
-        lab8::LightShadow& s = out.per_light[i];
+        ShadowCache::Light* cached = nullptr;
+        if (o.cache) {
+            if (o.cache->lights.size() != sh.lights.size()) o.cache->lights.resize(sh.lights.size());
+            cached = &o.cache->lights[i];
+            cached->valid.resize(cams.size(), 0);
+            cached->cull.resize(cams.size(), cull);
+        }
+        lab8::LightShadow& s = cached ? cached->shadow : out.per_light[i];
         // The constant 0.005 alone leaves acne where the light grazes (the
         // terminator of a curved receiver): a slope-scaled term sized from the
         // map's texel (lab8::texel_slope_bias), widened for PCF (lab8::pcf_bias).
@@ -210,23 +233,34 @@ inline SceneShadows build_scene_shadows(const SceneShading& sh, const ShadowOpti
         // As lab8::render_light_shadow, but a cube face that sees no visible
         // receiver gets no pass: no shaded point selects it (cube_face), so it
         // holds a 1x1 map at the far depth 1, which never shadows.
-        long long faces_skipped = 0;
+        long long faces_skipped = 0, faces_reused = 0;
         s.maps.resize(cams.size());
         s.position = glm::dvec3(light.position);
         {
             ScopedStage stage(report, "shadow pass (pass 1)");
             for (std::size_t c = 0; c < cams.size(); ++c) {
+                const bool reusable = cached && cached->valid[c] && cached->cull[c] == cull &&
+                                      s.maps[c].width == o.resolution && s.maps[c].camera.clip == cams[c].clip;
                 if (sees_face[c]) {
+                    if (reusable) {
+                        ++faces_reused;
+                        continue;
+                    }
+                    if (cached) cached->valid[c] = 0;  // until drawn (a lab function may throw half-way)
                     pass.render(casters, cams[c], o.resolution, cull, s.maps[c], report);
+                    if (cached) cached->valid[c] = 1, cached->cull[c] = cull;
                     continue;
                 }
+                ++faces_skipped;
+                if (reusable) continue;  // never read this frame
                 s.maps[c].camera = cams[c];
                 s.maps[c].width = s.maps[c].height = 1;
                 s.maps[c].depth.assign(1, 1.0f);
-                ++faces_skipped;
+                if (cached) cached->valid[c] = 0;
             }
         }
         report.add_count("shadow map faces skipped (no visible receiver)", faces_skipped);
+        if (faces_reused > 0) report.add_count("shadow maps reused from an earlier frame (the view's cache)", faces_reused);
         const std::size_t n_maps = cams.size() - static_cast<std::size_t>(faces_skipped);
         out.set.per_light[i] = &s;
         out.active = true;
