@@ -51,7 +51,7 @@ inline constexpr DebugView kDebugViews[] = {
     {"final", "the picture (what ./lab render writes)", ""},
     {"depth", "linear depth: distance along the gaze, near dark, far light",
      "Lab 2's near and far planes; Lab 5's z-buffer (what is in front)"},
-    {"window-depth", "Lab 5's stored window depth d = (1 - z_ndc)/2: near 0 (black), far plane and background 1 (white)",
+    {"window-depth", "Lab 5's stored window depth d = (1 - z_ndc)/2, stretched from the nearest stored d (black) to 1 (white: the far plane, the background)",
      "Lab 5 T1-T3 (window_depth, depth_plane, depth_test_tile) and depth precision: most of the range sits near 1"},
     {"normals", "the shading normal in world space as 0.5 + 0.5 n (x red, y green, z blue)",
      "Lab 6 T8-T12 (face, vertex and interpolated normals, shading_normal) and the normal matrix"},
@@ -251,15 +251,22 @@ inline ImageF draw_debug_view(std::string_view name, const apps::PreparedFrame& 
                             });
         ImageF img(w, h, 4);
         if (name == "window-depth") {
+            // Stretched from the nearest stored d (black) to 1 (white): the raw values of a
+            // perspective camera all crowd near 1 (the legend says how near).
             float lo = 1.0f;
             for (float d : depth) lo = std::min(lo, d);
+            const float span = 1.0f - lo;
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x) {
                     const float d = std::clamp(depth[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)], 0.0f, 1.0f);
-                    for (int c = 0; c < 3; ++c) img.at(x, y, c) = d;
+                    const float v = span > 0.0f ? (d - lo) / span : d;
+                    for (int c = 0; c < 3; ++c) img.at(x, y, c) = v;
                     img.at(x, y, 3) = 1.0f;
                 }
-            info.legend = fmt::format("window depth: nearest drawn {:.6f}; the far plane and the background are 1 (white)", lo);
+            info.legend = fmt::format("window depth d, stretched: black = the nearest stored d = {:.6f}, white = 1 (the far plane "
+                                      "and the background); every d on screen lies in [{:.4f}, 1], so most of the depth "
+                                      "buffer's range is spent near the camera",
+                                      lo, lo);
             info.json = fmt::format(",\"range\":[{:.9g},1]", lo);
             return img;
         }

@@ -210,8 +210,10 @@ def http(a) -> None:
             check(status == 200 and pic and (pic.width, pic.height) == (160, 90) and j["view"]["legend"],
                   f"debug view {name}: {status}, {j.get('view', {}).get('legend', j.get('error'))!r}")
         status, j, pic = view_of("window-depth")
-        check(px(pic, 0, 89) == (255, 255, 255) and px(pic, 80, 20)[0] < 255,
-              "window depth: the sky is the far plane (1, white), the ground nearer")
+        nearest = min(pic.pixels[i] for i in range(0, len(pic.pixels), pic.channels))
+        check(px(pic, 0, 89) == (255, 255, 255) and px(pic, 80, 20)[0] < 255 and nearest == 0 and j["view"]["range"][0] > 0.9,
+              f"window depth: the sky is the far plane (1, white), the ground nearer, the nearest black, "
+              f"all of it above {j['view']['range'][0]:.3f}")
         status, j, pic = view_of("normals")
         g = px(pic, 80, 3)
         check(abs(g[0] - 128) <= 2 and g[1] >= 253 and abs(g[2] - 128) <= 2, f"normals: the ground faces +y {g}")
