@@ -19,9 +19,12 @@ target_compile_options(rasterlab_bench PRIVATE ${RASTERLAB_STRICT_WARNINGS})
 # server (cpp-httplib, Debian's libcpp-httplib-dev, and common; it links NO lab, so student code
 # never runs in it) and the worker that draws the frames with the labs of the build
 # (view/worker.cpp). The page (view/page.html) is compiled into the server.
+# Debian builds cpp-httplib as a library with OpenSSL, zlib and brotli support, and its header's
+# inline code calls them: on Debian 13 (0.18) the link fails without libcrypto ("DSO missing from
+# command line"), so the libraries its .pc lists as Requires.private are linked too.
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
-  pkg_check_modules(RASTERLAB_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+  pkg_check_modules(RASTERLAB_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib openssl zlib libbrotlienc libbrotlidec)
 endif()
 if(TARGET PkgConfig::RASTERLAB_HTTPLIB)
   file(READ "${CMAKE_CURRENT_SOURCE_DIR}/view/page.html" RASTERLAB_VIEW_PAGE)
