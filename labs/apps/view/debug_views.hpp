@@ -157,6 +157,18 @@ template <class Depth, class Shader>
 ImageF draw(const apps::PreparedFrame& f, const Shader& shader, const glm::vec4& clear, RunReport& report) {
     return draw<Depth>(f, shader, lab4::SamplePattern{}, lab4::ShadingRate::per_pixel, clear, report, [](auto&) {});
 }
+// As the frame is drawn: with Lab 5's z-buffer when the plan has one (not for a flat
+// scene, nor while Lab 5 is unfinished), else in submission order.
+template <class Shader>
+ImageF draw_planned(const apps::PreparedFrame& f, const Shader& shader, const lab4::SamplePattern& pattern,
+                    lab4::ShadingRate rate, const glm::vec4& clear, RunReport& report) {
+    if (f.plan.depth) return draw<lab5::ZBuffer>(f, shader, pattern, rate, clear, report, [](auto&) {});
+    return draw<lab4::NoDepth>(f, shader, pattern, rate, clear, report, [](auto&) {});
+}
+template <class Shader>
+ImageF draw_planned(const apps::PreparedFrame& f, const Shader& shader, const glm::vec4& clear, RunReport& report) {
+    return draw_planned(f, shader, lab4::SamplePattern{}, lab4::ShadingRate::per_pixel, clear, report);
+}
 
 struct NormalShader {
     static constexpr bool uses_vertices = true;
@@ -303,7 +315,7 @@ inline ImageF draw_debug_view(std::string_view name, const apps::PreparedFrame& 
         s.frequency = f.rq.shading.lighting == apps::Lighting::flat ? lab6::ShadingFrequency::flat : lab6::ShadingFrequency::phong;
         info.legend = f.shading.any_lit ? "0.5 + 0.5 n: +x red, +y green, +z blue; unlit draws dark grey"
                                         : "nothing is lit, so no draw has normals (dark grey)";
-        return draw<lab5::ZBuffer>(f, s, black, report);
+        return draw_planned(f, s, black, report);
     }
     if (name == "uv" || name == "mip") {
         UvShader s;
@@ -312,12 +324,12 @@ inline ImageF draw_debug_view(std::string_view name, const apps::PreparedFrame& 
         info.legend = s.mip ? "level 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 violet, 7 magenta, 8+ white; "
                               "magnified (< 0) pale red; untextured dark grey"
                             : "fract(u) red, fract(v) green; untextured draws dark grey";
-        return draw<lab5::ZBuffer>(f, s, black, report);
+        return draw_planned(f, s, black, report);
     }
     if (name == "triangles") {
         info.legend = "one colour per triangle; the background black";
         try {
-            return draw<lab5::ZBuffer>(f, TriangleShader{}, black, report);
+            return draw_planned(f, TriangleShader{}, black, report);
         } catch (const NotImplemented& e) {
             const std::string what = e.what();
             if (what.find("lab 4:") == std::string::npos && what.find("lab 5:") == std::string::npos) throw;
@@ -386,7 +398,7 @@ inline ImageF draw_debug_view(std::string_view name, const apps::PreparedFrame& 
         rec.px = px, rec.py = py, rec.hits = &hits;
         const lab4::SamplePattern pattern = lab4::msaa4_pattern();
         RunReport scratch;
-        draw<lab5::ZBuffer>(f, rec, pattern, lab4::ShadingRate::per_sample, black, scratch, [](auto&) {});
+        draw_planned(f, rec, pattern, lab4::ShadingRate::per_sample, black, scratch);
         std::string samples;
         int covered = 0;
         for (int s = 0; s < pattern.count; ++s) {

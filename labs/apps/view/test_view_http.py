@@ -248,6 +248,9 @@ def http(a) -> None:
                     status, j, _ = frame(vs, f"{SMALL}&{CAM}&debug=triangles")
                     check(status == 200 and "drawn by Lab 3's renderer in submission order" in j["view"]["legend"],
                           f"Lab 5 unfinished: the triangles view by Lab 3's renderer: {j.get('view', {}).get('legend')!r}")
+                    status, j, _ = frame(vs, f"{SMALL}&{CAM}&debug=coverage&pixel=80,45")
+                    check(status == 200 and len(j.get("view", {}).get("samples", [])) == 4 and not j["view"]["note"],
+                          f"Lab 5 unfinished: the coverage view without a depth test ({status}, {j.get('view', {}).get('note')!r})")
                 if lab == "03" and status == 200:
                     pic = png_of(vs, j)
                     check(len(set(bytes(pic.pixels[i:i + 3]) for i in range(0, len(pic.pixels), pic.channels))) == 1,

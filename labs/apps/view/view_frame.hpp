@@ -283,6 +283,9 @@ inline FrameOutput draw_frame(const Scene& scene, const SceneFacts& facts, const
     std::string render_error;
     for (int attempt = 0; attempt < 12 && !drawn && !nothing; ++attempt) {
         report = RunReport{};
+        image = ImageF();
+        info = DebugInfo{};
+        debug_note.clear();
         try {
             apps::PreparedFrame f;
             prepare_frame(scene, rq, report, f);
