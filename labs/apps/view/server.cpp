@@ -27,7 +27,8 @@
 // png_url), GET /frames/N.png (that frame's PNG; the last 16 are kept), POST
 // /screenshot?OPTIONS (writes DIR/NAME.png, default out/view), GET
 // /outputs/NAME (a file this server wrote). Anything else: 404
-// with a one-line reason; a malformed request: 400 with one. Frames are never
+// with a one-line reason; a malformed request: 400 with one; on the loopback, a
+// request whose Host is not a loopback name: 403 (DNS rebinding). Frames are never
 // queued: a frame request that is still waiting when a newer one arrives is
 // answered 409 (superseded) and dropped. Ctrl-C stops the server and its worker.
 //
@@ -696,7 +697,19 @@ struct ViewServer {
                            va.frame_timeout, json_string(va.out.string()));
     }
 
+    // Bound to the loopback, the view answers only requests addressed to it by a loopback
+    // name (127.0.0.1, localhost, [::1]): a web page elsewhere cannot reach it through a DNS
+    // name that resolves to 127.0.0.1 (DNS rebinding). Empty: any Host. Filled once the port
+    // is known, before the server listens.
+    std::set<std::string> hosts;
+
     void routes(httplib::Server& svr) {
+        svr.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+            const std::string host = req.get_header_value("Host");
+            if (hosts.empty() || hosts.count(host)) return httplib::Server::HandlerResponse::Unhandled;
+            text_reply(res, 403, fmt::format("403 forbidden: Host '{}' is not this view's loopback address", host.substr(0, 80)));
+            return httplib::Server::HandlerResponse::Handled;
+        });
         svr.Get("/", [this](const httplib::Request&, httplib::Response& res) {
             res.set_header("Cache-Control", "no-store");
             res.set_content(kPage, sizeof kPage - 1, "text/html; charset=utf-8");
@@ -811,6 +824,8 @@ int main(int argc, char** argv) {
         return 1;
     }
     const std::string host = va.host.find(':') != std::string::npos ? "[" + va.host + "]" : va.host;
+    if (va.host == "127.0.0.1" || va.host == "localhost" || va.host == "::1")
+        for (const char* h : {"127.0.0.1", "localhost", "[::1]"}) server.hosts.insert(fmt::format("{}:{}", h, port));
     std::printf("rasterlab view: http://%s:%d/  (%s; Ctrl-C stops it)\n", host.c_str(), port, va.scene_name.c_str());
     if (va.host != "127.0.0.1" && va.host != "localhost" && va.host != "::1")
         std::printf("rasterlab view: listening on %s: other machines may reach this page\n", va.host.c_str());

@@ -161,6 +161,13 @@ def http(a) -> None:
             status, body, _ = vt.http(method, v.url + path)
             text = body.decode(errors="replace")
             check(status == code and expect in text and one_line(text), f"{method} {path}: {status} {text.strip()!r}")
+        # A request for another host name (DNS rebinding): 403.
+        host, port = v.url[len("http://"):].split(":")
+        with socket.create_connection((host, int(port)), timeout=10) as s:
+            s.sendall(f"GET /info HTTP/1.1\r\nHost: evil.example:{port}\r\nConnection: close\r\n\r\n".encode())
+            reply = s.recv(4096).decode(errors="replace")
+        check(reply.startswith("HTTP/1.1 403") and "is not this view's loopback address" in reply,
+              f"a request for another Host: {reply.splitlines()[0] if reply else 'no answer'}")
         # Malformed HTTP on a raw socket.
         host, port = v.url[len("http://"):].split(":")
         with socket.create_connection((host, int(port)), timeout=10) as s:
