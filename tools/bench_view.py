@@ -57,7 +57,7 @@ def bench_fps(view_exe, threads, frames, size, log):
         _, info = vt.get_json(v.url + "/info")
         for i in range(3):  # warm-up: the textures and the shadow maps are prepared once per scene
             vt.get_json(f"{v.url}/frame?{orbit_query(info, i, size)}&threads={threads}")
-        render, encode, total = [], [], []
+        render, encode, total, cpu = [], [], [], []
         t0 = time.perf_counter()
         for i in range(frames):
             t = time.perf_counter()
@@ -67,9 +67,10 @@ def bench_fps(view_exe, threads, frames, size, log):
                 raise RuntimeError(f"frame {i}: {status} {j.get('error')}")
             render.append(j["render_ms"])
             encode.append(j["encode_ms"])
+            cpu.append(j["cpu_ms"])
         elapsed = time.perf_counter() - t0
         return {"fps": frames / elapsed, "render": statistics.median(render), "encode": statistics.median(encode),
-                "total": statistics.median(total)}
+                "total": statistics.median(total), "cpu": statistics.median(cpu)}
     finally:
         v.stop()
 
@@ -131,6 +132,8 @@ def main() -> int:
     md.append("| median frame, HTTP round trip (ms) | " + " | ".join(f"{rows[t]['total']:.1f}" for t in threads) + " |")
     md.append("| of which drawing (worker, ms) | " + " | ".join(f"{rows[t]['render']:.1f}" for t in threads) + " |")
     md.append("| of which PNG encoding (stored, not deflated; ms) | " + " | ".join(f"{rows[t]['encode']:.1f}" for t in threads) + " |")
+    md.append("| the worker's CPU time per frame, all threads (ms; what the frame costs whatever else runs) | " +
+              " | ".join(f"{rows[t]['cpu']:.1f}" for t in threads) + " |")
     md.append(f"| mouse event to the new frame on the page, median of {a.drags} drags (ms) | " +
               " | ".join(f"{rows[t]['latency']['median']:.1f} ({rows[t]['latency']['min']:.0f}-{rows[t]['latency']['max']:.0f})"
                          if rows[t]["latency"] else "no Chromium" for t in threads) + " |")
