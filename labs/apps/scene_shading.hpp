@@ -17,7 +17,8 @@
 //                          FlatShader (rasterlab_render picks).
 //
 // Textured AND lit: glTF's base colour is factor × texel, and Lab 6 maps the
-// base colour to Blinn-Phong coefficients (material_from_gltf). That mapping
+// base colour to Blinn-Phong coefficients (material_from_gltf; the renderer's
+// render_material below adjusts metals and stays affine). That mapping
 // is affine in the base colour per channel (k_d = base·(1−m), k_a = k_d,
 // k_s = 0.04·(1−m) + base·m), so with m0 = the material of base 0 and m1 =
 // the material of base = factor, the material of base = factor × t is exactly
@@ -27,6 +28,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <set>
 #include <span>
@@ -60,11 +62,25 @@ namespace rasterlab::apps {
 // Lab 6's shading frequencies.
 enum class Lighting { unlit, flat, gouraud, phong };
 
+// rasterlab_view's textures kept between frames: a texture prepared for a filter
+// is the same FilteredTexture (bit for bit) in every frame of one scene, so the
+// view decodes it and builds its mip chain (ripmap, table) once. Keep it with
+// its Scene; rasterlab_render has none.
+struct TextureCache {
+    std::map<std::pair<int, const lab7::FilterMethod*>, std::shared_ptr<lab7::FilteredTexture>> textures;
+    std::map<int, std::shared_ptr<ImageF>> normal_maps;
+};
+
 struct ShadingOptions {
     Lighting lighting = Lighting::phong;
     lab6::ToneMap tone = lab6::ToneMap::clamp;
     const lab7::FilterMethod* filter = nullptr;  // --filter; nullptr: from each texture's glTF sampler
     bool environment = false;  // --env given: mirror materials reflect it
+    // rasterlab_view's fallback when a lab function threw NotImplemented in the
+    // middle of a frame (its probe passed): non-empty = draw as if that lab were
+    // unfinished, with this reason ("lab 7: mip_level is not implemented").
+    std::string lab6_unavailable, lab7_unavailable, bump_unavailable;
+    TextureCache* cache = nullptr;  // rasterlab_view: textures prepared in an earlier frame
 };
 
 // A glTF material that is a perfect mirror (with --env): a smooth metal,
@@ -72,6 +88,35 @@ struct ShadingOptions {
 // Lab 7's reflect_incident, tinted by its base colour (a metal's reflectance,
 // glTF's F0 = base colour): L = base ⊙ env(r) (+ emissive); no Blinn-Phong.
 inline bool is_mirror(const Material& m) { return !m.unlit && m.metallic >= 0.99f && m.roughness <= 0.01f; }
+
+// The renderer's glTF material: Lab 6's material_from_gltf (the notes'
+// Blinn-Phong terms, which Lab 6's own tasks and tests keep), with one change for
+// metals. A metal's only term there is its specular lobe (k_d = 0): at roughness
+// 1 the lobe has p = 0 and is the same on every face turned to the light, at
+// roughness 0 it has p = 10^4 and lights a few pixels, so a metal draws as a
+// cut-out of one shade (glTF's default material, metallic 1 and roughness 1,
+// which many exporters leave, is one). A glTF viewer shows the form of a metal
+// through what it reflects (an environment, a broad microfacet lobe weighted by
+// n.l); Blinn-Phong has no such term, so the renderer moves a share w of the
+// metal's reflectance from the lobe into the diffuse term:
+//     w = metallic * (1/4 + 3/4 alpha),  alpha = roughness^2 (glTF's alpha),
+//     k_d += base * w,  k_s -= base * w,  k_a = k_d,  p unchanged:
+// all of it for a fully rough metal (a lobe as broad as Lambert's), a quarter
+// for a mirror (a stand-in for the environment it would reflect). The mapping
+// stays affine in the base colour (the textured blend below relies on it), and a
+// dielectric (metallic 0, w = 0) gets exactly Lab 6's material, bit for bit.
+inline lab6::BlinnPhongMaterial render_material(const Material& m) {
+    lab6::BlinnPhongMaterial b = lab6::material_from_gltf(m);
+    const float metallic = std::min(1.0f, std::max(0.0f, m.metallic));
+    const float rough = std::min(1.0f, std::max(0.0f, m.roughness));
+    const float w = metallic * (0.25f + 0.75f * rough * rough);
+    if (!(w > 0.0f)) return b;
+    const glm::vec3 share = glm::vec3(m.base_color_factor) * w;
+    b.k_d += share;
+    b.k_s = glm::max(b.k_s - share, glm::vec3(0.0f));
+    b.k_a = b.k_d;
+    return b;
+}
 
 // What the renderer uses when a scene places no light: a headlight (a
 // directional light travelling along the camera's gaze) of kHeadlightLux, and
@@ -104,8 +149,8 @@ struct CameraPose {
 struct SceneShading {
     std::vector<SceneDraw> draws;            // one per DrawCall, when a texture is drawn (SceneShader)
     std::vector<lab6::LitDraw> lit;          // one per DrawCall otherwise (lab6::BlinnPhongShader)
-    std::vector<std::unique_ptr<lab7::FilteredTexture>> textures;  // per Scene::textures; null = not drawn
-    std::vector<std::unique_ptr<ImageF>> normal_maps;  // per Scene::textures, decoded linear; null = not a used normal map
+    std::vector<std::shared_ptr<lab7::FilteredTexture>> textures;  // per Scene::textures; null = not drawn
+    std::vector<std::shared_ptr<ImageF>> normal_maps;  // per Scene::textures, decoded linear; null = not a used normal map
     std::vector<lab6::PunctualLight> lights;
     bool headlight = false;                  // lights = the default headlight (the scene places none)
     // Every draw of the view, before culling, in its order: what the shadow
@@ -123,7 +168,7 @@ struct SceneShading {
     struct Built {
         long long draws_culled = 0, vertices_processed = 0, normals_computed = 0, textures_decoded = 0,
                   mip_chains = 0, ripmaps = 0, sats = 0, normal_maps_decoded = 0, tangents_computed = 0,
-                  tangents_from_file = 0;
+                  tangents_from_file = 0, reused = 0;
     } built;
     void add_counts(RunReport& report) const {
         report.add_count("draws culled (bounding box outside the view frustum)", built.draws_culled);
@@ -136,6 +181,7 @@ struct SceneShading {
         report.add_count("normal maps decoded", built.normal_maps_decoded);
         report.add_count("tangents computed (vertices)", built.tangents_computed);
         report.add_count("tangents from the file (vertices)", built.tangents_from_file);
+        if (built.reused > 0) report.add_count("textures reused from an earlier frame (the view's cache)", built.reused);
     }
 };
 
@@ -170,13 +216,14 @@ inline std::string mib(std::size_t bytes) { return fmt::format("{:.2f} MiB", sta
 }  // namespace detail
 
 // The eye and gaze of the camera lab3::flatten_scene chose: a file camera's
-// node (glTF: it looks down −Z), or else the default framing, recovered from
+// node (glTF: it looks down −Z; camera −1 = the first placed one), or else (no
+// file camera, or an explicit one: camera kExplicitCamera = −2) recovered from
 // the projection: the eye is the point that perspective maps to x = y = w = 0.
 inline CameraPose camera_pose(const std::vector<detail::Placed>& cams, int camera,
                               const std::vector<lab3::DrawCall>& draws, const glm::mat4& world0) {
     CameraPose pose;
     for (const detail::Placed& c : cams)
-        if (camera < 0 || c.index == camera) {
+        if (camera == -1 || c.index == camera) {
             pose.eye = glm::vec3(c.world[3]);
             const glm::vec3 g = -glm::vec3(c.world[2]);
             pose.gaze = glm::length(g) > 0.0f ? glm::normalize(g) : glm::vec3(0, 0, -1);
@@ -215,7 +262,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                                                                             : lab6::ShadingFrequency::phong;
     bool lighting = opt.lighting != Lighting::unlit;
     std::string lab6_missing;
-    if (lighting && !(lab6_missing = missing_lab6(freq, opt.tone)).empty()) {
+    if (lighting && !(lab6_missing = opt.lab6_unavailable.empty() ? missing_lab6(freq, opt.tone) : opt.lab6_unavailable).empty()) {
         lighting = false;
         plan.left_out.emplace_back("lighting", fmt::format("{}: Lab 6 is not finished, every draw is unlit", lab6_missing));
     }
@@ -285,7 +332,8 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 const Texture& tx = scene.textures[static_cast<std::size_t>(mat.base_color_texture)];
                 const lab7::FilterMethod& m = opt.filter ? *opt.filter : filter_of_sampler(tx.sampler);
                 std::string& missing = lab7_missing[static_cast<std::size_t>(&m - lab7::filters().data())];
-                if (missing.empty()) missing = missing_lab7(m) + "-";  // "-": probed
+                if (missing.empty())  // "-": probed
+                    missing = (opt.lab7_unavailable.empty() ? missing_lab7(m) : opt.lab7_unavailable) + "-";
                 if (tx.image < 0) ++n_bad_image;
                 else if (missing != "-") {
                     no_lab7.insert(missing.substr(0, missing.size() - 1));
@@ -293,14 +341,19 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 }
                 else {
                     auto& ft = out.textures[static_cast<std::size_t>(mat.base_color_texture)];
+                    if (!ft && opt.cache) {
+                        const auto it = opt.cache->textures.find({mat.base_color_texture, &m});
+                        if (it != opt.cache->textures.end()) ft = it->second, ++out.built.reused;
+                    }
                     if (!ft) {
-                        ft = std::make_unique<lab7::FilteredTexture>(
+                        ft = std::make_shared<lab7::FilteredTexture>(
                             lab7::texture_from_srgb8(scene.images[static_cast<std::size_t>(tx.image)].pixels), m,
                             lab7::WrapMode{tx.sampler.wrap_s, tx.sampler.wrap_t});
                         ++out.built.textures_decoded;
                         out.built.mip_chains += m.prepared == lab7::Prepared::mipmap;
                         out.built.ripmaps += m.prepared == lab7::Prepared::ripmap;
                         out.built.sats += m.prepared == lab7::Prepared::sat;
+                        if (opt.cache) opt.cache->textures[{mat.base_color_texture, &m}] = ft;
                     }
                     d.tex.uvs = prim.uvs;
                     d.tex.texture = ft.get();
@@ -325,7 +378,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 u.eye = pose.eye;
                 u.ambient = glm::vec3(kAmbient);
                 u.lights = out.lights;
-                u.material = lab6::material_from_gltf(mat);
+                u.material = render_material(mat);
                 u.frequency = freq;
                 u.double_sided = mat.double_sided;
                 d.lit = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
@@ -334,7 +387,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 if (d.tex.texture) {
                     Material black = mat;
                     black.base_color_factor = glm::vec4(0.0f, 0.0f, 0.0f, mat.base_color_factor.a);
-                    d.m0 = lab6::material_from_gltf(black);
+                    d.m0 = render_material(black);
                     if (freq == lab6::ShadingFrequency::gouraud) {
                         u.material = d.m0;
                         d.lit0 = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
@@ -358,15 +411,17 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                 if (mat.normal_texture >= 0) {
                     const int nt = mat.normal_texture;
                     const Texture* ntx = nt < static_cast<int>(scene.textures.size()) ? &scene.textures[static_cast<std::size_t>(nt)] : nullptr;
-                    if (!bump_probed) bump_missing = missing_bump(), bump_probed = true;
+                    if (!bump_probed)
+                        bump_missing = opt.bump_unavailable.empty() ? missing_bump() : opt.bump_unavailable, bump_probed = true;
                     if (prim.uvs.empty()) ++n_nm_no_uv;
                     else if (freq != lab6::ShadingFrequency::phong) ++n_nm_frequency;
                     else if (!ntx || ntx->image < 0) ++n_nm_bad;
                     else if (bump_missing.empty()) {
                         auto& img = out.normal_maps[static_cast<std::size_t>(nt)];
+                        if (!img && opt.cache && opt.cache->normal_maps.count(nt)) img = opt.cache->normal_maps[nt], ++out.built.reused;
                         if (!img) {  // linear data, not colour: code / 255
                             const Image8& src = scene.images[static_cast<std::size_t>(ntx->image)].pixels;
-                            img = std::make_unique<ImageF>(src.width(), src.height(), 4);
+                            img = std::make_shared<ImageF>(src.width(), src.height(), 4);
                             const int ch = src.channels();
                             for (int y = 0; y < src.height(); ++y)
                                 for (int x = 0; x < src.width(); ++x)
@@ -374,6 +429,7 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                                         img->at(x, y, c) = c < ch ? static_cast<float>(src.at(x, y, c)) / 255.0f
                                                                   : (c == 3 ? 1.0f : 0.0f);
                             ++out.built.normal_maps_decoded;
+                            if (opt.cache) opt.cache->normal_maps[nt] = img;
                         }
                         d.normal_map = img.get();
                         d.normal_wrap = lab7::WrapMode{ntx->sampler.wrap_s, ntx->sampler.wrap_t};
