@@ -31,6 +31,7 @@
 #include "04_antialiasing/methods.hpp"
 #include "04_antialiasing/sample_draw.hpp"
 #include "05_visibility/renderer.hpp"
+#include "rasterlab/engine/zbuffer.hpp"
 #include "06_shading/shade_draw.hpp"
 #include "07_textures/mipmap.hpp"
 #include "07_textures/texture_shader.hpp"
@@ -162,7 +163,7 @@ ImageF draw(const apps::PreparedFrame& f, const Shader& shader, const glm::vec4&
 template <class Shader>
 ImageF draw_planned(const apps::PreparedFrame& f, const Shader& shader, const lab4::SamplePattern& pattern,
                     lab4::ShadingRate rate, const glm::vec4& clear, RunReport& report) {
-    if (f.plan.depth) return draw<lab5::ZBuffer>(f, shader, pattern, rate, clear, report, [](auto&) {});
+    if (f.plan.depth) return draw<engine::ZBuffer>(f, shader, pattern, rate, clear, report, [](auto&) {});
     return draw<lab4::NoDepth>(f, shader, pattern, rate, clear, report, [](auto&) {});
 }
 template <class Shader>
@@ -254,7 +255,7 @@ inline ImageF draw_debug_view(std::string_view name, const apps::PreparedFrame& 
     const glm::vec4 black(0.0f, 0.0f, 0.0f, 1.0f);
     if (name == "depth" || name == "window-depth") {
         std::vector<float> depth(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), lab5::kDepthClear);
-        draw<lab5::ZBuffer>(f, lab4::FlatShader{}, lab4::SamplePattern{}, lab4::ShadingRate::per_pixel, black, report,
+        draw<engine::ZBuffer>(f, lab4::FlatShader{}, lab4::SamplePattern{}, lab4::ShadingRate::per_pixel, black, report,
                             [&](auto& r) {
                                 for (int y = 0; y < h; ++y)
                                     for (int x = 0; x < w; ++x)

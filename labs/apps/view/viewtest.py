@@ -1,6 +1,6 @@
 """Shared helpers of rasterlab_view's tests and benchmark (python3 stdlib only):
 starting a view server and reading its URL, HTTP requests to it, decoding its
-PNGs (tests/grader/pngio.py), a glTF quad for fixtures, and a minimal W3C
+PNGs (grader/pngio.py), a glTF quad for fixtures, and a minimal W3C
 WebDriver client for Debian's chromium-driver."""
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ import urllib.request
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "tests", "grader"))
+sys.path.insert(0, os.path.join(ROOT, "grader"))
 import pngio  # noqa: E402
 
 SKIP = 77
