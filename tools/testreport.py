@@ -53,6 +53,9 @@ class Case:
         out = el.find("system-out")
         self.output = (out.text or "") if out is not None else ""
         self.time = float(el.get("time", "0") or 0)
+        skip = el.find("skipped")
+        # a test that said it cannot run here (SKIP_RETURN_CODE): neither passed nor failed
+        self.skipped = self.status == "notrun" and skip is not None and self.failure is None
 
     @property
     def passed(self) -> bool:
@@ -75,8 +78,9 @@ def load(path: str) -> list[Case]:
 
 
 def counts(cases: list[Case]) -> tuple[int, int]:
+    """(passed, failed); skipped tests are neither."""
     p = sum(c.passed for c in cases)
-    return p, len(cases) - p
+    return p, len(cases) - p - sum(c.skipped for c in cases)
 
 
 def summary_table(cases: list[Case], title: str) -> None:
@@ -86,14 +90,17 @@ def summary_table(cases: list[Case], title: str) -> None:
     print(f"  {title}: {len(cases)} tests")
     for g, cs in groups.items():
         p, f = counts(cs)
-        mark = "ok" if f == 0 else "FAILED"
+        k = sum(c.skipped for c in cs)
+        mark = ("ok" if f == 0 else "FAILED") + (f" ({k} skipped)" if k else "")
         print(f"    {g:<10} {p:4d} passed {f:4d} failed  {sum(c.time for c in cs):7.1f} s  {mark}")
 
 
 def summary(cases: list[Case], title: str) -> None:
     summary_table(cases, title)
     for c in cases:
-        if not c.passed:
+        if c.skipped:
+            print(f"    SKIPPED {c.name}: {c.output.strip().splitlines()[-1] if c.output.strip() else 'not run'}")
+        elif not c.passed:
             print(f"    FAILED {c.name} ({c.failure or c.status})")
 
 
@@ -174,7 +181,10 @@ def report(cases: list[Case], title: str, images: Path | None, hints_out: Path |
     summary_table(cases, title)
     points = lab_points()
     lab_cases = [c for c in cases if c.name in points]
-    failed = [c for c in cases if not c.passed]
+    failed = [c for c in cases if not c.passed and not c.skipped]
+    for c in cases:
+        if c.skipped:
+            print(f"\n  SKIPPED {c.name}: {c.output.strip().splitlines()[-1] if c.output.strip() else 'not run'}")
     todo = [c for c in failed if NOT_IMPLEMENTED in c.output]
     real = [c for c in failed if NOT_IMPLEMENTED not in c.output]
     for c in real:

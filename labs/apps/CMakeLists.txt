@@ -264,7 +264,8 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   # (check_model_render.sh: rendered with a non-empty picture and no NaN, or refused with one
   # line naming the file). Without the package, one skipped test says so.
   set(assimp_dir "/usr/share/assimp/models/glTF2")
-  file(GLOB_RECURSE assimp_models "${assimp_dir}/*.gltf" "${assimp_dir}/*.glb")
+  # CONFIGURE_DEPENDS: a tree configured before ./lab test installed the package sees it
+  file(GLOB_RECURSE assimp_models CONFIGURE_DEPENDS "${assimp_dir}/*.gltf" "${assimp_dir}/*.glb")
   list(SORT assimp_models)
   if(NOT assimp_models)
     add_test(NAME apps.assimp.package_missing
