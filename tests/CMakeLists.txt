@@ -72,6 +72,12 @@ if(RASTERLAB_COMMON_TESTS)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/skelgen.py --check
                      --solutions ${CMAKE_SOURCE_DIR}/solutions --labs ${CMAKE_SOURCE_DIR}/labs)
     set_tests_properties(tools.skelgen.labs_in_sync PROPERTIES LABELS tools)
+    # The tests are written with Catch2 v3's names (support/catch.hpp maps them to v2's);
+    # a v2-only spelling compiles here on Debian 12 and breaks Debian 13's build.
+    add_test(NAME tools.catch2_v3_names
+             COMMAND sh -c "! grep -rnE 'Catch::(Contains|Equals|EndsWith|Matches)\\(|Catch::Matchers::Contains\\(\"' \"$0\" --include=*.cpp --include=*.hpp --exclude=catch.hpp || { echo 'v2-only Catch2 names above: use Catch::Matchers::ContainsSubstring & co (tests/support/catch.hpp)'; exit 1; }"
+                     ${CMAKE_SOURCE_DIR}/tests)
+    set_tests_properties(tools.catch2_v3_names PROPERTIES LABELS tools)
   endif()
 endif()
 

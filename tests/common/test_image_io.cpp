@@ -444,8 +444,8 @@ TEST_CASE("common.image_io.write_gif", "[common]") {
     std::size_t gce = 0;
     for (std::size_t p = bytes.find("\x21\xf9\x04"); p != std::string::npos; p = bytes.find("\x21\xf9\x04", p + 1)) ++gce;
     CHECK(gce == 3);
-    CHECK_THROWS_WITH(write_gif(path, {}, 10), Catch::Contains("anim.gif") && Catch::Contains("no frames"));
-    CHECK_THROWS_WITH(write_gif(path, frames, 0), Catch::Contains("frames per second"));
+    CHECK_THROWS_WITH(write_gif(path, {}, 10), Catch::Matchers::ContainsSubstring("anim.gif") && Catch::Matchers::ContainsSubstring("no frames"));
+    CHECK_THROWS_WITH(write_gif(path, frames, 0), Catch::Matchers::ContainsSubstring("frames per second"));
     frames[1] = Image8(8, 8, 4);
-    CHECK_THROWS_WITH(write_gif(path, frames, 10), Catch::Contains("differ in size"));
+    CHECK_THROWS_WITH(write_gif(path, frames, 10), Catch::Matchers::ContainsSubstring("differ in size"));
 }
