@@ -8,6 +8,6 @@ target_link_libraries(rasterlab_common
   PRIVATE OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF ${OpenCV_LIBS})
 target_include_directories(rasterlab_common SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_compile_options(rasterlab_common PRIVATE ${RASTERLAB_STRICT_WARNINGS})
-target_compile_definitions(rasterlab_common PUBLIC
-  GLM_ENABLE_EXPERIMENTAL
-  RASTERLAB_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+target_compile_definitions(rasterlab_common PUBLIC GLM_ENABLE_EXPERIMENTAL)
+# PRIVATE: only assets.cpp reads it (rasterlab/assets.hpp), so no lab's object holds the path.
+target_compile_definitions(rasterlab_common PRIVATE RASTERLAB_ASSETS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/assets")

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "04_antialiasing/sampling.hpp"
+#include "rasterlab/assets.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/plot.hpp"
@@ -23,7 +24,7 @@ using namespace rasterlab::lab4;
 
 constexpr double kPi = std::numbers::pi;
 
-std::string asset(const char* name) { return std::string(RASTERLAB_ASSETS_DIR) + "/" + name; }
+std::string asset(const char* name) { return (assets_dir() / name).string(); }
 
 // A one-channel image scaled so that [lo, hi] maps to [0, 1] (for display).
 ImageF normalised(const ImageF& img, float lo, float hi) {

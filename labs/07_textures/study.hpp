@@ -32,6 +32,7 @@
 #include "02_viewing/viewing.hpp"
 #include "04_antialiasing/sample_draw.hpp"
 #include "07_textures/texture_shader.hpp"
+#include "rasterlab/assets.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/procedural.hpp"
 
@@ -95,7 +96,7 @@ inline Scene7 textured_sphere(int w, int h) {
     return s;
 }
 
-inline std::filesystem::path photo_path() { return std::filesystem::path(RASTERLAB_ASSETS_DIR) / "coffee_300x200.png"; }
+inline std::filesystem::path photo_path() { return assets_dir() / "coffee_300x200.png"; }
 
 inline Scene7 photo_plane(int w, int h) {
     Scene7 s;

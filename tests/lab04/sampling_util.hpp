@@ -15,6 +15,7 @@
 #include <opencv2/core.hpp>
 
 #include "04_antialiasing/sampling.hpp"
+#include "rasterlab/assets.hpp"
 #include "rasterlab/image.hpp"
 #include "rasterlab/image_io.hpp"
 
@@ -189,7 +190,7 @@ inline double rotation_rate_ref(const std::vector<ImageF>& frames, int spokes, d
     return turns / static_cast<double>(h.size() - 1) * fps;
 }
 
-inline std::string assets_dir() { return RASTERLAB_ASSETS_DIR; }
+inline std::string assets_dir() { return rasterlab::assets_dir().string(); }
 
 // The CC0 camera photo (512x512, one grey channel), linear.
 inline ImageF load_camera() {
