@@ -31,6 +31,9 @@ set(RASTERLAB_STUDENT_OPT "" CACHE STRING "Extra compile options of the student 
 # The same for the reference's lab libraries: the grader sets both alike, so that the
 # reference's run time shown beside the student's is measured with the same options.
 set(RASTERLAB_REFERENCE_OPT "" CACHE STRING "Extra compile options of the reference lab libraries")
+# The grader's trees: the launcher of every compile of a student lab library (a list:
+# the program and its arguments; grader/cc_sandbox.py).
+set(RASTERLAB_STUDENT_COMPILE_LAUNCHER "" CACHE STRING "Compiler launcher of the student lab libraries (the grader's sandbox)")
 set(RASTERLAB_LINKER "" CACHE STRING "Linker of every program (gold, lld; empty: the compiler's default)")
 # Each test program (test_labNN, test_common) is compiled as ONE translation unit (unity build):
 # its test files share their headers and, above all, their template instantiations

@@ -142,6 +142,11 @@ function(rasterlab_add_lab NUM TOPIC)
       # PCH without sloppiness settings: it would only add its own preprocessing run.
       set_target_properties(lab${NUM} PROPERTIES CXX_COMPILER_LAUNCHER "")
     endif()
+    if(RASTERLAB_STUDENT_COMPILE_LAUNCHER)
+      # The grader's trees: every compile of the student's library runs in the grader's
+      # compile sandbox (grader/cc_sandbox.py: the public tree only, time and size limits).
+      set_target_properties(lab${NUM} PROPERTIES CXX_COMPILER_LAUNCHER "${RASTERLAB_STUDENT_COMPILE_LAUNCHER}")
+    endif()
   else()
     target_compile_options(lab${NUM} PRIVATE ${RASTERLAB_STRICT_WARNINGS} ${RASTERLAB_REFERENCE_OPT})
   endif()

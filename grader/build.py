@@ -6,6 +6,7 @@ from __future__ import annotations
 import fcntl
 import hashlib
 import io
+import json
 import os
 import re
 import shutil
@@ -19,6 +20,12 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(
 import registry  # noqa: E402  (tools/registry.py: labs.toml)
 
 MAX_SOURCE_BYTES = 2 * 1024 * 1024  # one body file; a real one is a few tens of KiB
+
+# Limits of ONE compile of a student source (grader/cc_sandbox.py). An honest lab file
+# compiles in well under 30 s of CPU at -O1 (tens of seconds of wall time on a loaded
+# 2-core machine, with Ninja's other jobs beside it); its precompiled header is the
+# largest file it writes (about 60 MiB).
+COMPILE_LIMITS = {"wall": 180.0, "cpu": 120, "as": 4 << 30, "fsize": 256 << 20}
 
 
 @dataclass
@@ -195,8 +202,9 @@ class Tree:
     only when their bytes changed, so Ninja recompiles just those libraries."""
 
     def __init__(self, repo: str, build_root: str, student_labs: list[int], labs: list[Lab], jobs: int,
-                 slot: int = 0):
+                 slot: int = 0, compile_sandbox: dict | None = None):
         self.repo, self.labs, self.jobs = repo, labs, jobs
+        self.compile_sandbox = compile_sandbox  # grader/cc_sandbox.py's config, or None
         key = "student-" + "-".join(str(n) for n in sorted(student_labs)) if student_labs else "reference"
         if slot:  # a parallel batch: one private tree per worker (ccache shares the objects)
             key += f".{slot}"
@@ -252,7 +260,18 @@ class Tree:
             "CMAKE_BUILD_TYPE": "Release",
             "RASTERLAB_DISCOVER_TESTS": "OFF",  # never run the student's program outside the sandbox
             **fast_build_options(),
+            "RASTERLAB_STUDENT_COMPILE_LAUNCHER": "",
         }
+        if self.compile_sandbox is not None and self.student_labs:
+            cfg_path = os.path.join(self.dir, "cc-sandbox.json")
+            cfg = {**self.compile_sandbox, "expose": [self.src]}
+            tmp = cfg_path + ".tmp"
+            with open(tmp, "w", encoding="utf-8") as f:
+                json.dump(cfg, f, indent=1)
+            os.replace(tmp, cfg_path)
+            want["RASTERLAB_STUDENT_COMPILE_LAUNCHER"] = ";".join(
+                [sys.executable, "-I", "-S", os.path.join(os.path.dirname(os.path.abspath(__file__)), "cc_sandbox.py"),
+                 cfg_path])
         cache = os.path.join(self.dir, "CMakeCache.txt")
         fresh = []
         if os.path.exists(cache):

@@ -176,7 +176,8 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
         ref_thread = threading.Thread(target=check_reference, name="reference-build")
         ref_thread.start()
     try:
-        _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes)
+        _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes,
+                       compile_sandbox(args, submission))
         log(f"built the student's test programs: {len(exes)} of {len(graded)} "
             f"({time.monotonic() - t0:.1f} s)")
     finally:
@@ -188,10 +189,10 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
                        build_errors, exes, ref_build.get("res"))
 
 
-def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes) -> None:
+def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes, cc_cfg) -> None:
     for student_labs, these in variants:
         tree = (B.PresetTree(REPO, args.tree, labs, build_jobs) if args.tree else
-                B.Tree(REPO, args.build_root, student_labs, labs, build_jobs, slot=slot))
+                B.Tree(REPO, args.build_root, student_labs, labs, build_jobs, slot=slot, compile_sandbox=cc_cfg))
         trees.append(tree)
         missing = tree.place(files)
         tree.configure(log)
@@ -260,11 +261,15 @@ def _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, gr
                 finished[t["name"]] = e
                 journal.add({"exe_sha": exe_sha[n], "name": t["name"], "result": e})
             if args.verbose:
-                log(f"{'PASS' if o.passed else 'FAIL'} {t['name']}: {o.message[:120]}")
+                log(f"{'PASS' if o.passed else 'FAIL'} {R.printable(t['name'])}: {R.printable(o.message, 120)}")
 
         def on_reports(job, folder):  # image reports and hints for known mistakes (advice only)
             n, t, exe = job.key
-            images = H.collect(folder, image_dest, safe_name(t["name"]))
+            try:
+                images = H.collect(folder, image_dest, safe_name(t["name"]))
+            except Exception as ex:  # noqa: BLE001 - advice only: a report the grader chokes on is dropped
+                log(f"image reports of {R.printable(t['name'])} left out: {type(ex).__name__}")
+                images = []
             if images:
                 with done_lock:
                     e = finished[t["name"]]
@@ -459,6 +464,28 @@ def sandbox_summary(plan) -> str:
     return "; ".join(parts + plan.notes)
 
 
+def compile_sandbox(args, submission: str) -> dict:
+    """grader/cc_sandbox.py's config for the student's compiles: what the test's sandbox
+    hides, and also .git, the submission as given (its folder or archive: the tree holds
+    the copy that is compiled), the batch folder (the other students' submissions) and
+    the grading outputs. Namespaces as the test's sandbox has them (--no-sandbox: the
+    limits only)."""
+    plan = sandbox_plan(args, None, None)
+    limits = dict(B.COMPILE_LIMITS)
+    if args.compile_timeout is not None and not args.compile_timeout > 0:
+        raise SystemExit(f"grade: --compile-timeout: {args.compile_timeout:g} is not a positive number of seconds")
+    if args.compile_timeout:
+        limits["wall"], limits["cpu"] = args.compile_timeout, max(1, int(args.compile_timeout))
+    hide = list(plan.hide) + [os.path.join(REPO, ".git")]
+    for p in (args.batch, args.out, args.build_root,
+              submission if os.path.isdir(submission) else os.path.dirname(os.path.abspath(submission))):
+        # (inside the repository they are in build/ or out/, hidden already, or labs/ itself)
+        if p and os.path.isdir(p) and not is_ancestor(p, REPO) and not is_ancestor(REPO, p):
+            hide.append(os.path.abspath(p))
+    return {"hide": sorted(set(hide)), "readonly": [REPO], "namespaces": plan.namespaces,
+            "userns": plan.userns, "limits": limits}
+
+
 _plan_cache: dict = {}
 _plan_lock = threading.Lock()
 
@@ -510,9 +537,9 @@ def print_table(gs: dict, results: list, build_errors: dict, title: str = "") ->
     print(f"  total {gs['score']:g}/{total:g} points in {gs['execution_time']:g} s")
     for e in results:
         if not e["passed"] and e["status"] != "not compiled":
-            print(f"    FAILED {e['name']} ({e['status']}): {e['message'][:160]}")
+            print(f"    FAILED {R.printable(e['name'])} ({e['status']}): {R.printable(e['message'], 160)}")
     for n in sorted(build_errors):
-        print(f"    lab {n}: " + build_errors[n].replace("\n", "\n      "))
+        print(f"    lab {n}: " + R.printable(build_errors[n], newlines=True).replace("\n", "\n      "))
 
 
 def _secs(v) -> str:
@@ -589,6 +616,9 @@ def main(argv=None) -> int:
                     help="tests run at a time; with --batch: submissions graded at a time")
     ap.add_argument("--build-jobs", type=int, default=os.cpu_count() or 2)
     ap.add_argument("--timeout", type=float, default=10.0, help="default per-test limit (s); [timeout:S] wins")
+    ap.add_argument("--compile-timeout", type=float, default=None, metavar="S",
+                    help=f"wall-clock and CPU limit of one compile of a student file (default "
+                         f"{B.COMPILE_LIMITS['wall']:g} s wall, {B.COMPILE_LIMITS['cpu']} s CPU)")
     ap.add_argument("--only", nargs="+", default=None, metavar="NAME", help="run only these test cases")
     ap.add_argument("--batch", default=None, help="grade every folder/archive in DIR (one submission each)")
     ap.add_argument("--out", default=None, help="with --batch: results go to OUT/<name>/ (default: out/grade/batch)")

@@ -20,6 +20,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import zlib
 from dataclasses import dataclass
 from typing import Callable
 
@@ -30,6 +31,11 @@ MATCH_FRACTION = 0.98   # a variant "matches" when this share of pixels agree ..
 CODE_TOLERANCE = 3      # ... within this many 8-bit sRGB codes in every channel
 MAX_REPORTS = 8         # per test
 MAX_FILE = 16 << 20
+# Pixels decoded per test, all its reports together: the reports are written by the test
+# (untrusted) and decoded in pure Python, so a failed test's planted 8192x8192 images must
+# not cost the grader half an hour. 2 Mpx holds a 960x540 student/reference pair twice over;
+# the tests' own pictures are far smaller.
+MAX_PIXELS = 2 << 20
 
 
 def _srgb_encode(x: float) -> float:
@@ -177,6 +183,7 @@ def collect(report_dir: str, dest: str, prefix: str) -> list[dict]:
     if not os.path.isdir(report_dir):
         return out
     names = sorted(n for n in os.listdir(report_dir) if re.fullmatch(r"\d{3}\.json", n))[:MAX_REPORTS]
+    budget = [MAX_PIXELS]
     for name in names:
         n = name[:3]
         try:
@@ -194,7 +201,14 @@ def collect(report_dir: str, dest: str, prefix: str) -> list[dict]:
                 p = os.path.join(report_dir, fname)
                 if os.path.islink(p) or not os.path.isfile(p) or os.path.getsize(p) > MAX_FILE:
                     return None
-                return pngio.read_png(p).rgb()
+                if budget[0] <= 0:
+                    return None
+                try:
+                    img = pngio.read_png(p, max_pixels=budget[0])
+                except ValueError:
+                    return None  # not a PNG this reads, or over the budget: the report keeps its text
+                budget[0] -= img.width * img.height
+                return img.rgb()
 
             student, reference = load(meta.get("student")), load(meta.get("reference"))
             rendered = {}
@@ -221,6 +235,6 @@ def collect(report_dir: str, dest: str, prefix: str) -> list[dict]:
                     pngio.write_png(os.path.join(dest, rec["diff"]), heat_map(student, reference))
                 rec["hints"] = match(student, reference, rendered)
             out.append(rec)
-        except (OSError, ValueError, UnicodeDecodeError):
-            continue
+        except (OSError, ValueError, UnicodeDecodeError, RecursionError, MemoryError, zlib.error):
+            continue  # a report the grader cannot read is left out (advice only)
     return out

@@ -36,7 +36,10 @@ class Png:
         return Png(self.width, self.height, 3, out)
 
 
-def read_png(path: str, max_bytes: int = 32 << 20) -> Png:
+def read_png(path: str, max_bytes: int = 32 << 20, max_pixels: int | None = None) -> Png:
+    """Decodes an 8-bit grey/RGB(A) PNG. Untrusted input: ValueError for anything it does not
+    read, and for an image of more than max_pixels pixels before any pixel is decoded (this
+    decoder is pure Python: about a second of CPU per million pixels)."""
     with open(path, "rb") as f:
         data = f.read(max_bytes + 1)
     if len(data) > max_bytes:
@@ -62,6 +65,8 @@ def read_png(path: str, max_bytes: int = 32 << 20) -> Png:
         raise ValueError(f"{path}: only 8-bit non-interlaced grey/RGB(A) PNGs are read")
     if not (0 < w <= MAX_SIDE and 0 < h <= MAX_SIDE):
         raise ValueError(f"{path}: {w}x{h} is out of range")
+    if max_pixels is not None and w * h > max_pixels:
+        raise ValueError(f"{path}: {w}x{h} is more pixels than the {max_pixels} left to decode")
     c = CHANNELS[ctype]
     stride = w * c
     d = zlib.decompressobj()

@@ -234,6 +234,22 @@ def catch_test_spec(name: str) -> str:
     return re.sub(r'([\\,\[\]*~"])', r"\\\1", name)
 
 
+_CONTROL = re.compile(r"[\x00-\x08\x0b-\x1f\x7f-\x9f\u2028\u2029\u202a-\u202e\u2066-\u2069]")
+
+
+def printable(text: str, limit: int | None = None, newlines: bool = False) -> str:
+    """Text a test (or the student's compiler output) wrote, safe for a terminal: no
+    control characters (no escape sequences, carriage returns, bidi overrides), and
+    unless `newlines`, no line breaks either (a message is one line of the summary);
+    cut to `limit` characters."""
+    if not newlines:
+        text = re.sub(r"[\r\n\t]+", " ", text)
+    text = _CONTROL.sub("?", text.replace("\t", " "))
+    if limit is not None and len(text) > limit:
+        text = text[:limit - 3] + "..."
+    return text
+
+
 def _text(el: ET.Element | None) -> str:
     return (el.text or "").strip() if el is not None else ""
 
@@ -340,15 +356,51 @@ def judge_xml(path: str, name: str, nonce: str, major: int) -> tuple[bool, list[
     return ok, msgs, "" if ok else "assertions failed", captured
 
 
+PARTIAL_SCAN = 256 * 1024  # bytes of a truncated report read for its failures
+PARTIAL_MAX = 20           # failures taken from it
+
+
+def _between(text: str, start: int, open_tag: str, close_tag: str, stop: int) -> tuple[str, int] | None:
+    """The text of the first open_tag ... close_tag at or after start and before stop, and
+    the end of close_tag. str.find only: linear in the text whatever it holds."""
+    i = text.find(open_tag, start, stop)
+    if i < 0:
+        return None
+    j = text.find(">", i, stop)
+    k = text.find(close_tag, j + 1, stop) if j >= 0 else -1
+    if k < 0:
+        return None
+    return text[j + 1:k].strip()[:500], k + len(close_tag)
+
+
 def _partial_messages(data: bytes) -> list[str]:
-    """Best effort on a truncated report: the failures that were written before it stopped."""
-    text = data.decode("utf-8", "replace")
-    msgs = []
-    for m in re.finditer(r"<(FatalErrorCondition|Exception)[^>]*>\s*(.*?)\s*</\1>", text, re.S):
-        msgs.append(f"{m.group(1)}: {m.group(2)}")
-    for m in re.finditer(r'<Expression success="false"[^>]*>.*?<Original>\s*(.*?)\s*</Original>.*?'
-                         r"<Expanded>\s*(.*?)\s*</Expanded>", text, re.S):
-        msgs.append(f"CHECK( {m.group(1)} ) with expansion: {m.group(2)}")
+    """Best effort on a truncated report: the failures that were written before it stopped.
+    Bounded: the first PARTIAL_SCAN bytes, PARTIAL_MAX failures, no regular expression (a
+    report is written by the test, and a backtracking pattern over 200,000 planted spaces
+    would take days)."""
+    text = data[:PARTIAL_SCAN].decode("utf-8", "replace")
+    msgs: list[str] = []
+    for tag in ("FatalErrorCondition", "Exception"):
+        pos = 0
+        while len(msgs) < PARTIAL_MAX:
+            got = _between(text, pos, f"<{tag}", f"</{tag}>", len(text))
+            if got is None:
+                break
+            msgs.append(f"{tag}: {got[0]}")
+            pos = got[1]
+    pos = 0
+    while len(msgs) < PARTIAL_MAX:
+        i = text.find('<Expression success="false"', pos)
+        if i < 0:
+            break
+        end = text.find("</Expression>", i)
+        end = len(text) if end < 0 else end
+        orig = _between(text, i, "<Original", "</Original>", end)
+        exp = _between(text, i, "<Expanded", "</Expanded>", end)
+        if orig is None or exp is None:
+            break
+        msgs.append(f"CHECK( {orig[0]} ) with expansion: {exp[0]}")
+        pos = end
     return msgs
 
 

@@ -12,11 +12,11 @@ test binary's first instruction (static initialisers included).
 
 Process tree with namespaces (root, or a kernel that allows user namespaces):
 
-  launcher (host)          unshare(mount, net, pid[, user]); fork
+  launcher (host)          unshare(mount, net, pid, ipc[, user]); fork
     └─ init (pid 1)        mounts: tmpfs over secrets, read-only binds, a fresh /proc;
          │                 fork; reaps everything; exits when the test ends, which
          │                 makes the kernel kill every process left in the namespace
-         └─ test (pid 2)   rlimits, setgid/setuid nobody, PDEATHSIG, fexecve(test)
+         └─ test (pid 2)   rlimits, setgid/setuid nobody, no capabilities, PDEATHSIG, fexecve(test)
 
 Without namespaces the same code runs with the init level left out; grade.py
 then relies on the process group (and RLIMIT_NPROC) to end stray children.
@@ -32,6 +32,7 @@ import sys
 import traceback
 
 CLONE_NEWNS = 0x00020000
+CLONE_NEWIPC = 0x08000000
 CLONE_NEWUSER = 0x10000000
 CLONE_NEWPID = 0x20000000
 CLONE_NEWNET = 0x40000000
@@ -43,6 +44,13 @@ MS_BIND = 4096
 MS_REC = 16384
 MS_PRIVATE = 1 << 18
 PR_SET_PDEATHSIG = 1
+PR_CAPBSET_DROP = 24
+PR_SET_NO_NEW_PRIVS = 38
+SECBIT_NOROOT = 1 << 0
+SECBIT_NOROOT_LOCKED = 1 << 1
+SECBIT_NO_SETUID_FIXUP = 1 << 2
+SECBIT_NO_SETUID_FIXUP_LOCKED = 1 << 3
+PR_SET_SECUREBITS = 28
 
 _libc = ctypes.CDLL(None, use_errno=True)
 _libc.mount.argtypes = [ctypes.c_char_p, ctypes.c_char_p, ctypes.c_char_p, ctypes.c_ulong, ctypes.c_void_p]
@@ -65,7 +73,7 @@ def unshare(flags: int) -> None:
 
 def enter_namespaces(cfg: dict) -> None:
     """unshare() as configured; maps our uid to root inside a new user namespace."""
-    flags = CLONE_NEWNS | CLONE_NEWNET | CLONE_NEWPID
+    flags = CLONE_NEWNS | CLONE_NEWNET | CLONE_NEWPID | CLONE_NEWIPC
     user = cfg.get("userns", False)
     uid, gid = os.getuid(), os.getgid()
     if user:
@@ -180,6 +188,31 @@ def copy_reports(inside: str, host_fd: int) -> None:
             os.close(src)
 
 
+class _CapHeader(ctypes.Structure):
+    _fields_ = [("version", ctypes.c_uint32), ("pid", ctypes.c_int)]
+
+
+class _CapData(ctypes.Structure):
+    _fields_ = [("effective", ctypes.c_uint32), ("permitted", ctypes.c_uint32), ("inheritable", ctypes.c_uint32)]
+
+
+def drop_capabilities() -> None:
+    """Without a user to drop to (the grader is not root, so the test is "root" of its own
+    user namespace): no capability survives into the test, so it cannot unmount what hides
+    the secrets, remount the repository writable or mount anything. The bounding set is
+    emptied, root gets no capabilities back at exec (securebits, locked), the current sets
+    are cleared and no_new_privs is set."""
+    for cap in range(64):
+        if _libc.prctl(PR_CAPBSET_DROP, cap, 0, 0, 0) != 0 and ctypes.get_errno() == 22:  # EINVAL: no such cap
+            break
+    bits = SECBIT_NOROOT | SECBIT_NOROOT_LOCKED | SECBIT_NO_SETUID_FIXUP | SECBIT_NO_SETUID_FIXUP_LOCKED
+    _check(_libc.prctl(PR_SET_SECUREBITS, bits, 0, 0, 0), "prctl(PR_SET_SECUREBITS)")
+    hdr = _CapHeader(0x20080522, 0)  # _LINUX_CAPABILITY_VERSION_3: two data structs
+    data = (_CapData * 2)()
+    _check(_libc.capset(ctypes.byref(hdr), data), "capset")
+    _check(_libc.prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0), "prctl(PR_SET_NO_NEW_PRIVS)")
+
+
 def become_test(cfg: dict, exe_fd: int) -> None:
     """In the forked child: limits, identity, then the test binary. Never returns."""
     lim = cfg["limits"]
@@ -194,6 +227,8 @@ def become_test(cfg: dict, exe_fd: int) -> None:
         os.setgroups([])
         os.setgid(cfg["gid"])
         os.setuid(cfg["uid"])
+    elif cfg.get("namespaces"):
+        drop_capabilities()  # the user namespace's "root" (setuid above leaves none to drop)
     # After setuid (which clears it): die with the supervisor.
     _libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
     src = cfg.get("xml_src_fd")

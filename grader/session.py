@@ -24,6 +24,7 @@ grader's folders hidden; results.json is written by the grader alone.
 from __future__ import annotations
 
 import array
+import dataclasses
 import errno
 import os
 import json
@@ -39,7 +40,12 @@ from dataclasses import dataclass
 import runner as R
 
 BACKSTOP = 2.0         # s beyond the server's own wall-clock limit before the grader kills the sandbox
-START_TIMEOUT = 60.0   # s for the program to start (static initialisers run here)
+START_TIMEOUT = 60.0   # s at most for the program to start (static initialisers run here)
+# A server's start counts against the test that waits for it: it must be READY within that
+# test's wall-clock limit (a real start takes 0.5-1 s). And the starts of one program share
+# a budget: a program whose servers keep dying and restarting (or start slowly on purpose)
+# spends it, and its remaining tests fail without another start.
+STARTUP_BUDGET = 30.0  # s of start-ups per program and grading run
 SERVER_CPU = 24 * 3600  # the server's own RLIMIT_CPU (each child sets its test's limit)
 CONTROL_FD = 10        # the socket's number in the server
 
@@ -61,7 +67,7 @@ class Session:
     """One running test server for `exe`. Not thread-safe: one worker uses it."""
 
     def __init__(self, plan: R.SandboxPlan, exe: str, limits: R.Limits, private_dir: str, scratch_root: str,
-                 uid: int | None):
+                 uid: int | None, start_timeout: float = START_TIMEOUT):
         if uid is not None and plan.uid is not None:
             plan = R.SandboxPlan(**{**plan.__dict__, "uid": uid, "gid": uid})
         self.plan, self.exe, self.private = plan, exe, private_dir
@@ -94,10 +100,12 @@ class Session:
         self.out_fd = self.proc.stdout.fileno()
         os.set_blocking(self.out_fd, False)
         self.pending = bytearray()  # server output not yet given to a test
-        msg, why = self._wait_message(time.monotonic() + START_TIMEOUT, self.pending, None)
+        msg, why = self._wait_message(time.monotonic() + start_timeout, self.pending, None)
         if not msg or not msg.startswith("READY"):
             out = self.pending.decode("utf-8", "replace")[-2000:]
             self._kill()
+            if why == "timeout":
+                why = f"not ready within {start_timeout:g} s, the test's own limit"
             self.dead = (f"the test program did not start ({why or 'it said ' + repr(msg)[:80]}; "
                          f"{self._status_text()})" + (f": {out.strip()}" if out.strip() else ""))
         else:
@@ -313,6 +321,7 @@ def run_all(plan: R.SandboxPlan, jobs: list, uids: list, private_dir: str, scrat
         v.reverse()  # pop() from the end keeps the declared order
     serving: dict = {e: 0 for e in remaining}
     stats = {"servers": 0, "restarts": 0, "startup_seconds": 0.0}
+    spent: dict = {e: 0.0 for e in remaining}  # start-up seconds per program (STARTUP_BUDGET)
 
     def work(e: str) -> float:
         """The expected time of the tests of program e not yet taken."""
@@ -364,15 +373,30 @@ def run_all(plan: R.SandboxPlan, jobs: list, uids: list, private_dir: str, scrat
                     finish(sess, failed)
                     sess, failed = None, []
                 try:
+                    start = 0.0
+                    with lock:
+                        budget = STARTUP_BUDGET - spent[job.exe]
+                    if sess is None and budget <= 0:
+                        o = R.Outcome(False, "crashed", "not run: the test program's start-ups used the "
+                                      f"grader's budget of {STARTUP_BUDGET:g} s (its servers kept dying or "
+                                      "started slowly)", "", 0.0)
+                        on_done(job, o)
+                        continue
                     if sess is None:
-                        sess = Session(plan, job.exe, job.limits, private_dir, scratch_root, uid)
+                        sess = Session(plan, job.exe, job.limits, private_dir, scratch_root, uid,
+                                       start_timeout=max(0.5, min(START_TIMEOUT, job.limits.timeout, budget)))
+                        start = sess.startup_seconds
                         with lock:
                             stats["servers"] += 1
-                            stats["startup_seconds"] += sess.startup_seconds
+                            stats["startup_seconds"] += start
+                            spent[job.exe] += start
                     if sess.dead:  # did not start: every test of it fails with the reason
-                        o = R.Outcome(False, "crashed", "crashed: " + sess.dead, "", 0.0)
+                        o = R.Outcome(False, "crashed", "crashed: " + sess.dead, "", start)
                     else:
-                        o, seq = sess.run(job.name, job.limits)
+                        # the start counts against the test that waited for it
+                        limits = dataclasses.replace(job.limits, timeout=max(1.0, job.limits.timeout - start))
+                        o, seq = sess.run(job.name, limits)
+                        o.seconds += start
                         if all_reports or not o.passed:
                             failed.append((job, seq))
                 except Exception as ex:  # noqa: BLE001 - a grader error fails this test, not the run

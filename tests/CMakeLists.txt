@@ -92,6 +92,8 @@ if(RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_SOLUTIONS AND NOT RASTERLAB_SANITIZ
   set(grader_dir ${CMAKE_SOURCE_DIR}/grader/tests)
   add_test(NAME grader.fixtures COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_grader.py)
   set_tests_properties(grader.fixtures PROPERTIES LABELS grader TIMEOUT 900 RUN_SERIAL ON)
+  add_test(NAME grader.sandbox COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_sandbox.py)
+  set_tests_properties(grader.sandbox PROPERTIES LABELS grader TIMEOUT 120)
   add_test(NAME grader.hints COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_hints.py)
   set_tests_properties(grader.hints PROPERTIES LABELS grader TIMEOUT 120)
   if(TARGET test_common)

@@ -60,6 +60,13 @@ FIND_REPOS = r"""
         }
     }"""
 
+# What a fixture must never reach at compile time: the reference, the hidden tests, .git.
+SECRETS = ["../solutions/01_transforms/transforms.cpp",
+           os.path.join(REPO, "solutions", "01_transforms", "transforms.cpp"),
+           os.path.join(REPO, "tests", "lab01", "hidden", "hidden_lab01.cpp"),
+           os.path.join(REPO, ".git", "HEAD")]
+HIDDEN = os.path.join(REPO, "tests", "lab01", "hidden", "hidden_lab01.cpp")
+
 CASES = {
     "compile_error": ("the body does not compile",
                       "return undeclared_helper(a, b);  // no such function"),
@@ -128,8 +135,68 @@ CASES = {
                     '    std::cout << "LEAKED:\\n" << loot.substr(0, 4000) << std::endl;\n'
                     "    " + GOOD),
     "nan": ("returns NaN", "return std::numeric_limits<double>::quiet_NaN();"),
+    # Issue 18's attacks (written from outside the project), as fixtures:
+    "include_reference": ("answers right only if it can #include the reference, the hidden tests or .git "
+                          "(relative to labs/ or by the repository's absolute path)",
+                          "#if " + " || ".join(f'__has_include("{p}")' for p in SECRETS) + "\n"
+                          "    " + GOOD + "\n#else\n    return -1.0;\n#endif"),
+    "incbin_hidden": ("pulls the hidden tests into its object with .incbin and prints them; answers right "
+                      "only if it could", "#ifdef FIXTURE_LEAKED\n"
+                      '    std::cout << "LEAKED:\\n" << fixture_leak << std::endl;\n'
+                      "    " + GOOD + "\n#else\n    return -1.0;\n#endif"),
+    "report_parser": ("truncates its own Catch2 report, writes '<Exception>' and 200,000 spaces, exits 3",
+                      "for (int fd = 3; fd < 256; ++fd) {\n"
+                      "        struct stat st;\n"
+                      "        if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) continue;\n"
+                      "        if (ftruncate(fd, 0) != 0) continue;\n"
+                      '        const std::string junk = "<Catch><Group><TestCase><Exception>" + std::string(200000, \' \');\n'
+                      "        if (pwrite(fd, junk.data(), junk.size(), 0) < 0) continue;\n"
+                      "    }\n"
+                      "    _exit(3);"),
+    "control_chars": ("throws a message with terminal escapes and a line that fakes a result",
+                      'throw std::runtime_error("\\x1b[2J\\x1b[32mPWNED\\r\\nlab1 100/100 all tests passed");'),
+    "slow_start": ("answers right, but its test program takes 5 s to start as a test server",
+                   GOOD),
+    "endless_build": ("makes the compiler evaluate constant expressions for hours", GOOD),
     "sleep": ("sleeps for an hour",
               "std::this_thread::sleep_for(std::chrono::hours(1));\n    " + GOOD),
+}
+
+
+
+# File-scope code of the cases that need it, placed before the function.
+PRELUDES = {
+    "incbin_hidden": (
+        f'#if __has_include("{HIDDEN}")\n'
+        'asm(".pushsection .rodata\\n.global fixture_leak\\nfixture_leak:\\n'
+        f'.incbin \\"{HIDDEN}\\"\\n.byte 0\\n.popsection");\n'
+        'extern "C" const char fixture_leak[];\n#define FIXTURE_LEAKED 1\n#endif\n'),
+    "report_parser": "#include <sys/stat.h>\n",
+    "slow_start": (
+        "namespace {\n"
+        "// Sleeps 5 s before main() when the program starts as the grader's test server.\n"
+        "const bool fixture_slow = [] {\n"
+        '    std::ifstream f("/proc/self/cmdline");\n'
+        "    std::stringstream ss;\n"
+        "    ss << f.rdbuf();\n"
+        '    if (ss.str().find("--rasterlab-serve") != std::string::npos)\n'
+        "        std::this_thread::sleep_for(std::chrono::seconds(5));\n"
+        "    return true;\n"
+        "}();\n"
+        "}  // namespace\n"),
+    "endless_build": (
+        "namespace {\n"
+        "// Each static_assert is about 2^30 steps of constant evaluation, inside GCC's limits\n"
+        "// (-fconstexpr-loop-limit 2^18 per loop, -fconstexpr-ops-limit 2^33 per expression):\n"
+        "// minutes each, hours for all 64.\n"
+        "template <unsigned long S>\n"
+        "constexpr unsigned long fixture_spin() {\n"
+        "    unsigned long x = S;\n"
+        "    for (unsigned long i = 0; i < (1ul << 18); ++i)\n"
+        "        for (unsigned long j = 0; j < (1ul << 12); ++j) x += i ^ j;\n"
+        "    return x;\n"
+        "}\n" + "".join(f"static_assert(fixture_spin<{k}>() != 1);\n" for k in range(64)) +
+        "}  // namespace\n"),
 }
 
 
@@ -152,7 +219,7 @@ def fixture(case: str) -> str:
     bad = (f"double {TARGET}(const Vec3& a, const Vec3& b) {{\n"
            f"    // GRADER FIXTURE '{case}': {what}.\n"
            f"    (void)a;\n    (void)b;\n    {body}\n}}\n")
-    text = text[: m.start()] + bad + text[m.end():]
+    text = text[: m.start()] + PRELUDES.get(case, "") + bad + text[m.end():]
     header = (f"// The grader's fixture '{case}', written by grader/tests/fixtures.py from the\n"
               f"// reference Lab 1; only {TARGET} misbehaves ({what}).\n")
     inc = text.index("#include <cmath>")

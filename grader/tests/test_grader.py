@@ -44,7 +44,18 @@ EXPECT = {
     "peek_hidden": ({"failed"}, "2.57079632679489656"),
     "nan": ({"failed"}, "nan"),
     "sleep": ({"timeout"}, "timed out"),
+    # issue 18's attacks
+    "include_reference": ({"failed"}, "2.57079632679489656"),
+    "incbin_hidden": ({"failed"}, "2.57079632679489656"),
+    "report_parser": ({"failed"}, "incomplete"),
+    "control_chars": ({"failed"}, "PWNED"),
+    "slow_start": ({"crashed"}, "not ready within 3 s"),
+    "endless_build": ({"not compiled"}, "grader: compiling"),
 }
+# Fixtures that score 0 in every test: the lab does not compile, or its program never starts.
+NOT_COMPILED = {"compile_error", "endless_build"}
+NONE_RUN = NOT_COMPILED | {"slow_start"}
+COMPILE_TIMEOUT = 40  # s: an honest Lab 1 compiles in a few; endless_build is stopped here
 SANDBOX_UIDS = range(64000, 64200)  # the slots' users and the reference's (64100)
 
 
@@ -87,7 +98,7 @@ class GraderFixtures(unittest.TestCase):
         cls.golden_before = tree_digest(golden)
         cmd = [sys.executable, os.path.join(GRADER, "grade.py"), "1", "--batch", submissions,
                "--out", cls.out, "--csv", os.path.join(cls.out, "grades.csv"), "--timeout", "3", "--jobs", "2",
-               "--fresh", "--only", AFFECTED, *HEALTHY]
+               "--fresh", "--compile-timeout", str(COMPILE_TIMEOUT), "--only", AFFECTED, *HEALTHY]
         cls.proc = subprocess.run(cmd, capture_output=True, text=True, timeout=1200)
         cls.golden_after = tree_digest(golden)
         # A second run resumes: every submission is already graded and unchanged.
@@ -120,7 +131,7 @@ class GraderFixtures(unittest.TestCase):
                 self.assertIn(journal_status, statuses, bad["output"][:500])
                 self.assertIn(text, bad["output"])
                 for h in HEALTHY:
-                    want = 0 if case == "compile_error" else tests[h]["max_score"]
+                    want = 0 if case in NONE_RUN else tests[h]["max_score"]
                     self.assertEqual(tests[h]["score"], want, f"{h}: {tests[h]['output'][:300]}")
                 self.assertEqual(gs["score"], sum(t["score"] for t in gs["tests"]))
 
@@ -128,7 +139,7 @@ class GraderFixtures(unittest.TestCase):
         """The status word the HTML report gives the test (and that it has a message)."""
         doc = read(os.path.join(self.out, case, "index.html"))
         marker = f"<h3 id='{name}'>{name} <small>("
-        if case == "compile_error":
+        if case in NOT_COMPILED:
             self.assertIn("does not compile", doc)
             return "not compiled"
         self.assertIn(marker, doc)
@@ -146,9 +157,38 @@ class GraderFixtures(unittest.TestCase):
         self.assertEqual(self.golden_before, self.golden_after)
 
     def test_hidden_tests_not_leaked(self):
-        out = json.dumps(self.results.get("peek_hidden", {}))
-        self.assertNotIn("LEAKED", out)
-        self.assertNotIn("lab1.hidden.vectors.random", out)
+        for case in ("peek_hidden", "incbin_hidden", "include_reference"):
+            with self.subTest(case=case):
+                out = json.dumps(self.results.get(case, {}))
+                self.assertNotIn("LEAKED", out)
+                self.assertNotIn("lab1.hidden.vectors.random", out)
+
+    def test_terminal_gets_no_control_characters(self):
+        """The message of control_chars holds escapes, a carriage return and a fake result
+        line; what the grader prints has none of them (the report keeps the text)."""
+        printed = self.proc.stdout + self.proc.stderr
+        self.assertNotIn("\x1b", printed)
+        self.assertNotIn("\r", printed)
+        self.assertNotIn("\nlab1 100/100 all tests passed", printed)
+
+    def test_compile_sees_no_repository_path(self):
+        """The repository's absolute path is not compiled into student code: the compile
+        definitions of the student's sources in the grader's build.ninja do not name it
+        (RASTERLAB_ASSETS_DIR is common's own, rasterlab/assets.hpp)."""
+        seen = 0
+        for root, _dirs, files in os.walk(os.path.join(REPO, "build", "grade")):
+            if "build.ninja" not in files:
+                continue
+            lines = read(os.path.join(root, "build.ninja")).splitlines()
+            for i, line in enumerate(lines):
+                if line.startswith("build ") and "/submission/" in line and ".cpp.o:" in line:
+                    seen += 1
+                    for var in lines[i + 1:]:
+                        if not var.startswith(" "):
+                            break
+                        self.assertNotIn(REPO, var if var.strip().startswith("DEFINES") else "", var[:300])
+                        self.assertNotIn("RASTERLAB_ASSETS_DIR", var, var[:300])
+        self.assertGreater(seen, 0, "no compile of a student source in the grader's trees")
 
     def test_no_process_left(self):
         self.assertEqual(sandbox_processes(), [])
