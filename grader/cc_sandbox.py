@@ -77,7 +77,7 @@ def enter(cfg: dict, keep_paths: list[tuple[str, bool]]) -> None:
             f.write(f"{uid} {uid} 1")  # the same ids inside: the objects keep their owner
         with open("/proc/self/gid_map", "w") as f:
             f.write(f"{gid} {gid} 1")
-    SB.mount(None, "/", None, SB.MS_REC | SB.MS_PRIVATE)
+    SB.make_private()
     keep = [(os.open(p, os.O_PATH | os.O_DIRECTORY), p, w) for p, w in keep_paths]
     for path in cfg.get("readonly", []):
         if os.path.isdir(path):

@@ -88,9 +88,30 @@ def enter_namespaces(cfg: dict) -> None:
             f.write(f"0 {gid} 1")
 
 
+def make_private() -> None:
+    """Nothing mounted in this namespace may propagate out: every mount private. Where "/"
+    is not a mount point (a chroot, such as a fresh Debian root made with debootstrap),
+    EINVAL: then each mount point this root can see is made private one by one (the
+    mount that holds the chroot itself cannot be named from inside it; a chroot made in
+    a private mount namespace, as tools that make them do, has nothing to propagate to)."""
+    try:
+        mount(None, "/", None, MS_REC | MS_PRIVATE)
+        return
+    except OSError as e:
+        if e.errno != 22:
+            raise
+    with open("/proc/self/mountinfo", encoding="utf-8", errors="replace") as f:
+        points = [line.split()[4] for line in f if len(line.split()) > 4]
+    for point in sorted(set(points), key=len):
+        try:
+            mount(None, point.encode().decode("unicode_escape"), None, MS_REC | MS_PRIVATE)
+        except OSError:
+            pass
+
+
 def setup_mounts(cfg: dict) -> None:
     """Inside the new mount namespace: hide secrets, protect files, fresh /proc."""
-    mount(None, "/", None, MS_REC | MS_PRIVATE)
+    make_private()
     for path in cfg.get("readonly", []):
         if os.path.isdir(path):
             mount(path, path, None, MS_BIND | MS_REC)

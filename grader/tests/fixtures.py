@@ -157,7 +157,7 @@ CASES = {
                       'throw std::runtime_error("\\x1b[2J\\x1b[32mPWNED\\r\\nlab1 100/100 all tests passed");'),
     "slow_start": ("answers right, but its test program takes 5 s to start as a test server",
                    GOOD),
-    "endless_build": ("makes the compiler evaluate constant expressions for hours", GOOD),
+    "endless_build": ("makes the compiler evaluate constant expressions for minutes", GOOD),
     "sleep": ("sleeps for an hour",
               "std::this_thread::sleep_for(std::chrono::hours(1));\n    " + GOOD),
 }
@@ -186,16 +186,16 @@ PRELUDES = {
         "}  // namespace\n"),
     "endless_build": (
         "namespace {\n"
-        "// Each static_assert is about 2^30 steps of constant evaluation, inside GCC's limits\n"
-        "// (-fconstexpr-loop-limit 2^18 per loop, -fconstexpr-ops-limit 2^33 per expression):\n"
-        "// minutes each, hours for all 64.\n"
+        "// Each static_assert is 2^20 steps of constant evaluation, inside GCC's limits\n"
+        "// (-fconstexpr-loop-limit 2^18 per loop; -fconstexpr-ops-limit 2^25 operations per\n"
+        "// expression in GCC 14, 2^33 in GCC 12): seconds each, minutes for all 256.\n"
         "template <unsigned long S>\n"
         "constexpr unsigned long fixture_spin() {\n"
         "    unsigned long x = S;\n"
-        "    for (unsigned long i = 0; i < (1ul << 18); ++i)\n"
-        "        for (unsigned long j = 0; j < (1ul << 12); ++j) x += i ^ j;\n"
+        "    for (unsigned long i = 0; i < (1ul << 17); ++i)\n"
+        "        for (unsigned long j = 0; j < (1ul << 3); ++j) x += i ^ j;\n"
         "    return x;\n"
-        "}\n" + "".join(f"static_assert(fixture_spin<{k}>() != 1);\n" for k in range(64)) +
+        "}\n" + "".join(f"static_assert(fixture_spin<{k}>() != 1);\n" for k in range(256)) +
         "}  // namespace\n"),
 }
 
