@@ -71,12 +71,7 @@ def enter(cfg: dict, keep_paths: list[tuple[str, bool]]) -> None:
         flags |= SB.CLONE_NEWUSER
     SB.unshare(flags)
     if cfg.get("userns"):
-        with open("/proc/self/setgroups", "w") as f:
-            f.write("deny")
-        with open("/proc/self/uid_map", "w") as f:
-            f.write(f"{uid} {uid} 1")  # the same ids inside: the objects keep their owner
-        with open("/proc/self/gid_map", "w") as f:
-            f.write(f"{gid} {gid} 1")
+        SB.map_ids(uid, gid, uid, gid)  # the same ids inside: the objects keep their owner
     SB.make_private()
     keep = [(os.open(p, os.O_PATH | os.O_DIRECTORY), p, w) for p, w in keep_paths]
     for path in cfg.get("readonly", []):

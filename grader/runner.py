@@ -244,7 +244,7 @@ def printable(text: str, limit: int | None = None, newlines: bool = False) -> st
     cut to `limit` characters."""
     if not newlines:
         text = re.sub(r"[\r\n\t]+", " ", text)
-    text = _CONTROL.sub("?", text.replace("\t", " "))
+    text = _CONTROL.sub("?", text.replace("\t", " "))  # (tabs kept as spaces with newlines=True)
     if limit is not None and len(text) > limit:
         text = text[:limit - 3] + "..."
     return text

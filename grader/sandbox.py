@@ -80,12 +80,17 @@ def enter_namespaces(cfg: dict) -> None:
         flags |= CLONE_NEWUSER
     unshare(flags)
     if user:
-        with open("/proc/self/setgroups", "w") as f:
-            f.write("deny")
-        with open("/proc/self/uid_map", "w") as f:
-            f.write(f"0 {uid} 1")
-        with open("/proc/self/gid_map", "w") as f:
-            f.write(f"0 {gid} 1")
+        map_ids(0, 0, uid, gid)
+
+
+def map_ids(inside_uid: int, inside_gid: int, uid: int, gid: int) -> None:
+    """In a new user namespace: our uid/gid appear as inside_uid/inside_gid (no groups)."""
+    with open("/proc/self/setgroups", "w") as f:
+        f.write("deny")
+    with open("/proc/self/uid_map", "w") as f:
+        f.write(f"{inside_uid} {uid} 1")
+    with open("/proc/self/gid_map", "w") as f:
+        f.write(f"{inside_gid} {gid} 1")
 
 
 def make_private() -> None:
