@@ -1,8 +1,5 @@
 #include "rasterlab/image_io.hpp"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -13,6 +10,7 @@
 #include <system_error>
 #include <vector>
 
+#include "codec.hpp"
 #include "rasterlab/color.hpp"
 #include "rasterlab/error.hpp"
 
@@ -25,21 +23,6 @@ namespace {
 // Larger images are refused before allocating: a corrupt header must not
 // make us ask for terabytes.
 constexpr long long kMaxPixels = 1LL << 28;
-
-// OpenImageIO keeps errors in per-object and per-thread queues; we always take
-// them (so it never prints "pending error" warnings at exit) and fold them into
-// the InputError message, trimmed to one line.
-std::string tidy(std::string msg) {
-    while (!msg.empty() && (msg.back() == '\n' || msg.back() == ' ')) msg.pop_back();
-    for (char& c : msg)
-        if (c == '\n') c = ' ';
-    return msg;
-}
-
-std::string with_detail(const std::string& reason, const std::string& detail) {
-    const std::string d = tidy(detail);
-    return d.empty() ? reason : reason + " (" + d + ")";
-}
 
 void check_readable(const fs::path& path) {
     std::error_code ec;
@@ -108,64 +91,24 @@ std::string png_structure_problem(const fs::path& path) {
     return "truncated PNG: file ends before the IEND chunk";
 }
 
-// Pixels as stored in the file (top row first), in one of three types.
-struct RawImage {
-    int width = 0, height = 0, channels = 0;
-    OIIO::TypeDesc type;
-    std::vector<unsigned char> bytes;
-};
+using codec::Sample;
 
-RawImage read_raw(const fs::path& path) {
+// Pixels as stored in the file (top row first): 8-bit, 16-bit or float samples.
+codec::Raw read_raw(const fs::path& path) {
     check_readable(path);
     if (const std::string problem = png_structure_problem(path); !problem.empty())
         throw InputError(path.string(), problem);
-    OIIO::geterror();  // drop any stale message of this thread
-    OIIO::ImageSpec config;
-    // Keep alpha as stored: OpenImageIO would otherwise premultiply on read.
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path.string(), &config);
-    if (!in) throw InputError(path.string(), with_detail("not a readable image", OIIO::geterror()));
-    const OIIO::ImageSpec spec = in->spec();
-    auto fail = [&](const std::string& reason) {
-        in->geterror();
-        in->close();
-        return InputError(path.string(), reason);
-    };
-    if (spec.width <= 0 || spec.height <= 0 || spec.depth != 1)
-        throw fail("unsupported image size " + std::to_string(spec.width) + "x" +
-                   std::to_string(spec.height) + "x" + std::to_string(spec.depth));
-    if (static_cast<long long>(spec.width) * spec.height > kMaxPixels)
-        throw fail("image too large (" + std::to_string(spec.width) + "x" +
-                   std::to_string(spec.height) + ")");
-    if (spec.nchannels < 1 || spec.nchannels > 4)
-        throw fail("unsupported channel count " + std::to_string(spec.nchannels) +
-                   " (1 to 4 are supported)");
-
-    RawImage raw;
-    raw.width = spec.width;
-    raw.height = spec.height;
-    raw.channels = spec.nchannels;
-    if (spec.format == OIIO::TypeDesc::UINT8)
-        raw.type = OIIO::TypeDesc::UINT8;
-    else if (spec.format == OIIO::TypeDesc::UINT16)
-        raw.type = OIIO::TypeDesc::UINT16;
-    else
-        raw.type = OIIO::TypeDesc::FLOAT;  // half/float files, and anything else, as float
-    raw.bytes.resize(static_cast<std::size_t>(raw.width) * raw.height * raw.channels *
-                     raw.type.size());
-    if (!in->read_image(0, 0, 0, raw.channels, raw.type, raw.bytes.data())) {
-        const std::string detail = in->geterror();
-        in->close();
-        throw InputError(path.string(), with_detail("corrupt or truncated image data", detail));
-    }
-    in->close();
-    in->geterror();
+    codec::Raw raw;
+    if (std::string reason = codec::module().read(path.string(), kMaxPixels, raw); !reason.empty())
+        throw InputError(path.string(), reason);
     return raw;
 }
 
+const char* sample_name(Sample s) { return s == Sample::u8 ? "uint8" : s == Sample::u16 ? "uint16" : "float"; }
+
 // Copy file rows (top first) into an Image (bottom first), converting each value.
 template <class Out, class In, class F>
-Image<Out> from_file_rows(const RawImage& raw, F convert) {
+Image<Out> from_file_rows(const codec::Raw& raw, F convert) {
     Image<Out> img(raw.width, raw.height, raw.channels);
     const auto* src = reinterpret_cast<const In*>(raw.bytes.data());
     const std::size_t row = static_cast<std::size_t>(raw.width) * raw.channels;
@@ -199,54 +142,34 @@ void check_writable_image(const fs::path& path, const Image<T>& img) {
 }
 
 // `format` names the OpenImageIO writer, so the file's extension does not pick it.
-// `proxy`: write into it (memory) instead of the file (path then only names it).
-void write_raw(const fs::path& path, const char* format, int width, int height, int channels,
-               OIIO::TypeDesc type, const void* file_rows, const char* colorspace,
-               OIIO::Filesystem::IOProxy* proxy = nullptr, int compression = -1) {
-    OIIO::geterror();
-    auto out = OIIO::ImageOutput::create(format);
-    if (!out)
-        throw InputError(path.string(), with_detail(std::string("no ") + format + " writer",
-                                                    OIIO::geterror()));
-    if (proxy && (!out->supports("ioproxy") || !out->set_ioproxy(proxy)))
-        throw InputError(path.string(), std::string("the ") + format + " writer cannot write to memory");
-    OIIO::ImageSpec spec(width, height, channels, type);
-    if (channels == 1) spec.channelnames = {"Y"};
-    if (channels == 2) {
-        spec.channelnames = {"Y", "A"};
-        spec.alpha_channel = 1;
-    }
-    spec.attribute("oiio:UnassociatedAlpha", 1);  // write alpha as given, no un-premultiply
-    if (colorspace) spec.attribute("oiio:ColorSpace", colorspace);
-    if (std::strcmp(format, "openexr") == 0) spec.attribute("compression", "zip");  // lossless
-    if (compression >= 0 && std::strcmp(format, "png") == 0) {  // quick: a zlib level and no row filter (PNG_FILTER_NONE)
-        spec.attribute("png:compressionLevel", std::min(compression, 9));
-        spec.attribute("png:filter", 8);
-    }
-    if (!out->open(path.string(), spec)) {
-        const std::string detail = out->geterror();
-        throw InputError(path.string(), with_detail("cannot open for writing", detail));
-    }
-    const bool wrote = out->write_image(type, file_rows);
-    const std::string write_detail = wrote ? std::string() : out->geterror();
-    const bool closed = out->close();
-    if (!wrote || !closed) {
-        const std::string detail = wrote ? out->geterror() : write_detail;
-        throw InputError(path.string(), with_detail("write failed", detail));
-    }
+// `memory`: write into it instead of the file (path then only names it).
+void write_raw(const fs::path& path, const char* format, int width, int height, int channels, Sample type,
+               const void* file_rows, const char* colorspace, std::vector<unsigned char>* memory = nullptr,
+               int compression = -1) {
+    codec::WriteSpec spec;
+    spec.format = format;
+    spec.width = width;
+    spec.height = height;
+    spec.channels = channels;
+    spec.type = type;
+    spec.rows = file_rows;
+    spec.colorspace = colorspace;
+    spec.compression = compression;
+    if (std::string reason = codec::module().write(path.string(), spec, memory); !reason.empty())
+        throw InputError(path.string(), reason);
 }
 
 }  // namespace
 
 ImageF read_image(const fs::path& path, Encoding enc) {
-    const RawImage raw = read_raw(path);
+    const codec::Raw raw = read_raw(path);
     const bool srgb = enc == Encoding::srgb;
     const int ch = raw.channels;
-    if (raw.type == OIIO::TypeDesc::UINT8)
+    if (raw.type == Sample::u8)
         return from_file_rows<float, std::uint8_t>(raw, [&](std::uint8_t v, int c) {
             return srgb && !is_alpha_channel(c, ch) ? srgb8_to_linear(v) : from_unorm8(v);
         });
-    if (raw.type == OIIO::TypeDesc::UINT16)
+    if (raw.type == Sample::u16)
         return from_file_rows<float, std::uint16_t>(raw, [&](std::uint16_t v, int c) {
             return srgb && !is_alpha_channel(c, ch) ? srgb16_to_linear(v) : from_unorm16(v);
         });
@@ -254,9 +177,9 @@ ImageF read_image(const fs::path& path, Encoding enc) {
 }
 
 Image8 read_image8(const fs::path& path) {
-    const RawImage raw = read_raw(path);
-    if (raw.type != OIIO::TypeDesc::UINT8)
-        throw InputError(path.string(), std::string("is a ") + raw.type.c_str() +
+    const codec::Raw raw = read_raw(path);
+    if (raw.type != Sample::u8)
+        throw InputError(path.string(), std::string("is a ") + sample_name(raw.type) +
                                             " image; read_image8 expects 8-bit data");
     return from_file_rows<std::uint8_t, std::uint8_t>(raw, [](std::uint8_t v, int) { return v; });
 }
@@ -264,11 +187,11 @@ Image8 read_image8(const fs::path& path) {
 namespace {
 
 // write_png's encoding, into the file `path` or (proxy) into memory.
-void png_out(const fs::path& path, const ImageF& img, const PngOptions& opt, OIIO::Filesystem::IOProxy* proxy) {
+void png_out(const fs::path& path, const ImageF& img, const PngOptions& opt, std::vector<unsigned char>* memory) {
     if (opt.bits != 8 && opt.bits != 16)
         throw InputError(path.string(),
                          "PNG bit depth " + std::to_string(opt.bits) + " (8 or 16 are supported)");
-    if (proxy) {
+    if (memory) {
         if (img.width() <= 0 || img.height() <= 0 || img.channels() < 1 || img.channels() > 4)
             throw InputError(path.string(), "cannot encode an image of " + std::to_string(img.width()) + "x" +
                                                 std::to_string(img.height()) + "x" + std::to_string(img.channels()));
@@ -291,11 +214,11 @@ void png_out(const fs::path& path, const ImageF& img, const PngOptions& opt, OII
     if (opt.bits == 8) {
         const Image8 q = encode(linear_to_srgb8_fast, to_unorm8);
         const auto rows = to_file_rows(q);
-        write_raw(path, "png", q.width(), q.height(), ch, OIIO::TypeDesc::UINT8, rows.data(), cs, proxy, opt.compression);
+        write_raw(path, "png", q.width(), q.height(), ch, Sample::u8, rows.data(), cs, memory, opt.compression);
     } else {
         const Image16 q = encode(linear_to_srgb16, to_unorm16);
         const auto rows = to_file_rows(q);
-        write_raw(path, "png", q.width(), q.height(), ch, OIIO::TypeDesc::UINT16, rows.data(), cs, proxy, opt.compression);
+        write_raw(path, "png", q.width(), q.height(), ch, Sample::u16, rows.data(), cs, memory, opt.compression);
     }
 }
 
@@ -305,8 +228,7 @@ void write_png(const fs::path& path, const ImageF& img, const PngOptions& opt) {
 
 std::vector<unsigned char> encode_png(const ImageF& img, const PngOptions& opt) {
     std::vector<unsigned char> bytes;
-    OIIO::Filesystem::IOVecOutput proxy(bytes);
-    png_out("(PNG in memory)", img, opt, &proxy);
+    png_out("(PNG in memory)", img, opt, &bytes);
     return bytes;
 }
 
@@ -319,38 +241,30 @@ void write_gif(const fs::path& path, const std::vector<Image8>& frames, int fram
             throw InputError(path.string(), "the frames differ in size or channels");
         check_writable_image(path, f);
     }
-    OIIO::geterror();
-    auto out = OIIO::ImageOutput::create("gif");
-    if (!out) throw InputError(path.string(), with_detail("no gif writer", OIIO::geterror()));
-    if (!out->supports("multiimage") || !out->supports("appendsubimage"))
-        throw InputError(path.string(), "this OpenImageIO's gif writer cannot write an animation");
-    OIIO::ImageSpec spec(frames[0].width(), frames[0].height(), frames[0].channels(), OIIO::TypeDesc::UINT8);
-    const int fps[2] = {frames_per_second, 1};
-    spec.attribute("FramesPerSecond", OIIO::TypeRational, fps);
-    spec.attribute("oiio:LoopCount", 0);  // forever
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    for (std::size_t i = 0; i < frames.size(); ++i) {
-        const bool opened = i == 0 ? out->open(path.string(), spec)
-                                   : out->open(path.string(), spec, OIIO::ImageOutput::AppendSubimage);
-        if (!opened) throw InputError(path.string(), with_detail("cannot open for writing", out->geterror()));
-        const auto rows = to_file_rows(frames[i]);
-        if (!out->write_image(OIIO::TypeDesc::UINT8, rows.data()))
-            throw InputError(path.string(), with_detail("write failed", out->geterror()));
-    }
-    if (!out->close()) throw InputError(path.string(), with_detail("write failed", out->geterror()));
+    std::vector<std::vector<std::uint8_t>> rows;
+    std::vector<const void*> frame_rows;
+    rows.reserve(frames.size());
+    for (const Image8& f : frames) frame_rows.push_back(rows.emplace_back(to_file_rows(f)).data());
+    codec::WriteSpec spec;
+    spec.width = frames[0].width();
+    spec.height = frames[0].height();
+    spec.channels = frames[0].channels();
+    if (std::string reason = codec::module().write_gif(path.string(), spec, frame_rows, frames_per_second);
+        !reason.empty())
+        throw InputError(path.string(), reason);
 }
 
 void write_png8(const fs::path& path, const Image8& img) {
     check_writable_image(path, img);
     const auto rows = to_file_rows(img);
-    write_raw(path, "png", img.width(), img.height(), img.channels(), OIIO::TypeDesc::UINT8,
+    write_raw(path, "png", img.width(), img.height(), img.channels(), Sample::u8,
               rows.data(), nullptr);
 }
 
 void write_exr(const fs::path& path, const ImageF& img) {
     check_writable_image(path, img);
     const auto rows = to_file_rows(img);
-    write_raw(path, "openexr", img.width(), img.height(), img.channels(), OIIO::TypeDesc::FLOAT,
+    write_raw(path, "openexr", img.width(), img.height(), img.channels(), Sample::f32,
               rows.data(), "Linear");
 }
 

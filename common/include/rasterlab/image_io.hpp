@@ -1,5 +1,6 @@
 #pragma once
-// Image files (OpenImageIO underneath; nothing of it leaks into this header).
+// Image files (OpenImageIO underneath, loaded on first use: common/codec/codec.hpp;
+// nothing of it leaks into this header).
 //
 //  * Rows are flipped exactly once, here: an Image's row 0 is the bottom row,
 //    a file's first scanline is the top row.
