@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 namespace rasterlab {
 namespace {
@@ -19,6 +20,16 @@ const V* find(const std::vector<std::pair<std::string, V>>& v, const std::string
         if (kv.first == key) return &kv.second;
     return nullptr;
 }
+std::pair<Counter, long long>* find(std::vector<std::pair<Counter, long long>>& v, const Counter& c) {
+    for (auto& kv : v)
+        if (kv.first.id == c.id) return &kv;
+    return nullptr;
+}
+const std::pair<Counter, long long>* find(const std::vector<std::pair<Counter, long long>>& v, const Counter& c) {
+    for (const auto& kv : v)
+        if (kv.first.id == c.id) return &kv;
+    return nullptr;
+}
 double now_ms() {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch())
         .count();
@@ -32,9 +43,9 @@ void RunReport::add_time(const std::string& stage, double ms) {
         stages_.emplace_back(stage, ms);
 }
 
-void RunReport::add_count(const std::string& counter, long long n) {
-    if (long long* c = find(counters_, counter))
-        *c += n;
+void RunReport::add_count(const Counter& counter, long long n) {
+    if (auto* c = find(counters_, counter))
+        c->second += n;
     else
         counters_.emplace_back(counter, n);
 }
@@ -46,10 +57,14 @@ double RunReport::time_ms(const std::string& stage) const {
     return t ? *t : 0.0;
 }
 
-long long RunReport::count(const std::string& counter) const {
-    const long long* c = find(counters_, counter);
-    return c ? *c : 0;
+long long RunReport::count(const Counter& counter) const {
+    const auto* c = find(counters_, counter);
+    if (!c) throw std::logic_error("run report: the counter " + std::string(counter.id) + " (\"" +
+                                   std::string(counter.text) + "\") was never reported by this run");
+    return c->second;
 }
+
+bool RunReport::reported(const Counter& counter) const { return find(counters_, counter) != nullptr; }
 
 std::string RunReport::format() const {
     std::string out;
@@ -57,7 +72,7 @@ std::string RunReport::format() const {
     for (const auto& [name, ms] : stages_) total += ms;
     std::size_t w = 5;
     for (const auto& [name, ms] : stages_) w = std::max(w, name.size());
-    for (const auto& [name, n] : counters_) w = std::max(w, name.size());
+    for (const auto& [c, n] : counters_) w = std::max(w, c.text.size());
     if (!stages_.empty()) {
         out += "time\n";
         for (const auto& [name, ms] : stages_)
@@ -67,7 +82,7 @@ std::string RunReport::format() const {
     }
     if (!counters_.empty()) {
         out += "counts\n";
-        for (const auto& [name, n] : counters_) out += fmt::format("  {:<{}}  {:>12}\n", name, w, n);
+        for (const auto& [c, n] : counters_) out += fmt::format("  {:<{}}  {:>12}\n", c.text, w, n);
     }
     if (!omitted_.empty()) {
         out += "left out\n";

@@ -41,6 +41,7 @@
 #include "rasterlab/pipeline.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/thread_pool.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::lab3 {
 
@@ -117,14 +118,14 @@ public:
 
     // The triangle counters of the last run, and the bin entries.
     void add_counts(RunReport& report) const {
-        report.add_count("triangles in", total_.in);
-        report.add_count("triangles clipped (partly visible)", total_.clipped);
-        report.add_count("triangles outside the view volume", total_.outside);
-        report.add_count("triangles culled (back faces)", total_.culled);
-        report.add_count("triangles of zero area (after snapping)", total_.degenerate);
-        report.add_count("triangles off screen", total_.offscreen);
-        report.add_count("triangles rasterized", static_cast<long long>(tris_.size()));
-        report.add_count("bin entries", static_cast<long long>(bins_.entries()));
+        report.add_count(counters::triangles_in, total_.in);
+        report.add_count(counters::triangles_clipped, total_.clipped);
+        report.add_count(counters::triangles_outside, total_.outside);
+        report.add_count(counters::triangles_culled, total_.culled);
+        report.add_count(counters::triangles_degenerate, total_.degenerate);
+        report.add_count(counters::triangles_offscreen, total_.offscreen);
+        report.add_count(counters::triangles_rasterized, static_cast<long long>(tris_.size()));
+        report.add_count(counters::bin_entries, static_cast<long long>(bins_.entries()));
     }
 
     // Emitted triangles of the last run, in submission order.
@@ -384,7 +385,7 @@ public:
             for (std::size_t w = 0; w < workers; ++w) fragments += scratch_[w].fragments;
         }
         front_.add_counts(report);
-        report.add_count("fragments", fragments);
+        report.add_count(counters::fragments, fragments);
     }
 
 private:

@@ -11,6 +11,7 @@
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/procedural.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace {
 
@@ -178,6 +179,6 @@ RASTERLAB_FIGURE(benchmark_flat, 3,
     RunReport report;
     renderer.render(view.draws, CullMode::back, fb, report);
     write_png(ctx.png(), fb.color());
-    ctx.notes.push_back(fmt::format("{} triangles in, {} rasterized, {} fragments", report.count("triangles in"),
-                                    report.count("triangles rasterized"), report.count("fragments")));
+    ctx.notes.push_back(fmt::format("{} triangles in, {} rasterized, {} fragments", report.count(counters::triangles_in),
+                                    report.count(counters::triangles_rasterized), report.count(counters::fragments)));
 }

@@ -62,6 +62,7 @@
 #include "04_antialiasing/antialiasing.hpp"
 #include "rasterlab/engine/resolve.hpp"
 #include "rasterlab/error.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::lab4 {
 
@@ -314,11 +315,11 @@ public:
             invocations += scratch_[w].invocations;
         }
         front_.add_counts(report);
-        report.add_count("samples per pixel", pat.count);
-        report.add_count("fragments", fragments);
-        report.add_count("samples covered", samples);
-        report.add_count("shader invocations", invocations);
-        report.add_count("sample buffer bytes (per worker, one tile)",
+        report.add_count(counters::samples_per_pixel, pat.count);
+        report.add_count(counters::fragments, fragments);
+        report.add_count(counters::samples_covered, samples);
+        report.add_count(counters::shader_invocations, invocations);
+        report.add_count(counters::sample_buffer_bytes,
                          pat.count > 1 ? static_cast<long long>(scratch_[0].buffer.size() * sizeof(glm::vec4)) : 0);
     }
 

@@ -16,6 +16,7 @@
 #include "04_antialiasing/methods.hpp"
 #include "04_antialiasing/reference.hpp"
 #include "rasterlab/timer.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::lab4 {
 
@@ -83,7 +84,7 @@ inline std::vector<StudyRow> run_study(const std::vector<AaScene>& scenes, std::
             const ErrorStats e = error_against(r.render(m, draws, s.width, s.height, s.background, s.cull, report), ref.image);
             row.rmse = e.rmse;
             row.max_abs = e.max_abs;
-            row.shader_invocations = report.count("shader invocations");
+            row.shader_invocations = report.count(counters::shader_invocations);
             if (runs > 0) {
                 // Process CPU time per render, median of `runs` after one warm-up:
                 // on a shared machine far steadier than wall time (with one

@@ -22,6 +22,7 @@
 #include "rasterlab/plot.hpp"
 #include "rasterlab/procedural.hpp"
 #include "rasterlab/timer.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace {
 
@@ -261,8 +262,8 @@ RASTERLAB_FIGURE(benchmark_depth, 5,
         }
     write_png(ctx.png(), hstack({fb.color(), depth}, 8));
     ctx.notes.push_back(fmt::format("{} fragments shaded, {} rejected by the early depth test",
-                                    report.count("fragments"),
-                                    report.count("fragments rejected by the depth test (not shaded: early depth test)")));
+                                    report.count(counters::fragments),
+                                    report.count(counters::fragments_rejected_early)));
 }
 
 namespace {

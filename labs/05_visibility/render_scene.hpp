@@ -18,6 +18,7 @@
 #include "04_antialiasing/methods.hpp"
 #include "05_visibility/renderer.hpp"
 #include "rasterlab/pipeline.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::lab5 {
 
@@ -53,7 +54,7 @@ public:
             if (!methods_) methods_ = std::make_unique<lab4::MethodRenderer<>>(threads_);
             image = &methods_->render(m, draws, plan.width, plan.height, background, plan.cull, report);
         }
-        report.add_count("depth buffer allocations", allocations);
+        report.add_count(counters::depth_buffer_allocations, allocations);
         return *image;
     }
 

@@ -22,6 +22,7 @@
 #include "05_visibility/visibility.hpp"
 #include "rasterlab/engine/zbuffer.hpp"
 #include "rasterlab/report.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::lab5 {
 
@@ -33,8 +34,8 @@ using DepthRenderer = lab4::SampleRenderer<engine::ZBuffer, Shader>;
 template <class Renderer>
 void record_early_depth(Renderer& r, RunReport& report) {
     const long long rejected = r.depth().rejected();
-    report.add_count("fragments rejected by the depth test (not shaded: early depth test)", rejected);
-    report.add_count("shader invocations with a late depth test", report.count("shader invocations") + rejected);
+    report.add_count(counters::fragments_rejected_early, rejected);
+    report.add_count(counters::shader_invocations_late_depth, report.count(counters::shader_invocations) + rejected);
     r.depth().reset_rejected();
 }
 

@@ -12,6 +12,7 @@
 #include "08_shadows/shadow_scene.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/timer.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 int main(int argc, char** argv) {
     using namespace rasterlab;
@@ -31,8 +32,8 @@ int main(int argc, char** argv) {
             const double ms = t.ms();
             const std::filesystem::path out = dir / ("lab08_" + std::string(c.name) + ".png");
             write_png(out, r.image);
-            std::printf("%-12s %8lld %8lld %12lld %10.1f  %s\n", c.name, r.report.count("shadow passes"),
-                        r.report.count("shadow colour pixels allocated"), r.report.count("shadow fragments stored"), ms,
+            std::printf("%-12s %8lld %8lld %12lld %10.1f  %s\n", c.name, r.report.count(counters::shadow_passes),
+                        r.report.count(counters::shadow_colour_pixels_allocated), r.report.count(counters::shadow_fragments_stored), ms,
                         out.string().c_str());
         }
         return 0;

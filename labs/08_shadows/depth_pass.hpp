@@ -43,6 +43,7 @@
 #include "rasterlab/pipeline.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/thread_pool.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::lab8 {
 
@@ -131,12 +132,12 @@ public:
         }
         for (const char* st : {"clip + setup", "binning", "depth setup", "raster"})
             report.add_time(std::string("shadow: ") + st, inner.time_ms(st));
-        report.add_count("shadow passes", 1);
-        report.add_count("shadow depth buffer allocations", allocations);
-        report.add_count("shadow colour pixels allocated", Framebuffer::pixels_allocated() - colour_pixels_before);
-        report.add_count("shadow triangles rasterized", static_cast<long long>(front_.size()));
-        report.add_count("shadow fragments rasterized", covered);
-        report.add_count("shadow fragments stored", stored);
+        report.add_count(counters::shadow_passes, 1);
+        report.add_count(counters::shadow_depth_buffer_allocations, allocations);
+        report.add_count(counters::shadow_colour_pixels_allocated, Framebuffer::pixels_allocated() - colour_pixels_before);
+        report.add_count(counters::shadow_triangles_rasterized, static_cast<long long>(front_.size()));
+        report.add_count(counters::shadow_fragments_rasterized, covered);
+        report.add_count(counters::shadow_fragments_stored, stored);
     }
 
 private:

@@ -35,6 +35,7 @@
 #include "08_shadows/shadow_shader.hpp"
 #include "rasterlab/procedural.hpp"
 #include "rasterlab/timer.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::lab8::study {
 
@@ -233,7 +234,7 @@ public:
         RunReport report;
         render_light_shadow(pass_, casters_, light_cameras(s.light, Box{box.lo, box.hi}), glm::dvec3(s.light.position),
                             resolution, s.cull, shadow_, report);
-        passes_ = report.count("shadow passes");
+        passes_ = report.count(counters::shadow_passes);
     }
 
     float visibility(const glm::dvec3& P, const glm::dvec3& n, int k) const override {

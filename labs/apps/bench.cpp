@@ -90,6 +90,7 @@
 #include "rasterlab/report.hpp"
 #include "rasterlab/thread_pool.hpp"
 #include "rasterlab/timer.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace {
 
@@ -389,7 +390,7 @@ int main(int argc, char** argv) {
             set_counting(true);
             RunReport report;
             frame(report);
-            rasterized = report.count("fragments") + rejected();
+            rasterized = report.count(counters::fragments) + rejected();
             set_counting(false);
             reset();
         }
@@ -417,12 +418,14 @@ int main(int argc, char** argv) {
             frame(report);
             const double t = timer.ms();
             const double cpu = process_cpu_ms() - cpu0;
-            const long long n = report.count("fragments");
+            const long long n = report.count(counters::fragments);
             if (fragments >= 0 && n != fragments) same_count = false;
             fragments = n;
-            shaded = flat_only ? n : report.count("shader invocations");
-            shadow_rasterized = report.count("shadow fragments rasterized");
-            shadow_stored = report.count("shadow fragments stored");
+            shaded = flat_only ? n : report.count(counters::shader_invocations);
+            if (shadowed) {  // (variants without pass 1 report no shadow counters)
+                shadow_rasterized = report.count(counters::shadow_fragments_rasterized);
+                shadow_stored = report.count(counters::shadow_fragments_stored);
+            }
             if (f < args.warmup) continue;
             frame_ms.push_back(t);
             cpu_ms.push_back(cpu);

@@ -40,6 +40,7 @@
 #include "rasterlab/error.hpp"
 #include "rasterlab/pipeline.hpp"
 #include "rasterlab/report.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::apps {
 
@@ -75,12 +76,12 @@ ImageF render_frame(const RenderPlan& plan, const lab4::Method& m, std::span<con
     if (plan.depth) {
         lab5::MethodRenderer<engine::ZBuffer, Shader> r(threads);
         ImageF image = r.render(m, draws, plan.width, plan.height, background, plan.cull, report, {}, shader);
-        report.add_count("depth buffer allocations", r.renderer().depth().allocations());
+        report.add_count(counters::depth_buffer_allocations, r.renderer().depth().allocations());
         return image;
     }
     lab4::MethodRenderer<Shader> r(threads);
     ImageF image = r.render(m, draws, plan.width, plan.height, background, plan.cull, report, {}, shader);
-    report.add_count("depth buffer allocations", 0);
+    report.add_count(counters::depth_buffer_allocations, 0);
     return image;
 }
 
@@ -229,7 +230,7 @@ inline void prepare_frame(const Scene& scene, RenderRequest rq, RunReport& repor
     for (lab3::DrawCall& d : view.draws) d.color.a = 1.0f;  // drawn opaque (no blending)
     long long submitted = 0;
     for (const lab3::DrawCall& d : view.draws) submitted += static_cast<long long>(d.indices.size() / 3);
-    report.add_count("triangles submitted", submitted);
+    report.add_count(counters::triangles_submitted, submitted);
 
     const std::vector<char> visible = visible_draws(view.draws);
     lab7::EnvironmentMap& env = out.env;
@@ -295,12 +296,12 @@ inline void finish_frame(const PreparedFrame& f, ImageF& image, RunReport& repor
         ScopedStage stage(report, "background: environment map");
         env_lookups = composite_environment(image, f.env, f.vp, f.rq.shading.tone);
     }
-    report.add_count("environment lookups (pixels)", env_lookups);
-    report.add_count("triangles reaching setup",
-                     report.count("triangles in") - report.count("triangles outside the view volume"));
+    report.add_count(counters::environment_lookups, env_lookups);
+    report.add_count(counters::triangles_reaching_setup,
+                     report.count(counters::triangles_in) - report.count(counters::triangles_outside));
     long long bad = 0;
     for (std::size_t i = 0; i < image.size(); ++i) bad += !std::isfinite(image.data()[i]);
-    report.add_count("non-finite values in the picture", bad);
+    report.add_count(counters::non_finite_values, bad);
 }
 
 // Renders `scene` (kept alive by the caller). A bad --camera is an InputError

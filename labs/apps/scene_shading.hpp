@@ -55,6 +55,7 @@
 #include "apps/lab_probes.hpp"
 #include "apps/scene_shader.hpp"
 #include "apps/work_counters.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::apps {
 
@@ -171,17 +172,17 @@ struct SceneShading {
                   tangents_from_file = 0, reused = 0;
     } built;
     void add_counts(RunReport& report) const {
-        report.add_count("draws culled (bounding box outside the view frustum)", built.draws_culled);
-        report.add_count("vertices through Vertex Processing (lit draws)", built.vertices_processed);
-        report.add_count("vertex normals computed or repaired (lit draws)", built.normals_computed);
-        report.add_count("textures decoded", built.textures_decoded);
-        report.add_count("mipmaps built", built.mip_chains);
-        report.add_count("ripmaps built", built.ripmaps);
-        report.add_count("summed-area tables built", built.sats);
-        report.add_count("normal maps decoded", built.normal_maps_decoded);
-        report.add_count("tangents computed (vertices)", built.tangents_computed);
-        report.add_count("tangents from the file (vertices)", built.tangents_from_file);
-        if (built.reused > 0) report.add_count("textures reused from an earlier frame (the view's cache)", built.reused);
+        report.add_count(counters::draws_culled, built.draws_culled);
+        report.add_count(counters::vertices_lit, built.vertices_processed);
+        report.add_count(counters::normals_computed, built.normals_computed);
+        report.add_count(counters::textures_decoded, built.textures_decoded);
+        report.add_count(counters::mipmaps_built, built.mip_chains);
+        report.add_count(counters::ripmaps_built, built.ripmaps);
+        report.add_count(counters::summed_area_tables_built, built.sats);
+        report.add_count(counters::normal_maps_decoded, built.normal_maps_decoded);
+        report.add_count(counters::tangents_computed, built.tangents_computed);
+        report.add_count(counters::tangents_from_file, built.tangents_from_file);
+        report.add_count(counters::textures_reused, built.reused);
     }
 };
 

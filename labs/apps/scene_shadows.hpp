@@ -38,6 +38,7 @@
 #include "rasterlab/error.hpp"
 #include "rasterlab/pipeline.hpp"
 #include "rasterlab/report.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::apps {
 
@@ -132,14 +133,20 @@ inline void grow(lab8::Box& b, bool& empty, const glm::dvec3& p) {
 }  // namespace detail
 
 // Runs pass 1 for every light that needs it (the rule above) and writes the
-// plan's lines into plan. Counters: Lab 8's ShadowPass ("shadow passes",
-// "shadow depth buffer allocations", "shadow colour pixels allocated", ...), plus
-// "shadow passes" 0 and "lights skipped by the shadow rule" here.
+// plan's lines into plan. Counters: Lab 8's ShadowPass (counters::shadow_passes,
+// shadow_depth_buffer_allocations, shadow_colour_pixels_allocated, ...), every one of
+// them 0 first, and lights_skipped_by_shadow_rule here.
 inline SceneShadows build_scene_shadows(const SceneShading& sh, const ShadowOptions& o, Lighting lighting, CullMode cull,
                                         int threads, bool flat_scene, ShadingPlan& plan, RunReport& report) {
     SceneShadows out;
-    report.add_count("shadow passes", 0);
-    report.add_count("shadow colour pixels allocated", 0);
+    // Every counter of pass 1, 0 until a pass adds to it: a run without shadows reports
+    // them as 0 (RunReport::count of a counter never reported is an error).
+    for (const Counter& c : {counters::shadow_passes, counters::shadow_depth_buffer_allocations,
+                             counters::shadow_colour_pixels_allocated, counters::shadow_triangles_rasterized,
+                             counters::shadow_fragments_rasterized, counters::shadow_fragments_stored,
+                             counters::shadow_faces_skipped, counters::shadow_maps_reused,
+                             counters::lights_skipped_by_shadow_rule})
+        report.add_count(c, 0);
     auto skip = [&](const std::string& what, const std::string& why) { plan.left_out.emplace_back(what, why); };
     if (!sh.any_lit || sh.lights.empty()) return out;  // nothing is lit: the lights are already left out
     if (sh.headlight) {
@@ -259,8 +266,8 @@ inline SceneShadows build_scene_shadows(const SceneShading& sh, const ShadowOpti
                 if (cached) cached->valid[c] = 0;
             }
         }
-        report.add_count("shadow map faces skipped (no visible receiver)", faces_skipped);
-        if (faces_reused > 0) report.add_count("shadow maps reused from an earlier frame (the view's cache)", faces_reused);
+        report.add_count(counters::shadow_faces_skipped, faces_skipped);
+        report.add_count(counters::shadow_maps_reused, faces_reused);
         const std::size_t n_maps = cams.size() - static_cast<std::size_t>(faces_skipped);
         out.set.per_light[i] = &s;
         out.active = true;
@@ -275,7 +282,7 @@ inline SceneShadows build_scene_shadows(const SceneShading& sh, const ShadowOpti
             skip(fmt::format("{} of the 6 cube faces of light {}", faces_skipped, i),
                  "no visible lit receiver in the face's frustum: no pass (a 1x1 map at depth 1, never read)");
     }
-    report.add_count("lights skipped by the shadow rule", skipped);
+    report.add_count(counters::lights_skipped_by_shadow_rule, skipped);
     return out;
 }
 

@@ -22,6 +22,7 @@
 #include "rasterlab/metrics.hpp"
 #include "rasterlab/procedural.hpp"
 #include "support/support.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace rasterlab;
 
@@ -89,7 +90,7 @@ Scene round_trip(const Scene& s, const std::string& name) {
 
 struct Run {
     apps::RenderResult r;
-    long long operator[](const char* counter) const { return r.report.count(counter); }
+    long long operator[](const Counter& counter) const { return r.report.count(counter); }
 };
 
 Run render(const Scene& s, const char* aa = "none", int threads = 2, const char* filter = nullptr) {
@@ -101,7 +102,7 @@ Run render(const Scene& s, const char* aa = "none", int threads = 2, const char*
     if (filter) rq.shading.filter = &lab7::find_filter(filter);
     rq.scene_name = "fixture";
     Run run{apps::render_scene(s, rq)};
-    REQUIRE(run["non-finite values in the picture"] == 0);
+    REQUIRE(run[counters::non_finite_values] == 0);
     return run;
 }
 
@@ -130,18 +131,18 @@ TEST_CASE("apps.plan.frustum_culling_before_setup", "[apps]") {
     const Run in = render(round_trip(beside, "cull_beside"));
     // Without the need: the cube behind the camera never reaches the front end
     // nor Vertex Processing, and the picture is that of the scene without it.
-    CHECK(out["triangles submitted"] == 24);
-    CHECK(out["draws culled (bounding box outside the view frustum)"] == 1);
-    CHECK(out["triangles in"] == 12);
-    CHECK(out["triangles reaching setup"] == 12);
-    CHECK(out["vertices through Vertex Processing (lit draws)"] == 24);
+    CHECK(out[counters::triangles_submitted] == 24);
+    CHECK(out[counters::draws_culled] == 1);
+    CHECK(out[counters::triangles_in] == 12);
+    CHECK(out[counters::triangles_reaching_setup] == 12);
+    CHECK(out[counters::vertices_lit] == 24);
     CHECK(left_out_has(out.r.plan, "1 draw"));
     CHECK(same_pixels(out.r.image, one.r.image));
     // With it: both cubes are drawn.
-    CHECK(in["draws culled (bounding box outside the view frustum)"] == 0);
-    CHECK(in["triangles in"] == 24);
-    CHECK(in["vertices through Vertex Processing (lit draws)"] == 48);
-    CHECK(in["fragments"] > one["fragments"]);
+    CHECK(in[counters::draws_culled] == 0);
+    CHECK(in[counters::triangles_in] == 24);
+    CHECK(in[counters::vertices_lit] == 48);
+    CHECK(in[counters::fragments] > one[counters::fragments]);
     CHECK_FALSE(same_pixels(in.r.image, one.r.image));
 }
 
@@ -166,11 +167,11 @@ TEST_CASE("apps.plan.no_sample_buffer_at_one_sample", "[apps]") {
     add_cube(s, {0.0f, 0.0f, 0.0f}, add_material(s, {0.8f, 0.3f, 0.2f, 1.0f}));
     const Scene f = round_trip(s, "samples");
     const Run none = render(f, "none"), fx = render(f, "fxaa"), msaa = render(f, "msaa4");
-    CHECK(none["sample buffer bytes (per worker, one tile)"] == 0);
-    CHECK(fx["sample buffer bytes (per worker, one tile)"] == 0);
+    CHECK(none[counters::sample_buffer_bytes] == 0);
+    CHECK(fx[counters::sample_buffer_bytes] == 0);
     CHECK(left_out_has(none.r.plan, "sample buffer"));
     // With 4 samples: one tile's samples per worker, 64 x 64 x 4 RGBA32F.
-    CHECK(msaa["sample buffer bytes (per worker, one tile)"] == 64LL * 64 * 4 * 16);
+    CHECK(msaa[counters::sample_buffer_bytes] == 64LL * 64 * 4 * 16);
     CHECK_FALSE(left_out_has(msaa.r.plan, "sample buffer"));
 }
 
@@ -186,16 +187,16 @@ TEST_CASE("apps.plan.uv_only_where_a_texture_is_sampled", "[apps]") {
     const Run mixed = render(round_trip(both, "uv_mixed"));
     const Run untextured = render(round_trip(plain, "uv_none"));
     // With the need: every shaded fragment of the textured cube interpolates uv.
-    CHECK(textured["uv interpolations (fragments)"] == textured["shader invocations"]);
-    CHECK(textured["uv interpolations (fragments)"] > 0);
+    CHECK(textured[counters::uv_interpolations] == textured[counters::shader_invocations]);
+    CHECK(textured[counters::uv_interpolations] > 0);
     // The untextured cube beside it (not overlapping on screen) adds fragments but no uv.
-    CHECK(mixed["shader invocations"] > textured["shader invocations"]);
-    CHECK(mixed["uv interpolations (fragments)"] == textured["uv interpolations (fragments)"]);
+    CHECK(mixed[counters::shader_invocations] > textured[counters::shader_invocations]);
+    CHECK(mixed[counters::uv_interpolations] == textured[counters::uv_interpolations]);
     // Without it: no uv, and the unsampled texture is not even decoded.
-    CHECK(untextured["uv interpolations (fragments)"] == 0);
-    CHECK(untextured["textures decoded"] == 0);
-    CHECK(untextured["mipmaps built"] == 0);
-    CHECK(untextured["shader invocations"] > 0);
+    CHECK(untextured[counters::uv_interpolations] == 0);
+    CHECK(untextured[counters::textures_decoded] == 0);
+    CHECK(untextured[counters::mipmaps_built] == 0);
+    CHECK(untextured[counters::shader_invocations] > 0);
     CHECK(left_out_has(untextured.r.plan, "texture 0"));
 }
 
@@ -209,12 +210,12 @@ TEST_CASE("apps.plan.lighting_only_for_lit_materials", "[apps]") {
     const Run a = render(round_trip(lit, "lit"));
     const Run b = render(round_trip(unlit, "unlit"));
     const Run c = render(round_trip(mixed, "lit_unlit"));
-    CHECK(a["vertices through Vertex Processing (lit draws)"] == 24);
-    CHECK(a["vertex normals computed or repaired (lit draws)"] == 24);
-    CHECK(b["vertices through Vertex Processing (lit draws)"] == 0);
-    CHECK(b["vertex normals computed or repaired (lit draws)"] == 0);
-    CHECK(c["vertices through Vertex Processing (lit draws)"] == 24);
-    CHECK(c["vertex normals computed or repaired (lit draws)"] == 24);
+    CHECK(a[counters::vertices_lit] == 24);
+    CHECK(a[counters::normals_computed] == 24);
+    CHECK(b[counters::vertices_lit] == 0);
+    CHECK(b[counters::normals_computed] == 0);
+    CHECK(c[counters::vertices_lit] == 24);
+    CHECK(c[counters::normals_computed] == 24);
     CHECK(left_out_has(b.r.plan, "lights"));
 
     // Textured (SceneShader): Blinn-Phong is evaluated only for the lit cube's fragments.
@@ -226,12 +227,12 @@ TEST_CASE("apps.plan.lighting_only_for_lit_materials", "[apps]") {
     add_cube(t_lit, {-1.3f, 0.0f, 0.0f}, add_material(t_lit, glm::vec4(1.0f), 0));
     const Run both = render(round_trip(t, "tex_lit_unlit"));
     const Run only = render(round_trip(t_lit, "tex_lit"));
-    CHECK(both["fragments lit (lighting evaluated)"] == only["fragments lit (lighting evaluated)"]);
-    CHECK(only["fragments lit (lighting evaluated)"] == only["shader invocations"]);
-    CHECK(only["fragments unlit (base colour only)"] == 0);
-    CHECK(both["fragments unlit (base colour only)"] > 0);
-    CHECK(both["fragments lit (lighting evaluated)"] + both["fragments unlit (base colour only)"] ==
-          both["shader invocations"]);
+    CHECK(both[counters::fragments_lit] == only[counters::fragments_lit]);
+    CHECK(only[counters::fragments_lit] == only[counters::shader_invocations]);
+    CHECK(only[counters::fragments_unlit] == 0);
+    CHECK(both[counters::fragments_unlit] > 0);
+    CHECK(both[counters::fragments_lit] + both[counters::fragments_unlit] ==
+          both[counters::shader_invocations]);
 }
 
 TEST_CASE("apps.plan.texture_structures_only_for_their_filter", "[apps]") {
@@ -250,19 +251,19 @@ TEST_CASE("apps.plan.texture_structures_only_for_their_filter", "[apps]") {
     for (const Expect& e : table) {
         INFO(e.filter);
         const Run r = render(f, "none", 2, e.filter);
-        CHECK(r["textures decoded"] == 1);
-        CHECK(r["mipmaps built"] == e.mip);
-        CHECK(r["ripmaps built"] == e.rip);
-        CHECK(r["summed-area tables built"] == e.sat);
-        CHECK(r["uv interpolations (fragments)"] > 0);
+        CHECK(r[counters::textures_decoded] == 1);
+        CHECK(r[counters::mipmaps_built] == e.mip);
+        CHECK(r[counters::ripmaps_built] == e.rip);
+        CHECK(r[counters::summed_area_tables_built] == e.sat);
+        CHECK(r[counters::uv_interpolations] > 0);
     }
     // Without --filter: the sampler's min filter decides (LINEAR: bilinear, no mip chain).
     Scene lin = base_scene();
     add_cube(lin, {0.0f, 0.0f, 0.0f}, add_material(lin, glm::vec4(1.0f), add_texture(lin, Filter::linear)));
     const Run a = render(round_trip(lin, "sampler_linear"));
     const Run b = render(f);  // LINEAR_MIPMAP_LINEAR: trilinear
-    CHECK(a["mipmaps built"] == 0);
-    CHECK(b["mipmaps built"] == 1);
+    CHECK(a[counters::mipmaps_built] == 0);
+    CHECK(b[counters::mipmaps_built] == 1);
 }
 
 TEST_CASE("apps.render.threads_bit_identical", "[apps]") {
@@ -274,7 +275,7 @@ TEST_CASE("apps.render.threads_bit_identical", "[apps]") {
     for (const char* aa : {"none", "msaa4"}) {
         INFO(aa);
         const Run one = render(f, aa, 1), two = render(f, aa, 2);
-        CHECK(one["fragments"] > 0);
+        CHECK(one[counters::fragments] > 0);
         CHECK(same_pixels(one.r.image, two.r.image));
     }
 }
@@ -327,7 +328,7 @@ Run render_shadows(const Scene& s, const char* mode, int threads = 2, apps::Ligh
     rq.shadows.resolution = 256;
     rq.scene_name = "fixture";
     Run run{apps::render_scene(s, rq)};
-    REQUIRE(run["non-finite values in the picture"] == 0);
+    REQUIRE(run[counters::non_finite_values] == 0);
     return run;
 }
 
@@ -341,38 +342,38 @@ TEST_CASE("apps.plan.shadow_pass_only_when_a_light_needs_it", "[apps]") {
     const long long fb_before_on = Framebuffer::pixels_allocated();
     const Run on = render_shadows(lit, "hard");
     const long long fb_on = Framebuffer::pixels_allocated() - fb_before_on;
-    CHECK(on["shadow passes"] == 1);
-    CHECK(on["shadow depth buffer allocations"] == 1);
-    CHECK(on["shadow colour pixels allocated"] == 0);
-    CHECK(on["shadow fragments stored"] > 0);
+    CHECK(on[counters::shadow_passes] == 1);
+    CHECK(on[counters::shadow_depth_buffer_allocations] == 1);
+    CHECK(on[counters::shadow_colour_pixels_allocated] == 0);
+    CHECK(on[counters::shadow_fragments_stored] > 0);
     // Without it, each case: no pass at all.
     const long long fb_before_none = Framebuffer::pixels_allocated();
     const Run none = render_shadows(lit, "none");
     const long long fb_none = Framebuffer::pixels_allocated() - fb_before_none;
-    CHECK(none["shadow passes"] == 0);
+    CHECK(none[counters::shadow_passes] == 0);
     CHECK(fb_none >= 96 * 72);  // the counter sees the picture's buffer
     CHECK(fb_on == fb_none);
     CHECK(left_out_has(none.r.plan, "shadow pass"));
     const Run away = render_shadows(round_trip(shadow_scene(true, Light::Type::spot, false), "shadow_up"), "hard");
-    CHECK(away["shadow passes"] == 0);  // its frustum holds no visible receiver
-    CHECK(away["lights skipped by the shadow rule"] == 1);
+    CHECK(away[counters::shadow_passes] == 0);  // its frustum holds no visible receiver
+    CHECK(away[counters::lights_skipped_by_shadow_rule] == 1);
     CHECK(left_out_has(away.r.plan, "shadow pass for light 0"));
     const Run head = render_shadows(round_trip(shadow_scene(false), "shadow_headlight"), "hard");
-    CHECK(head["shadow passes"] == 0);  // the headlight casts none
+    CHECK(head[counters::shadow_passes] == 0);  // the headlight casts none
     const Run unlit = render_shadows(round_trip(shadow_scene(true, Light::Type::spot, true, true), "shadow_unlit"), "hard");
-    CHECK(unlit["shadow passes"] == 0);  // nothing is lit, nothing receives
+    CHECK(unlit[counters::shadow_passes] == 0);  // nothing is lit, nothing receives
     const Run gouraud = render_shadows(lit, "hard", 2, apps::Lighting::gouraud);
-    CHECK(gouraud["shadow passes"] == 0);
+    CHECK(gouraud[counters::shadow_passes] == 0);
     Scene plane_only = shadow_scene(true);
     plane_only.roots.erase(plane_only.roots.begin() + 2);  // no cube: a flat scene cannot shadow itself
     const Run flat = render_shadows(round_trip(plane_only, "shadow_flat"), "hard");
-    CHECK(flat["shadow passes"] == 0);
-    CHECK(flat["fragments"] > 0);
+    CHECK(flat[counters::shadow_passes] == 0);
+    CHECK(flat[counters::fragments] > 0);
     // A point light above the plane: the faces that see no visible receiver get no pass.
     const Run point = render_shadows(round_trip(shadow_scene(true, Light::Type::point), "shadow_point"), "hard");
-    CHECK(point["shadow passes"] + point["shadow map faces skipped (no visible receiver)"] == 6);
-    CHECK(point["shadow map faces skipped (no visible receiver)"] >= 1);  // +Y looks away from everything
-    CHECK(point["shadow passes"] >= 1);
+    CHECK(point[counters::shadow_passes] + point[counters::shadow_faces_skipped] == 6);
+    CHECK(point[counters::shadow_faces_skipped] >= 1);  // +Y looks away from everything
+    CHECK(point[counters::shadow_passes] >= 1);
 }
 
 TEST_CASE("apps.render.shadows_only_darken", "[apps]") {
@@ -383,7 +384,7 @@ TEST_CASE("apps.render.shadows_only_darken", "[apps]") {
     for (const char* mode : {"hard", "pcf3"}) {
         INFO(mode);
         const Run on = render_shadows(s, mode), off = render_shadows(s, "none");
-        REQUIRE(on["shadow passes"] == 1);
+        REQUIRE(on[counters::shadow_passes] == 1);
         long long darker = 0, brighter = 0;
         for (std::size_t i = 0; i < on.r.image.size(); ++i) {
             darker += on.r.image.data()[i] < off.r.image.data()[i];
@@ -399,7 +400,7 @@ TEST_CASE("apps.render.shadows_threads_bit_identical", "[apps]") {
     for (const char* mode : {"hard", "pcf5"}) {
         INFO(mode);
         const Run one = render_shadows(s, mode, 1), two = render_shadows(s, mode, 2);
-        CHECK(one["shadow passes"] == 1);
+        CHECK(one[counters::shadow_passes] == 1);
         CHECK(same_pixels(one.r.image, two.r.image));
     }
     const Run one = render_shadows(s, "pcf3", 1, apps::Lighting::phong, "msaa4");
@@ -442,7 +443,7 @@ Run render_with(const Scene& s, apps::Lighting lighting, const std::string& env 
     rq.env = env;
     rq.scene_name = "fixture";
     Run run{apps::render_scene(s, rq)};
-    REQUIRE(run["non-finite values in the picture"] == 0);
+    REQUIRE(run[counters::non_finite_values] == 0);
     return run;
 }
 
@@ -461,19 +462,19 @@ TEST_CASE("apps.plan.tangents_only_for_normal_mapped_materials", "[apps]") {
     const Scene a = round_trip(mapped, "normal_mapped"), b = round_trip(plain, "normal_plain");
     // With the need: tangents for the normal-mapped cube only (24 vertices, no TANGENT in the file).
     const Run with = render_with(a, apps::Lighting::phong);
-    CHECK(with["tangents computed (vertices)"] == 24);
-    CHECK(with["tangents from the file (vertices)"] == 0);
-    CHECK(with["normal maps decoded"] == 1);
-    CHECK(with["normal-map lookups (fragments)"] > 0);
-    CHECK(with["normal-map lookups (fragments)"] < with["shader invocations"]);  // not the plain cube's
+    CHECK(with[counters::tangents_computed] == 24);
+    CHECK(with[counters::tangents_from_file] == 0);
+    CHECK(with[counters::normal_maps_decoded] == 1);
+    CHECK(with[counters::normal_map_lookups] > 0);
+    CHECK(with[counters::normal_map_lookups] < with[counters::shader_invocations]);  // not the plain cube's
     // Without it: none.
     const Run without = render_with(b, apps::Lighting::phong);
-    CHECK(without["tangents computed (vertices)"] == 0);
-    CHECK(without["normal maps decoded"] == 0);
-    CHECK(without["normal-map lookups (fragments)"] == 0);
+    CHECK(without[counters::tangents_computed] == 0);
+    CHECK(without[counters::normal_maps_decoded] == 0);
+    CHECK(without[counters::normal_map_lookups] == 0);
     // Gouraud and unlit have no per-fragment normal: no tangents either.
-    CHECK(render_with(a, apps::Lighting::gouraud)["tangents computed (vertices)"] == 0);
-    CHECK(render_with(a, apps::Lighting::unlit)["tangents computed (vertices)"] == 0);
+    CHECK(render_with(a, apps::Lighting::gouraud)[counters::tangents_computed] == 0);
+    CHECK(render_with(a, apps::Lighting::unlit)[counters::tangents_computed] == 0);
     // The flat map tilts the normal by 0.0055 rad only (n·l and n·h change by at most that;
     // glTF's default roughness 1 gives a broad specular lobe): the picture stays within 0.01.
     float worst = 0.0f;
@@ -506,10 +507,10 @@ TEST_CASE("apps.plan.tangents_from_the_file", "[apps]") {
     const Run c = render_with(computed, apps::Lighting::phong);
     const Run f = render_with(from_file, apps::Lighting::phong);
     const Run n = render_with(negated, apps::Lighting::phong);
-    CHECK(c["tangents computed (vertices)"] == 24);
-    CHECK(c["tangents from the file (vertices)"] == 0);
-    CHECK(f["tangents from the file (vertices)"] == 24);
-    CHECK(f["tangents computed (vertices)"] == 0);
+    CHECK(c[counters::tangents_computed] == 24);
+    CHECK(c[counters::tangents_from_file] == 0);
+    CHECK(f[counters::tangents_from_file] == 24);
+    CHECK(f[counters::tangents_computed] == 0);
     // The file's tangents are Lab 7's rotated by the node: the same picture but for the
     // rounding of the two paths; negated, the normal tilts the other way on every face.
     const double same = max_abs_error(f.r.image, c.r.image), flipped = max_abs_error(n.r.image, c.r.image);
@@ -535,8 +536,8 @@ TEST_CASE("apps.render.env_background", "[apps]") {
     write_exr(path, sky);
     const Run env = render_with(f, apps::Lighting::phong, path.string());
     const Run none = render_with(f, apps::Lighting::phong);
-    CHECK(env["environment lookups (pixels)"] > 0);
-    CHECK(none["environment lookups (pixels)"] == 0);
+    CHECK(env[counters::environment_lookups] > 0);
+    CHECK(none[counters::environment_lookups] == 0);
     // The corner pixel (0, 0) is not covered by the cube.
     CHECK(env.r.image.at(0, 0, 0) == Approx(0.25f).margin(1e-6));
     CHECK(env.r.image.at(0, 0, 1) == Approx(0.5f).margin(1e-6));
@@ -557,12 +558,12 @@ TEST_CASE("apps.render.env_background", "[apps]") {
     add_cube(ms, {0.0f, 0.0f, 0.0f}, mm);
     const Scene mf = round_trip(ms, "mirror");
     const Run mirror = render_with(mf, apps::Lighting::phong, path.string());
-    CHECK(mirror["environment lookups (reflections)"] == mirror["shader invocations"]);
-    CHECK(mirror["shader invocations"] > 0);
+    CHECK(mirror[counters::reflection_lookups] == mirror[counters::shader_invocations]);
+    CHECK(mirror[counters::shader_invocations] > 0);
     CHECK(mirror.r.image.at(cx, cy, 0) == Approx(0.25f).margin(1e-6));
     CHECK(mirror.r.image.at(cx, cy, 2) == Approx(0.75f).margin(1e-6));
     const Run no_env = render_with(mf, apps::Lighting::phong);  // no --env: Blinn-Phong, no lookups
-    CHECK(no_env["environment lookups (reflections)"] == 0);
+    CHECK(no_env[counters::reflection_lookups] == 0);
     CHECK(left_out_has(no_env.r.plan, "reflections of 1 mirror draw"));
     // A missing file: an InputError naming it.
     CHECK_THROWS_WITH(render_with(f, apps::Lighting::phong, "/nonexistent/sky.exr"), Catch::Matchers::ContainsSubstring("/nonexistent/sky.exr"));

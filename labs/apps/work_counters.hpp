@@ -14,15 +14,17 @@
 #include <vector>
 
 #include "rasterlab/pipeline.hpp"
+#include "rasterlab/engine/counters.hpp"
 #include "rasterlab/report.hpp"
 
 namespace rasterlab::apps {
 
 enum class Work : std::size_t { uv_interpolated, fragment_lit, fragment_unlit, normal_mapped, reflection, count };
 
-inline constexpr std::array<const char*, static_cast<std::size_t>(Work::count)> kWorkNames{
-    "uv interpolations (fragments)", "fragments lit (lighting evaluated)", "fragments unlit (base colour only)",
-    "normal-map lookups (fragments)", "environment lookups (reflections)"};
+// The counter of each kind of work, in the order of Work.
+inline constexpr std::array<Counter, static_cast<std::size_t>(Work::count)> kWorkCounters{
+    counters::uv_interpolations, counters::fragments_lit, counters::fragments_unlit, counters::normal_map_lookups,
+    counters::reflection_lookups};
 
 class TileCounters {
 public:
@@ -46,7 +48,7 @@ public:
     }
     // Adds every counter to the report (0 when the work never ran).
     void add_counts(RunReport& report) const {
-        for (std::size_t i = 0; i < kWorkNames.size(); ++i) report.add_count(kWorkNames[i], total(static_cast<Work>(i)));
+        for (std::size_t i = 0; i < kWorkCounters.size(); ++i) report.add_count(kWorkCounters[i], total(static_cast<Work>(i)));
     }
 
 private:

@@ -9,18 +9,32 @@
 
 using namespace rasterlab;
 
+namespace report_test {
+RASTERLAB_COUNTER(triangles, "triangles");
+RASTERLAB_COUNTER(never_counted, "never counted");
+}  // namespace report_test
+
 TEST_CASE("common.report.accumulates_stages_counts_and_omissions", "[common]") {
     RunReport r;
     r.add_time("setup", 1.5);
     r.add_time("raster", 2.0);
     r.add_time("setup", 0.5);
-    r.add_count("triangles", 10);
-    r.add_count("triangles", 5);
+    r.add_count(report_test::triangles, 10);
+    r.add_count(report_test::triangles, 5);
     r.left_out("shadow pass", "no light casts shadows");
     CHECK(r.time_ms("setup") == 2.0);
     CHECK(r.time_ms("raster") == 2.0);
     CHECK(r.time_ms("never") == 0.0);
-    CHECK(r.count("triangles") == 15);
+    CHECK(r.count(report_test::triangles) == 15);
+    CHECK(r.reported(report_test::triangles));
+    CHECK_FALSE(r.reported(report_test::never_counted));
+    // A counter the run never reported is an error, not 0 (a "must be 0" check cannot
+    // pass because the counter was misspelt or left out).
+    CHECK_THROWS_WITH(r.count(report_test::never_counted), Catch::Matchers::ContainsSubstring("never_counted") &&
+                                                  Catch::Matchers::ContainsSubstring("never reported"));
+    REQUIRE(r.counters().size() == 1);
+    CHECK(r.counters()[0].first.id == "triangles");
+    CHECK(r.counters()[0].second == 15);
     REQUIRE(r.omissions().size() == 1);
     CHECK(r.omissions()[0].first == "shadow pass");
     std::string text = r.format();

@@ -7,6 +7,7 @@
 #include "03_rasterization/draw.hpp"
 #include "lab03_util.hpp"
 #include "rasterlab/procedural.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace lab3test;
 
@@ -45,10 +46,10 @@ TEST_CASE("lab3.pipeline.benchmark_fragment_count", "[lab03][points:5]") {
     fb.clear({0, 0, 0, 1});
     RunReport report;
     renderer.render(draws, CullMode::back, fb, report);
-    CHECK(report.count("fragments") == 1742576);
-    CHECK(report.count("triangles in") == 73728);
+    CHECK(report.count(counters::fragments) == 1742576);
+    CHECK(report.count(counters::triangles_in) == 73728);
     // The 512 pole triangles of the sphere have zero area.
-    CHECK(report.count("triangles of zero area (after snapping)") >= 512);
+    CHECK(report.count(counters::triangles_degenerate) >= 512);
 }
 
 TEST_CASE("lab3.pipeline.threads_bit_identical", "[lab03][points:3]") {

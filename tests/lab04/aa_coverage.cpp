@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "aa_util.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace aatest;
 
@@ -158,7 +159,7 @@ TEST_CASE("lab4.aa.coverage.smaller_than_sample_spacing", "[lab04][points:2][ext
     d.add({between}, {1, 0, 0, 1}, w, h);
     RunReport r;
     const ImageF img = render_method(find_method("ssaa16"), d.draws, w, h, {0.1f, 0.2f, 0.3f, 1.0f}, CullMode::none, &r);
-    CHECK(r.count("samples covered") == 0);
+    CHECK(r.count(counters::samples_covered) == 0);
     CHECK(img.at(3, 3, 0) == 0.1f);
 }
 

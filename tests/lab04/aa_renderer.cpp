@@ -14,6 +14,7 @@
 #include "rasterlab/gltf.hpp"
 #include "rasterlab/procedural.hpp"
 #include "support/support.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace aatest;
 
@@ -34,9 +35,9 @@ TEST_CASE("lab4.aa.renderer.one_sample_is_lab3", "[lab04][points:3]") {
     sr.render(view.draws, o, b, rb);
     lab3::FlatRenderer fr(2);
     fr.render(view.draws, CullMode::back, a, ra);
-    CHECK(rb.count("fragments") == ra.count("fragments"));
-    CHECK(rb.count("fragments") > 0);
-    CHECK(rb.count("sample buffer bytes (per worker, one tile)") == 0);  // S = 1: no sample buffer
+    CHECK(rb.count(counters::fragments) == ra.count(counters::fragments));
+    CHECK(rb.count(counters::fragments) > 0);
+    CHECK(rb.count(counters::sample_buffer_bytes) == 0);  // S = 1: no sample buffer
     CHECK(a.color() == b.color());
 }
 
@@ -97,9 +98,9 @@ TEST_CASE("lab4.aa.msaa.shades_pixels_not_samples", "[lab04][points:4]") {
     o.rate = ShadingRate::per_sample;
     o.cull = CullMode::none;
     r.render(d.draws, o, fb, ssaa);
-    CHECK(msaa.count("shader invocations") == pixels);
-    CHECK(msaa.count("samples covered") == samples);
-    CHECK(ssaa.count("shader invocations") == samples);
+    CHECK(msaa.count(counters::shader_invocations) == pixels);
+    CHECK(msaa.count(counters::samples_covered) == samples);
+    CHECK(ssaa.count(counters::shader_invocations) == samples);
 }
 
 namespace {
@@ -143,7 +144,7 @@ TEST_CASE("lab4.aa.msaa.real_shader_calls", "[lab04][points:1]") {
         RunReport report;
         r.render(d.draws, o, fb, report, shader);
         CHECK(calls.load() == (rate == ShadingRate::per_pixel ? pixels : samples));
-        CHECK(report.count("shader invocations") == calls.load());
+        CHECK(report.count(counters::shader_invocations) == calls.load());
     }
 }
 

@@ -9,6 +9,7 @@
 #include "03_rasterization/scene_draws.hpp"
 #include "05_visibility/render_scene.hpp"
 #include "rasterlab/procedural.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace rasterlab;
 
@@ -34,8 +35,8 @@ TEST_CASE("lab5.render_plan.depth_buffer_only_when_needed", "[lab05][points:0]")
         RunReport report;
         r.render(plan, m, view.draws, glm::vec4(0, 0, 0, 1), report);
         CHECK_FALSE(plan.depth);
-        CHECK(report.count("depth buffer allocations") == 0);
-        CHECK(report.count("fragments") > 10000);  // the plane was drawn
+        CHECK(report.count(counters::depth_buffer_allocations) == 0);
+        CHECK(report.count(counters::fragments) > 10000);  // the plane was drawn
     }
     // The benchmark scene needs one: allocated once, reused for a second frame.
     const Scene bench = make_benchmark_scene();
@@ -48,7 +49,7 @@ TEST_CASE("lab5.render_plan.depth_buffer_only_when_needed", "[lab05][points:0]")
         RunReport report;
         r.render(plan, none, view.draws, glm::vec4(0, 0, 0, 1), report);
         CHECK(plan.depth);
-        CHECK(report.count("depth buffer allocations") == 1);
-        CHECK(report.count("fragments") == 1555040);
+        CHECK(report.count(counters::depth_buffer_allocations) == 1);
+        CHECK(report.count(counters::fragments) == 1555040);
     }
 }

@@ -14,6 +14,7 @@
 #include "lab05_util.hpp"
 #include "rasterlab/procedural.hpp"
 #include "support/support.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace lab5test;
 using lab3::DrawCall;
@@ -132,10 +133,10 @@ TEST_CASE("lab5.renderer.benchmark_counts_match_llvmpipe", "[lab05][points:5]") 
     o.cull = CullMode::back;
     r.render(draws, o, fb, report);
     lab5::record_early_depth(r, report);
-    CHECK(report.count("fragments") == 1555040);
-    CHECK(report.count("shader invocations") == 1555040);
-    CHECK(report.count("fragments rejected by the depth test (not shaded: early depth test)") == 1742576 - 1555040);
-    CHECK(report.count("shader invocations with a late depth test") == 1742576);
+    CHECK(report.count(counters::fragments) == 1555040);
+    CHECK(report.count(counters::shader_invocations) == 1555040);
+    CHECK(report.count(counters::fragments_rejected_early) == 1742576 - 1555040);
+    CHECK(report.count(counters::shader_invocations_late_depth) == 1742576);
 }
 
 TEST_CASE("lab5.renderer.order_independent", "[lab05][points:5]") {
@@ -264,7 +265,7 @@ TEST_CASE("lab5.renderer.early_depth_test_saving", "[lab05][points:3]") {
     Framebuffer f0(w, h);
     RunReport r0;
     flat.render(draws, o, f0, r0);
-    const long long rasterized = r0.count("fragments");
+    const long long rasterized = r0.count(counters::fragments);
     Framebuffer images[2];
     long long rejected[2], shaded[2];
     for (int pass = 0; pass < 2; ++pass) {
@@ -275,7 +276,7 @@ TEST_CASE("lab5.renderer.early_depth_test_saving", "[lab05][points:3]") {
         images[pass].clear({0.2f, 0.3f, 0.4f, 1.0f});
         RunReport report;
         r.render(draws, o, images[pass], report);
-        shaded[pass] = report.count("shader invocations");
+        shaded[pass] = report.count(counters::shader_invocations);
         rejected[pass] = r.depth().rejected();
         CHECK(shaded[pass] + rejected[pass] == rasterized);
     }
@@ -302,8 +303,8 @@ TEST_CASE("lab5.renderer.late_depth_test_same_picture_more_shading", "[lab05][po
         images[late].clear({0.2f, 0.3f, 0.4f, 1.0f});
         RunReport report;
         r.render(draws, o, images[late], report);
-        shaded[late] = report.count("shader invocations");
-        passed[late] = report.count("fragments");
+        shaded[late] = report.count(counters::shader_invocations);
+        passed[late] = report.count(counters::fragments);
     }
     lab4::SampleRenderer<lab4::NoDepth> flat(1);
     Framebuffer f0(w, h);
@@ -314,7 +315,7 @@ TEST_CASE("lab5.renderer.late_depth_test_same_picture_more_shading", "[lab05][po
     CHECK(images[0].color() == images[1].color());
     CHECK(passed[0] == passed[1]);
     CHECK(shaded[0] == passed[0]);
-    CHECK(shaded[1] == r0.count("fragments"));  // every rasterized fragment
+    CHECK(shaded[1] == r0.count(counters::fragments));  // every rasterized fragment
     CHECK(shaded[1] > shaded[0]);
     // More than one sample with the late test is refused, with a clear error.
     lab4::SampleOptions bad;

@@ -5,6 +5,7 @@
 
 #include "02_viewing/viewing.hpp"
 #include "06_shading/shade_draw.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace lab6test;
 
@@ -116,7 +117,7 @@ TEST_CASE("lab6.render.threads_bit_identical", "[lab06][points:2]") {
             }
     CHECK(n > 1000);
     CHECK(wrong == 0);
-    CHECK(n == report.count("fragments"));
+    CHECK(n == report.count(counters::fragments));
 }
 
 TEST_CASE("lab6.render.plane_perspective_correct", "[lab06][points:2]") {

@@ -8,6 +8,7 @@
 
 #include "07_textures/study.hpp"
 #include "lab07_util.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace lab7test;
 namespace st = rasterlab::lab7::study;
@@ -33,7 +34,7 @@ TEST_CASE("lab7.render.grazing_all_filters_finite", "[lab07][points:1][extreme]"
         RunReport report;
         const ImageF& img = r.render(s, t, report);
         CHECK(all_finite(img));
-        CHECK(report.count("fragments") > 1000);
+        CHECK(report.count(counters::fragments) > 1000);
         // Every texel colour is in [0, 1]; bicubic may ring by up to 0.28 of the range.
         for (float v : img.storage()) {
             CHECK(v >= -0.29f);

@@ -2,6 +2,7 @@
 // analytic depth along each texel's ray, the counters of a depth-only pass,
 // culling, and thread-count independence.
 #include "lab08_util.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace lab8test;
 
@@ -66,21 +67,21 @@ TEST_CASE("lab8.pass1.depth_only_counters", "[lab08][points:2]") {
     const LightCamera down = spot_light_camera({0, 4, 0}, {0, -1, 0}, glm::radians(45.0), 1.0, 10.0);
     RunReport r1;
     pass.render(casters, down, 64, CullMode::back, map, r1);
-    CHECK(r1.count("shadow passes") == 1);
-    CHECK(r1.count("shadow colour pixels allocated") == 0);
-    CHECK(r1.count("shadow depth buffer allocations") == 1);
+    CHECK(r1.count(counters::shadow_passes) == 1);
+    CHECK(r1.count(counters::shadow_colour_pixels_allocated) == 0);
+    CHECK(r1.count(counters::shadow_depth_buffer_allocations) == 1);
     // The square [−1,1]² at distance 4 under a 90° cone covers the middle quarter of the map:
     // texel centres with |x_ndc| < 1/4, i.e. columns and rows 24..39: 16 × 16 texels.
-    CHECK(r1.count("shadow fragments rasterized") == 256);
-    CHECK(r1.count("shadow fragments stored") == 256);
+    CHECK(r1.count(counters::shadow_fragments_rasterized) == 256);
+    CHECK(r1.count(counters::shadow_fragments_stored) == 256);
     int far_texels = 0;
     for (float d : map.depth) far_texels += d == 1.0f;
     CHECK(far_texels == 64 * 64 - 256);
     // The next frame at the same size reuses the storage.
     RunReport r2;
     pass.render(casters, down, 64, CullMode::back, map, r2);
-    CHECK(r2.count("shadow depth buffer allocations") == 0);
-    CHECK(r2.count("shadow passes") == 1);
+    CHECK(r2.count(counters::shadow_depth_buffer_allocations) == 0);
+    CHECK(r2.count(counters::shadow_passes) == 1);
     CHECK_THROWS_AS(pass.render(casters, down, 0, CullMode::back, map, r2), InputError);
     // [extreme] a 1×1 map: one texel, the depth at the map's centre (the plane at distance 4).
     RunReport r3;
@@ -99,11 +100,11 @@ TEST_CASE("lab8.pass1.same_culling_as_the_main_pass", "[lab08][points:2]") {
     const LightCamera below = spot_light_camera({0, -4, 0}, {0, 1, 0}, glm::radians(45.0), 1.0, 10.0);
     RunReport r;
     pass.render(casters, below, 32, CullMode::back, map, r);
-    CHECK(r.count("shadow fragments stored") == 0);  // its back face: culled, as in the main pass
+    CHECK(r.count(counters::shadow_fragments_stored) == 0);  // its back face: culled, as in the main pass
     for (float d : map.depth) CHECK(d == 1.0f);
     RunReport r2;
     pass.render(casters, below, 32, CullMode::none, map, r2);
-    CHECK(r2.count("shadow fragments stored") == 64);  // 8 × 8 texels of 32²
+    CHECK(r2.count(counters::shadow_fragments_stored) == 64);  // 8 × 8 texels of 32²
 }
 
 TEST_CASE("lab8.pass1.same_at_any_thread_count", "[lab08][points:1]") {

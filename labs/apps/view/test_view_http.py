@@ -38,6 +38,18 @@ import viewtest as vt  # noqa: E402
 FAILURES: list[str] = []
 
 
+
+def recv_all(sock: socket.socket, limit: int = 1 << 16) -> str:
+    """The whole reply of a Connection: close request (headers and body may come in
+    separate segments, so one recv() is not enough)."""
+    data = b""
+    while len(data) < limit:
+        chunk = sock.recv(4096)
+        if not chunk:
+            break
+        data += chunk
+    return data.decode(errors="replace")
+
 def check(cond: bool, what: str) -> bool:
     print(("ok      " if cond else "FAILED  ") + what, flush=True)
     if not cond:
@@ -165,14 +177,14 @@ def http(a) -> None:
         host, port = v.url[len("http://"):].split(":")
         with socket.create_connection((host, int(port)), timeout=10) as s:
             s.sendall(f"GET /info HTTP/1.1\r\nHost: evil.example:{port}\r\nConnection: close\r\n\r\n".encode())
-            reply = s.recv(4096).decode(errors="replace")
+            reply = recv_all(s)
         check(reply.startswith("HTTP/1.1 403") and "is not this view's loopback address" in reply,
               f"a request for another Host: {reply.splitlines()[0] if reply else 'no answer'}")
         # Malformed HTTP on a raw socket.
         host, port = v.url[len("http://"):].split(":")
         with socket.create_connection((host, int(port)), timeout=10) as s:
             s.sendall(b"GARBAGE\r\n\r\n")
-            reply = s.recv(4096).decode(errors="replace")
+            reply = recv_all(s)
         check(reply.startswith("HTTP/1.1 400"), f"a malformed request line: {reply.splitlines()[0] if reply else 'no answer'}")
         # A screenshot: written, listed, served; nothing else under /outputs.
         status, body, _ = vt.http("POST", v.url + f"/screenshot?{SMALL}&{CAM}&debug=normals")

@@ -39,6 +39,7 @@
 #include "rasterlab/options.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/scene.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::view {
 
@@ -400,10 +401,12 @@ inline FrameOutput draw_frame(const Scene& scene, const SceneFacts& facts, const
         j += ",\"view\":{\"title\":" + json_string(v->title) + ",\"helps\":" + json_string(v->helps) +
              ",\"legend\":" + json_string(info.legend) + ",\"note\":" + json_string(debug_note) + info.json + "}";
     }
+    // A counter this frame did not report (a debug view that draws no final picture) is null.
+    auto counted = [&](const Counter& c) { return report.reported(c) ? std::to_string(report.count(c)) : std::string("null"); };
     j += fmt::format(",\"counters\":{{\"fragments\":{},\"shader invocations\":{},\"shadow passes\":{},\"shadow maps reused\":{},"
                      "\"triangles in\":{}}}",
-                     report.count("fragments"), report.count("shader invocations"), report.count("shadow passes"),
-                     report.count("shadow maps reused from an earlier frame (the view's cache)"), report.count("triangles in"));
+                     counted(counters::fragments), counted(counters::shader_invocations), counted(counters::shadow_passes),
+                     counted(counters::shadow_maps_reused), counted(counters::triangles_in));
     j += fmt::format(",\"render_ms\":{:.3f},\"encode_ms\":{:.3f},\"cpu_ms\":{:.3f},\"png_bytes\":{}", Ms(t1 - t0).count(),
                      Ms(t2 - t1).count(), cpu_ms() - cpu0, out.png.size());
     j += "}";

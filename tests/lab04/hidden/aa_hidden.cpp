@@ -8,6 +8,7 @@
 #include <random>
 
 #include "../aa_util.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace aatest;
 
@@ -199,8 +200,8 @@ TEST_CASE("lab4.aa.hidden.msaa_interior_one_call", "[lab04][points:1][hidden]") 
                 for (int s = 0; s < 4; ++s) any = any || reference_sample_inside(t, x, y, p.offset[static_cast<std::size_t>(s)]);
                 expected += any;
             }
-    CHECK(r.count("shader invocations") == expected);
-    CHECK(r.count("samples covered") == 4LL * w * h);
+    CHECK(r.count(counters::shader_invocations) == expected);
+    CHECK(r.count(counters::samples_covered) == 4LL * w * h);
     CHECK(expected < 2LL * w * h);
     CHECK(expected > w * h);
 }

@@ -1,6 +1,7 @@
 // Lab 8 hidden tests: the [extreme] cases of shadow mapping, the point light's
 // cube through the whole pass, and PCF across a rendered edge.
 #include "../lab08_util.hpp"
+#include "rasterlab/engine/counters.hpp"
 
 using namespace lab8test;
 
@@ -136,8 +137,8 @@ TEST_CASE("lab8.hidden.point_light_cube", "[lab08][hidden][points:3]") {
     ShadowPass pass(2);
     RunReport r;
     render_light_shadow(pass, casters, cams, glm::dvec3(0), 256, CullMode::back, sh, r);
-    CHECK(r.count("shadow passes") == 6);
-    CHECK(r.count("shadow colour pixels allocated") == 0);
+    CHECK(r.count(counters::shadow_passes) == 6);
+    CHECK(r.count(counters::shadow_colour_pixels_allocated) == 0);
     CHECK(light_visibility(sh, {0, -2, 0}, 1.0) == 0.0f);       // floor under the blocker (face −Y)
     CHECK(light_visibility(sh, {3, -2, 3}, 0.5) == 1.0f);       // floor elsewhere
     CHECK(light_visibility(sh, {2.0, 0.0, 0.0}, 1.0) == 0.0f);  // behind the x blocker (face +X)
