@@ -78,6 +78,12 @@ if(RASTERLAB_COMMON_TESTS)
              COMMAND sh -c "! grep -rnE 'Catch::(Contains|Equals|EndsWith|Matches)\\(|Catch::Matchers::Contains\\(\"' \"$0\" --include=*.cpp --include=*.hpp --exclude=catch.hpp || { echo 'v2-only Catch2 names above: use Catch::Matchers::ContainsSubstring & co (tests/support/catch.hpp)'; exit 1; }"
                      ${CMAKE_SOURCE_DIR}/tests)
     set_tests_properties(tools.catch2_v3_names PROPERTIES LABELS tools)
+    # Every loop in a lab's tests that asserts names the case it is on (an INFO/CAPTURE in
+    # its body), so a failure says which input, pixel, level or method failed (issue 17).
+    add_test(NAME tools.test_loops_name_their_case
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_test_loops.py
+                     "${CMAKE_CURRENT_SOURCE_DIR}/lab*")
+    set_tests_properties(tools.test_loops_name_their_case PROPERTIES LABELS tools)
   endif()
 endif()
 

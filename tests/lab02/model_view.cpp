@@ -88,7 +88,10 @@ TEST_CASE("lab2.model.node.matrix_or_trs", "[lab02][points:3]") {
     node.matrix = given;
     const glm::mat4 m = model_matrix(node);
     for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r) CHECK(m[c][r] == given[c][r]);
+        for (int r = 0; r < 4; ++r) {
+            INFO("entry m[" << c << "][" << r << "] (column " << c << ", row " << r << ")");
+            CHECK(m[c][r] == given[c][r]);
+        }
 }
 
 // ---------------------------------------------------------------- Lab2.T2

@@ -59,6 +59,7 @@ TEST_CASE("lab3.pipeline.threads_bit_identical", "[lab03][points:3]") {
     const std::vector<DrawCall> draws = benchmark_draws(scene);
     std::vector<Framebuffer> out;
     for (int threads : {1, 2, 7}) {
+        INFO("FlatRenderer(" << threads << ") threads");
         FlatRenderer renderer(threads);
         REQUIRE(renderer.threads() == threads);
         Framebuffer fb(640, 360);

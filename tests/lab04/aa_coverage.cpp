@@ -139,6 +139,7 @@ TEST_CASE("lab4.aa.coverage.smaller_than_sample_spacing", "[lab04][points:2][ext
     const Tri around{FixedVec2{c - 10, c - 10}, FixedVec2{c + 12, c - 10}, FixedVec2{c - 10, c + 12}};
     long long total_between = 0, total_around = 0;
     for (int s = 0; s < g.count; ++s) {
+        INFO("sample " << s << " of " << g.count);
         const FixedVec2 off = g.offset[static_cast<std::size_t>(s)];
         const std::vector<int> a = sample_counts({between}, w, h, off), b = sample_counts({around}, w, h, off);
         REQUIRE(a.size() == 64);
@@ -172,6 +173,7 @@ TEST_CASE("lab4.aa.resolve.average", "[lab04][points:1]") {
     CHECK(r.w == 0.75f);
     // Equal samples give that colour back exactly, for any count.
     for (int n : {1, 3, 4, 7, 16}) {
+        INFO(n << " equal samples");
         const std::vector<glm::vec4> same(static_cast<std::size_t>(n), glm::vec4(0.1f, 0.7f, 1.0f / 3.0f, 0.9f));
         CHECK(resolve(same) == glm::vec4(0.1f, 0.7f, 1.0f / 3.0f, 0.9f));
     }
@@ -193,7 +195,10 @@ TEST_CASE("lab4.aa.resolve.average", "[lab04][points:1]") {
             for (const glm::vec4& c : v)
                 for (int ch = 0; ch < 4; ++ch) sum[ch] += c[ch];
             const glm::vec4 got = resolve(v);
-            for (int ch = 0; ch < 4; ++ch) REQUIRE(got[ch] == static_cast<float>(sum[ch] / n));
+            for (int ch = 0; ch < 4; ++ch) {
+                INFO(n << " samples, trial " << trial << ", channel " << ch);
+                REQUIRE(got[ch] == static_cast<float>(sum[ch] / n));
+            }
         }
     }
 }
@@ -243,6 +248,7 @@ TEST_CASE("lab4.aa.resolve.no_black_edge", "[lab04][points:4]") {
         for (int x = 0; x < w; ++x)
             for (int c = 0; c < 4; ++c) wrong_img.at(x, y, c) = background[c];
     for (const Tri& t : {a, b}) {
+        INFO((t == a ? "triangle a" : "triangle b"));
         TriangleSetup s;
         REQUIRE(lab3::setup_triangle(t, CullMode::none, s));
         std::vector<int> n(static_cast<std::size_t>(w) * h, 0);

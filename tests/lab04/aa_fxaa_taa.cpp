@@ -54,6 +54,7 @@ TEST_CASE("lab4.aa.fxaa.staircase", "[lab04][points:2]") {
     const ImageF in = corner_image();
     const ImageF out = fxaa(in);
     for (int k = 0; k < 3; ++k) {
+        INFO("channel " << k);
         CHECK(out.at(4, 5, k) == Approx(7.0 / 12.0).margin(1e-5));
         CHECK(out.at(6, 5, k) == Approx(5.0 / 7.0).margin(1e-5));
         CHECK(out.at(4, 4, k) == Approx(0.018310546875).margin(1e-5));
@@ -98,7 +99,10 @@ TEST_CASE("lab4.aa.fxaa.nan_pixels", "[lab04][points:2][extreme]") {
     column.at(0, 4, 0) = 1.0f;
     const ImageF col = fxaa(column);
     CHECK(col.height() == 9);
-    for (int y = 0; y < 9; ++y) CHECK(std::isfinite(col.at(0, y, 0)));
+    for (int y = 0; y < 9; ++y) {
+        INFO("pixel (0, " << y << ")");
+        CHECK(std::isfinite(col.at(0, y, 0)));
+    }
 }
 
 TEST_CASE("lab4.aa.taa.accumulate", "[lab04][points:1]") {

@@ -22,11 +22,15 @@ TEST_CASE("lab4.aa.objects_scene_round_trips_through_glb", "[lab04][points:0]") 
     REQUIRE(from_file.parts.size() == direct.parts.size());
     REQUIRE(direct.parts.size() == 11);  // 6 cube faces + 5 pyramid faces
     for (std::size_t i = 0; i < direct.parts.size(); ++i) {
+        INFO("part " << i);
         CHECK(from_file.parts[i].positions == direct.parts[i].positions);
         CHECK(from_file.parts[i].indices == direct.parts[i].indices);
         CHECK(from_file.parts[i].color == direct.parts[i].color);
         for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) CHECK(from_file.parts[i].mvp[c][r] == Approx(direct.parts[i].mvp[c][r]).margin(1e-6));
+            for (int r = 0; r < 4; ++r) {
+                INFO("mvp[" << c << "][" << r << "]");
+                CHECK(from_file.parts[i].mvp[c][r] == Approx(direct.parts[i].mvp[c][r]).margin(1e-6));
+            }
     }
     // Through a student function (the MSAA pattern and resolve): the same picture.
     const Method m = find_method("msaa4");

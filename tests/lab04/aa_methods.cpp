@@ -54,7 +54,10 @@ TEST_CASE("lab4.aa.methods.error_bounds", "[lab04][points:4]") {
     // Every method beats one sample per pixel; 16 samples beat 4.
     for (std::size_t k = 0; k < scenes.size(); ++k) {
         INFO(scenes[k].name);
-        for (std::size_t i = 1; i < rmse[k].size(); ++i) CHECK(rmse[k][i] < rmse[k][0]);
+        for (std::size_t i = 1; i < rmse[k].size(); ++i) {
+            INFO(kBounds[i].method << " against " << kBounds[0].method);
+            CHECK(rmse[k][i] < rmse[k][0]);
+        }
         CHECK(rmse[k][2] < 0.5 * rmse[k][1]);
     }
     // SSAA 4x4's worst pixel: within 1/4 of the contrast on the solids.

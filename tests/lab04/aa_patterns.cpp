@@ -27,6 +27,7 @@ TEST_CASE("lab4.aa.patterns.ordered_grid", "[lab04][points:2]") {
     const long long v[4] = {-96, -32, 32, 96};
     for (int j = 0; j < 4; ++j)
         for (int i = 0; i < 4; ++i) {
+            INFO("sample (" << i << ", " << j << ") of the grid, index " << j * 4 + i);
             CHECK(g4.offset[static_cast<std::size_t>(j * 4 + i)].x == v[i]);
             CHECK(g4.offset[static_cast<std::size_t>(j * 4 + i)].y == v[j]);
         }
@@ -40,6 +41,7 @@ TEST_CASE("lab4.aa.patterns.rotated_and_msaa", "[lab04][points:2]") {
     CHECK(offsets(r) == Offsets{{32, 96}, {-96, 32}, {-32, -96}, {96, -32}});
     CHECK(offsets(m) == Offsets{{-32, 96}, {96, 32}, {-96, -32}, {32, -96}});
     for (const SamplePattern* p : {&r, &m}) {
+        INFO((p == &r ? "rotated_grid_4()" : "msaa4_pattern()"));
         std::set<long long> xs, ys;
         long long sx = 0, sy = 0;
         for (const auto& [x, y] : offsets(*p)) {
@@ -78,6 +80,7 @@ TEST_CASE("lab4.aa.taa.jitter", "[lab04][points:1]") {
     CHECK(taa_jitter(1) == FixedVec2{-64, 43});  // (1/4, 2/3)
     CHECK(taa_jitter(2) == FixedVec2{64, -100}); // (3/4, 1/9): (1/9 - 1/2)*256 = -99.6
     for (int f = 0; f < 64; ++f) {
+        INFO("taa_jitter(" << f << ")");
         const FixedVec2 j = taa_jitter(f);
         CHECK(std::max(std::abs(j.x), std::abs(j.y)) <= kMaxSampleOffset);
     }

@@ -132,6 +132,7 @@ TEST_CASE("lab4.aa.msaa.real_shader_calls", "[lab04][points:1]") {
             samples += n;
         }
     for (ShadingRate rate : {ShadingRate::per_pixel, ShadingRate::per_sample}) {
+        INFO((rate == ShadingRate::per_pixel ? "ShadingRate::per_pixel" : "ShadingRate::per_sample"));
         std::atomic<long long> calls{0};
         CountingShader shader{&calls};
         SampleRenderer<NoDepth, CountingShader> r(2);

@@ -163,6 +163,7 @@ TEST_CASE("lab4.prefilter.filter_then_sample", "[lab04][points:2]") {
                         {&filter_sample, box_gain(4, 1.0 / 24), 0.25}};
     double aliased[3];
     for (int i = 0; i < 3; ++i) {
+        INFO((i == 0 ? "sample only" : i == 1 ? "sample then filter" : "filter then sample"));
         const double a1 = amplitude(*rows[i].img, 10), a2 = amplitude(*rows[i].img, 12);
         CHECK(a1 == Approx(std::abs(rows[i].signal)).margin(1e-4));
         CHECK(a2 == Approx(std::abs(rows[i].alias)).margin(1e-4));

@@ -118,7 +118,10 @@ TEST_CASE("lab4.spectrum.constant_image", "[lab04][points:1][extreme]") {
     CHECK(off < 1e-6f);
     // All zeros: exactly zero everywhere.
     const ImageF z = log_magnitude_centred(dft2d(ImageF(4, 6, 1, 0.0f), DftPadding::optimal));
-    for (float v : z.storage()) CHECK(v == 0.0f);
+    for (float v : z.storage()) {
+        INFO("pixel (" << (&v - z.storage().data()) % 4 << ", " << (&v - z.storage().data()) / 4 << ")");
+        CHECK(v == 0.0f);
+    }
 }
 
 TEST_CASE("lab4.spectrum.tiny_sizes", "[lab04][points:1][extreme]") {

@@ -21,6 +21,7 @@ TEST_CASE("lab5.depth.window_depth_mapping", "[lab05][points:4]") {
     // Monotone: a larger NDC z (nearer, Lab 2) is a smaller window depth.
     double prev = window_depth(1.0);
     for (int i = 1; i <= 200; ++i) {
+        INFO("window_depth(" << 1.0 - i / 100.0 << ") against window_depth(" << 1.0 - (i - 1) / 100.0 << ")");
         const double d = window_depth(1.0 - i / 100.0);
         CHECK(d > prev);
         prev = d;

@@ -58,6 +58,7 @@ TEST_CASE("lab5.precision.codes_monotone_and_one_step_apart", "[lab05][points:3]
     std::uniform_real_distribution<double> u(0.001, 0.99);
     for (const auto& [fmt, steps] : {std::pair{DepthFormat::fixed24, 16777215.0}, std::pair{DepthFormat::fixed16, 65535.0}}) {
         for (int k = 0; k < 200; ++k) {
+            INFO(format_name(fmt) << ", sample " << k);
             const double d1 = u(rng), d2 = d1 + 1.01 / steps;
             const double z1 = f * n / (d1 * (n - f) + f), z2 = f * n / (d2 * (n - f) + f);  // inverse of d(z)
             CHECK(depth_code(fmt, z1, n, f) < depth_code(fmt, z2, n, f));
@@ -86,8 +87,10 @@ TEST_CASE("lab5.precision.fraction_matches_quantization_step", "[lab05][points:4
     const Cfg cfgs[] = {{1e-3, 1e5, 10.0, 1e-4}, {10.0, 1e5, 1e3, 1e-4}, {1e-3, 1e5, 1000.0, 1e-4},
                         {0.1, 1e4, 300.0, 1e-3}, {1e-3, 1e5, 10.0, 1e-7}, {1.0, 1e5, 1e4, 1e-6}};
     for (const Cfg& c : cfgs) {
+        INFO("near " << c.near << " far " << c.far << " distance " << c.dist << " delta " << c.delta);
         const double n = -c.near, f = -c.far;
         for (DepthFormat fmt : kDepthFormats) {
+            INFO(format_name(fmt));
             const ZFightResult r = zfight(fmt, c.near, c.far, c.dist, c.delta);  // runs your depth_code
             double predicted = 0;
             long long pixels = 0;

@@ -46,6 +46,7 @@ TEST_CASE("lab5.render_plan.depth_buffer_only_when_needed", "[lab05][points:0]")
     const RenderPlan plan = make_render_plan(bench, o, view.camera);
     lab5::PlannedRenderer r(2);
     for (int frame = 0; frame < 2; ++frame) {
+        INFO("frame " << frame);
         RunReport report;
         r.render(plan, none, view.draws, glm::vec4(0, 0, 0, 1), report);
         CHECK(plan.depth);

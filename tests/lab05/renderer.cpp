@@ -156,6 +156,7 @@ TEST_CASE("lab5.renderer.order_independent", "[lab05][points:5]") {
         CHECK_FALSE(render_with<lab4::NoDepth>(sc.draws(order), w, h, samples).color() ==
                     render_with<lab4::NoDepth>(sc.draws(rev), w, h, samples).color());
         for (int rep = 0; rep < 8; ++rep) {
+            INFO("random order " << rep);
             std::vector<int> p = order;
             std::shuffle(p.begin(), p.end(), rng);
             CHECK(render_with<engine::ZBuffer>(sc.draws(p), w, h, samples).color() == first.color());
@@ -169,6 +170,7 @@ TEST_CASE("lab5.renderer.threads_bit_identical", "[lab05][points:2]") {
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
     for (int samples : {1, 4}) {
+        INFO(samples << " sample(s) per pixel");
         const Framebuffer a = render_with<engine::ZBuffer>(sc.draws(order), w, h, samples, 1);
         CHECK(render_with<engine::ZBuffer>(sc.draws(order), w, h, samples, 2).color() == a.color());
         CHECK(render_with<engine::ZBuffer>(sc.draws(order), w, h, samples, 7).color() == a.color());
@@ -269,6 +271,7 @@ TEST_CASE("lab5.renderer.early_depth_test_saving", "[lab05][points:3]") {
     Framebuffer images[2];
     long long rejected[2], shaded[2];
     for (int pass = 0; pass < 2; ++pass) {
+        INFO((pass == 0 ? "sphere drawn first" : "ground drawn first"));
         if (pass == 1) std::swap(draws[0], draws[1]);  // ground first
         lab5::DepthRenderer<> r(2);
         r.depth().count_rejected(true);

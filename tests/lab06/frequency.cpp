@@ -12,6 +12,8 @@ TEST_CASE("lab6.frequency.error_table", "[lab06][points:0]") {
     double err[3][5];
     for (int f = 0; f < 3; ++f)
         for (int k = 0; k < 5; ++k) {
+            INFO((f == 0 ? "flat" : f == 1 ? "Gouraud" : "Phong") << " shading, " << levels[k][0] << "x" << levels[k][1]
+                                                                  << " sphere");
             err[f][k] = sphere_frequency_error(ShadingFrequency(f), levels[k][0], levels[k][1], 3);
             REQUIRE(std::isfinite(err[f][k]));
         }
@@ -21,7 +23,10 @@ TEST_CASE("lab6.frequency.error_table", "[lab06][points:0]") {
     // Finer geometry, smaller error, for every frequency; and "几何足够复杂的情况下，
     // 用简单的Shading方法也可以达到好的效果": the finest Gouraud sphere beats the
     // coarsest Phong one, the finest flat sphere the coarsest Gouraud one.
-    for (int f = 0; f < 3; ++f) CHECK(err[f][4] < err[f][0]);
+    for (int f = 0; f < 3; ++f) {
+        INFO((f == 0 ? "flat" : f == 1 ? "Gouraud" : "Phong") << " shading: finest against coarsest sphere");
+        CHECK(err[f][4] < err[f][0]);
+    }
     CHECK(err[1][4] < err[2][0]);
     CHECK(err[0][4] < err[1][0]);
 }

@@ -32,6 +32,7 @@ TEST_CASE("lab6.light.directional_no_falloff", "[lab06][points:2]") {
     // Travels down −y with 3 lux: l = +y everywhere, E = 3 · colour, r = 0.
     const PunctualLight L = directional_light({0, -1, 0}, 3.0f, {1.0f, 0.5f, 0.0f});
     for (const glm::vec3 P : {glm::vec3(0.0f), glm::vec3(100, -50, 7), glm::vec3(1e4f)}) {
+        INFO("P = (" << P.x << ", " << P.y << ", " << P.z << ")");
         const LightSample s = light_sample(L, P);
         CHECK(near(s.l, {0, 1, 0}));
         CHECK(near(s.E, {3.0f, 1.5f, 0.0f}));

@@ -91,6 +91,7 @@ TEST_CASE("lab6.hdr.to_display", "[lab06][points:3][extreme]") {
     // Negative → 0; NaN → 0; +inf → 1; −inf → 0.
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
     for (ToneMap t : {ToneMap::clamp, ToneMap::reinhard}) {
+        INFO((t == ToneMap::clamp ? "ToneMap::clamp" : "ToneMap::reinhard"));
         CHECK(to_display({-0.5f, nan, inf}, t) == glm::vec3(0.0f, 0.0f, 1.0f));
         CHECK(to_display({-inf, -0.0f, 0.0f}, t) == glm::vec3(0.0f));
     }

@@ -62,10 +62,12 @@ TEST_CASE("lab6.vertex_normals.sphere_vs_analytic", "[lab06][points:4]") {
     // (whose second triangle has zero area) see one side only and are left out.
     double mid[2][2] = {};
     for (int level = 0; level < 2; ++level) {
+        INFO("level " << level << ": uv sphere " << 2 * (16 << level) << "x" << (16 << level));
         const int rings = 16 << level, segments = 2 * rings;
         const Mesh mesh = make_uv_sphere(segments, rings, 1.0f);
         const Primitive& p = mesh.primitives[0];
         for (NormalWeighting w : {NormalWeighting::area, NormalWeighting::angle}) {
+            INFO((w == NormalWeighting::area ? "NormalWeighting::area" : "NormalWeighting::angle"));
             const auto n = vertex_normals(p.positions, p.indices, w);
             REQUIRE(n.size() == p.positions.size());
             double worst = 0, equator = 0, quarter = 0;
@@ -128,7 +130,10 @@ TEST_CASE("lab6.repair_normals.zero_normals_from_file", "[lab06][points:2][extre
     // No normals at all: all from the geometry.
     const auto m = repair_normals(pos, idx, {});
     REQUIRE(m.size() == 4);
-    for (const auto& v : m) CHECK(near(v, {0, 0, 1}));
+    for (const auto& v : m) {
+        INFO("vertex " << (&v - m.data()) << ": normal (" << v.x << ", " << v.y << ", " << v.z << ")");
+        CHECK(near(v, {0, 0, 1}));
+    }
 }
 
 TEST_CASE("lab6.pixel_normal.interpolate_then_renormalize", "[lab06][points:3]") {

@@ -39,6 +39,7 @@ TEST_CASE("lab7.ripmap.sizes_and_diagonal", "[lab07][points:1]") {
     REQUIRE(r.ny == 3);
     for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 4; ++i) {
+            INFO("ripmap level (" << i << ", " << j << ")");
             CHECK(r.level(i, j).width() == std::max(1, 8 >> i));
             CHECK(r.level(i, j).height() == std::max(1, 4 >> j));
         }
@@ -55,8 +56,10 @@ TEST_CASE("lab7.ripmap.sizes_and_diagonal", "[lab07][points:1]") {
     const MipChain chain = build_mipmap(tex);
     for (int k = 0; k < chain.count(); ++k)
         for (int j = 0; j < chain.levels[static_cast<std::size_t>(k)].height(); ++j)
-            for (int i = 0; i < chain.levels[static_cast<std::size_t>(k)].width(); ++i)
+            for (int i = 0; i < chain.levels[static_cast<std::size_t>(k)].width(); ++i) {
+                INFO("level " << k << ", texel (" << i << ", " << j << ")");
                 CHECK(diff(fetch(sq.level(k, k), i, j), fetch(chain.levels[static_cast<std::size_t>(k)], i, j)) < 1e-6);
+            }
     CHECK_THROWS_AS(build_ripmap(ImageF()), rasterlab::InputError);
 }
 
@@ -196,6 +199,7 @@ TEST_CASE("lab7.ewa.basic", "[lab07][points:1]") {
     CHECK(taps >= 1);
     CHECK(taps <= 9);  // the unit disc around a point holds at most 4..5 texel centres (≤ 9 in its box)
     for (int c = 0; c < 4; ++c) {
+        INFO("channel " << c);
         CHECK(z[c] >= 0.0f);
         CHECK(z[c] <= 1.0f);
     }
@@ -204,6 +208,7 @@ TEST_CASE("lab7.ewa.basic", "[lab07][points:1]") {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> r(-0.2, 0.2);
     for (int k = 0; k < 200; ++k) {
+        INFO("footprint " << k);
         const UvDerivatives d{{r(rng), r(rng)}, {r(rng) * 0.01, r(rng)}};
         CHECK(sample_ewa(flat, {r(rng), r(rng)}, d).x == Approx(0.375f).margin(1e-6));
     }
@@ -218,6 +223,7 @@ TEST_CASE("lab7.ewa.taps_bounded", "[lab07][points:1][extreme]") {
     std::uniform_real_distribution<double> ang(0, 6.283185307179586), ex(-12, 4);
     int worst = 0;
     for (int k = 0; k < 2000; ++k) {
+        INFO("footprint " << k);
         const double a = ang(rng), major = std::exp2(ex(rng)) / 256, ratio = std::exp2(std::abs(ex(rng)));
         const double minor = major / std::min(ratio, 1e4);
         const UvDerivatives d{{major * std::cos(a), major * std::sin(a)}, {-minor * std::sin(a), minor * std::cos(a)}};

@@ -33,6 +33,7 @@ TEST_CASE("lab7.ao.hemisphere_and_rays", "[lab07][points:1]") {
     const int m = 64;
     for (int j = 0; j < m; ++j)
         for (int i = 0; i < m; ++i) {
+            INFO("cosine_hemisphere((" << i << " + 0.5) / " << m << ", (" << j << " + 0.5) / " << m << ")");
             const glm::dvec3 w = cosine_hemisphere((i + 0.5) / m, (j + 0.5) / m);
             CHECK(glm::length(w) == Approx(1.0).epsilon(1e-12));
             CHECK(w.z >= 0.0);
@@ -72,7 +73,12 @@ TEST_CASE("lab7.ao.bake", "[lab07][points:1]") {
     for (glm::vec2& uv : pr.uvs) uv += glm::vec2(0.5f);  // uv = (x, z)/2 + ½ ∈ [0, 1]²
     Occluders none;
     const ImageF open = bake_ao(pr.positions, pr.normals, pr.uvs, pr.indices, none, 8, 8, 4, inf);
-    for (float v : open.storage()) CHECK(v == 1.0f);
+    for (float v : open.storage()) {
+        INFO("texel (" << (&v - open.storage().data()) / open.channels() % open.width() << ", "
+                       << (&v - open.storage().data()) / open.channels() / open.width() << "), channel "
+                       << (&v - open.storage().data()) % open.channels());
+        CHECK(v == 1.0f);
+    }
     // A box standing on the plane: each texel holds ambient_occlusion at its centre's point.
     Occluders box;
     const Mesh cube = make_cube(0.5f);

@@ -71,6 +71,7 @@ TEST_CASE("lab7.tbn.robust_at_poles", "[lab07][points:3][extreme]") {
     std::mt19937 rng(5);
     std::normal_distribution<float> N(0, 1);
     for (int k = 0; k < 10000; ++k) {
+        INFO("random normal " << k);
         const glm::vec3 n = glm::normalize(glm::vec3(N(rng), N(rng), N(rng)));
         const Frame f = orthonormal_basis(n);
         check_orthonormal(f, 2e-6f);
@@ -78,6 +79,7 @@ TEST_CASE("lab7.tbn.robust_at_poles", "[lab07][points:3][extreme]") {
     }
     // tbn_frame with a normal along ±y and a tangent along n falls back to it.
     for (float s : {1.0f, -1.0f}) {
+        INFO("normal (0, " << s << ", 0)");
         const Frame f = tbn_frame({0, s, 0}, {0, s, 0, 1});
         check_orthonormal(f, 1e-6f);
         CHECK(std::isfinite(f.t.x + f.t.y + f.t.z + f.b.x + f.b.y + f.b.z));
@@ -132,6 +134,7 @@ TEST_CASE("lab7.bump.ramp_exact", "[lab07][points:2]") {
     const glm::vec3 n(0, 1, 0);
     for (float k : {0.5f, 2.0f})
         for (double a : {0.3, -1.0}) {
+            INFO("k " << k << ", height derivative " << a);
             const glm::vec3 b = bump_normal(n, {1, 0, 0}, {0, 0, 1}, {a, 0.0}, k);
             const float ka = k * static_cast<float>(a);
             CHECK(near3(b, glm::vec3(-ka, 1, 0) / std::sqrt(1 + ka * ka), 1e-6f));
@@ -165,6 +168,7 @@ TEST_CASE("lab7.bump.matches_displacement", "[lab07][points:2]") {
     REQUIRE(moved.size() == pr.positions.size());
     double worst = 0;
     for (std::size_t t = 0; t < pr.indices.size(); t += 3) {
+        INFO("triangle " << t / 3);
         const std::uint32_t a = pr.indices[t], b = pr.indices[t + 1], c = pr.indices[t + 2];
         const glm::vec3 fn = glm::normalize(glm::cross(moved[b] - moved[a], moved[c] - moved[a]));
         const glm::vec2 uv = (pr.uvs[a] + pr.uvs[b] + pr.uvs[c]) / 3.0f;
@@ -183,10 +187,16 @@ TEST_CASE("lab7.displace.basic", "[lab07][points:1]") {
     Mesh s = make_uv_sphere(16, 8, 1.0f);
     const Primitive& p = s.primitives[0];
     const std::vector<glm::vec3> m = displace(p.positions, p.normals, p.uvs, c, 0.2f);
-    for (const glm::vec3& q : m) CHECK(glm::length(q) == Approx(1.1f).epsilon(1e-5));
+    for (const glm::vec3& q : m) {
+        INFO("vertex " << (&q - m.data()));
+        CHECK(glm::length(q) == Approx(1.1f).epsilon(1e-5));
+    }
     Mesh pl = make_plane(1.0f, 2, 1.0f);
     const Primitive& pp = pl.primitives[0];
-    for (const glm::vec3& q : displace(pp.positions, pp.normals, pp.uvs, c, 2.0f)) CHECK(q.y == Approx(1.0f));
+    for (const glm::vec3& q : displace(pp.positions, pp.normals, pp.uvs, c, 2.0f)) {
+        INFO("displaced position (" << q.x << ", " << q.y << ", " << q.z << ")");
+        CHECK(q.y == Approx(1.0f));
+    }
     CHECK(displace(pp.positions, pp.normals, pp.uvs, ImageF(), 2.0f)[0] == pp.positions[0]);
     CHECK_THROWS_AS(displace(pp.positions, std::span<const glm::vec3>(), pp.uvs, c, 1.0f), InputError);
 }

@@ -63,6 +63,7 @@ TEST_CASE("lab7.latlong.hand_values_round_trip", "[lab07][points:1]") {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> U(0.0, 1.0), V(0.02, 0.98);
     for (int k = 0; k < 1000; ++k) {
+        INFO("sample " << k);
         const glm::dvec2 uv(U(rng), V(rng));
         const glm::dvec3 d = latlong_direction(uv);
         CHECK(glm::length(d) == Approx(1.0).epsilon(1e-14));
@@ -74,6 +75,7 @@ TEST_CASE("lab7.latlong.solid_angle", "[lab07][points:2]") {
     const int W = 64, H = 32;
     double sum = 0;
     for (int j = 0; j < H; ++j) {
+        INFO("row " << j << " of " << H);
         sum += W * latlong_texel_solid_angle(j, W, H);
         CHECK(latlong_texel_solid_angle(j, W, H) == Approx(latlong_texel_solid_angle(H - 1 - j, W, H)).epsilon(1e-12));
     }
@@ -89,6 +91,7 @@ TEST_CASE("lab7.cube.faces_table", "[lab07][points:2]") {
     // The six axes hit their face's centre.
     const glm::dvec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     for (int k = 0; k < 6; ++k) {
+        INFO("axis (" << axes[k].x << ", " << axes[k].y << ", " << axes[k].z << "), face " << k);
         const CubeCoord c = cube_coord(2.0 * axes[k]);
         CHECK(c.face == k);
         CHECK(near2(c.uv, {0.5, 0.5}, 1e-15));
@@ -116,6 +119,7 @@ TEST_CASE("lab7.cube.round_trip", "[lab07][points:1]") {
     std::uniform_real_distribution<double> U(0.0, 1.0);
     for (int k = 0; k < 6; ++k)
         for (int n = 0; n < 200; ++n) {
+            INFO("face " << k << ", sample " << n);
             const glm::dvec2 uv(U(rng), U(rng));
             const glm::dvec3 p = cube_direction(k, uv);
             CHECK(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) == Approx(1.0));
@@ -135,6 +139,7 @@ TEST_CASE("lab7.cube.seams_edges", "[lab07][points:2]") {
     std::mt19937 rng(11);
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     for (int n = 0; n < 500; ++n) {
+        INFO("direction " << n);
         const glm::dvec3 d(U(rng), U(rng), U(rng));
         const Texel t = sample_cube(flat, d);
         CHECK(t.x == Approx(0.25f));
@@ -150,6 +155,7 @@ TEST_CASE("lab7.cube.seams_edges", "[lab07][points:2]") {
         for (int sa = -1; sa <= 1; sa += 2)
             for (int sb = -1; sb <= 1; sb += 2)
                 for (double along : {-0.7, -0.2, 0.3, 0.8}) {
+                    INFO("edge along " << "xyz"[axis] << ", sides " << sa << ", " << sb << ", at " << along);
                     // Edge between the faces of axes a and b (≠ axis), running along `axis`.
                     const int a = (axis + 1) % 3, b = (axis + 2) % 3;
                     glm::dvec3 d0(0.0), d1(0.0);
@@ -181,10 +187,12 @@ TEST_CASE("lab7.cube.seams_corners", "[lab07][points:2][extreme]") {
     for (int sx = -1; sx <= 1; sx += 2)
         for (int sy = -1; sy <= 1; sy += 2)
             for (int sz = -1; sz <= 1; sz += 2) {
+                INFO("corner (" << sx << ", " << sy << ", " << sz << ")");
                 const glm::dvec3 c(sx, sy, sz);
                 // The three faces at this corner and their corner texels.
                 double expect = 0;
                 for (int axis = 0; axis < 3; ++axis) {
+                    INFO("face of axis " << "xyz"[axis]);
                     const int face = 2 * axis + (c[axis] > 0 ? 0 : 1);
                     const CubeCoord cc = cube_coord(c + glm::dvec3(axis == 0 ? 1e-9 * sx : 0, axis == 1 ? 1e-9 * sy : 0,
                                                                    axis == 2 ? 1e-9 * sz : 0));

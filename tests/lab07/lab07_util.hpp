@@ -58,4 +58,14 @@ inline double diff(const Texel& a, const Texel& b) { return diff(a, glm::dvec4(b
 // uv of the centre of texel (i, j) of a W × H texture.
 inline glm::dvec2 centre(int i, int j, int w, int h) { return {(i + 0.5) / w, (j + 0.5) / h}; }
 
+// A wrap mode's name, for the INFO of a loop over the modes.
+inline const char* wrap_name(Wrap m) {
+    switch (m) {
+        case Wrap::repeat: return "repeat";
+        case Wrap::clamp_to_edge: return "clamp_to_edge";
+        case Wrap::mirrored_repeat: return "mirrored_repeat";
+    }
+    return "?";
+}
+
 }  // namespace lab7test

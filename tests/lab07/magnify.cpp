@@ -12,6 +12,7 @@ TEST_CASE("lab7.nearest.texels", "[lab07][points:1]") {
     const ImageF tex = texture(4, 3, [](int i, int j) { return 10 * j + i; });
     for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 4; ++i) {
+            INFO("texel (" << i << ", " << j << ")");
             const double v = 10 * j + i;
             CHECK(sample_nearest(tex, centre(i, j, 4, 3)).x == v);
             // anywhere inside the texel's square
@@ -32,12 +33,14 @@ TEST_CASE("lab7.nearest.tiny_textures", "[lab07][points:1][extreme]") {
     const ImageF row = texture(5, 1, [](int i, int) { return i; });
     for (double u : {-3.2, 0.0, 0.5, 0.999, 1.0, 7.5}) {
         for (Wrap m : {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge}) {
+            INFO("u = v = " << u << ", wrap " << wrap_name(m));
             CHECK(sample_nearest(one, {u, u}, {m, m}).x == Approx(0.7f));
             CHECK(sample_bilinear(one, {u, u}, {m, m}).x == Approx(0.7f));
             CHECK(sample_bicubic(one, {u, u}, {m, m}).x == Approx(0.7f));
         }
     }
     for (int i = 0; i < 5; ++i) {
+        INFO("texel " << i);
         CHECK(sample_nearest(row, {(i + 0.5) / 5, 0.9}).x == i);
         CHECK(sample_bilinear(row, {(i + 0.5) / 5, 123.4}).x == Approx(i).margin(1e-6));
     }
@@ -59,8 +62,10 @@ TEST_CASE("lab7.bilinear.hand_values", "[lab07][points:2]") {
     CHECK(sample_bilinear(tex, {0.0, 0.25}).x == Approx(0.5));
     // A linear ramp is reproduced exactly between centres.
     const ImageF ramp = texture(8, 1, [](int i, int) { return 0.1 * i; });
-    for (double s = 0.5; s <= 7.5; s += 0.25)
+    for (double s = 0.5; s <= 7.5; s += 0.25) {
+        INFO("s = " << s);
         CHECK(sample_bilinear(ramp, {s / 8, 0.5}, clamp).x == Approx(0.1 * (s - 0.5)).margin(1e-6));
+    }
 }
 
 TEST_CASE("lab7.bilinear.edges_wrap", "[lab07][points:1]") {
@@ -97,14 +102,19 @@ TEST_CASE("lab7.bicubic.kernel", "[lab07][points:1]") {
     CHECK(catmull_rom(-1.5) == Approx(-0.0625));
     CHECK(catmull_rom(0.5) == Approx(0.5625));
     CHECK(catmull_rom(4.0 / 3.0) == Approx(-2.0 / 27.0));
-    for (double a = 0; a < 1; a += 0.125)  // partition of unity
+    for (double a = 0; a < 1; a += 0.125) {  // partition of unity
+        INFO("a = " << a);
         CHECK(catmull_rom(a + 1) + catmull_rom(a) + catmull_rom(1 - a) + catmull_rom(2 - a) == Approx(1.0));
+    }
 }
 
 TEST_CASE("lab7.bicubic.interpolates_and_quadratic", "[lab07][points:2]") {
     const ImageF r = random_texture(6, 5, 7);
     for (int j = 0; j < 5; ++j)
-        for (int i = 0; i < 6; ++i) CHECK(diff(sample_bicubic(r, centre(i, j, 6, 5)), fetch(r, i, j)) < 1e-6);
+        for (int i = 0; i < 6; ++i) {
+            INFO("texel (" << i << ", " << j << ")");
+            CHECK(diff(sample_bicubic(r, centre(i, j, 6, 5)), fetch(r, i, j)) < 1e-6);
+        }
     // A quadratic ramp (texel i = (i/8)²) is reproduced exactly away from the
     // edges; bilinear is off by the chord error a(1−a)/64 there.
     const ImageF q = texture(16, 1, [](int i, int) { return (i / 8.0) * (i / 8.0); });

@@ -51,6 +51,7 @@ TEST_CASE("lab7.mip.chain_sizes_and_mean", "[lab07][points:1]") {
             for (int i = 0; i < c.w; ++i) mean0 += tex.at(i, j, 1);
         mean0 /= c.w * c.h;
         for (const ImageF& l : chain.levels) {
+            INFO("level " << (&l - chain.levels.data()) << ": " << w << "x" << h);
             CHECK(l.width() == w);
             CHECK(l.height() == h);
             double mean = 0;
@@ -88,8 +89,10 @@ TEST_CASE("lab7.mip.one_by_one", "[lab07][points:1][extreme]") {
     const ImageF one = texture(1, 1, [](int, int) { return 0.25; });
     const MipChain chain = build_mipmap(one);
     CHECK(chain.count() == 1);
-    for (double lambda : {-5.0, 0.0, 3.0, 1e9})
+    for (double lambda : {-5.0, 0.0, 3.0, 1e9}) {
+        INFO("lambda " << lambda);
         CHECK(sample_trilinear(chain, {0.3, 0.7}, lambda).x == Approx(0.25));
+    }
 }
 
 TEST_CASE("lab7.lod.hand_values", "[lab07][points:1]") {

@@ -45,7 +45,10 @@ TEST_CASE("lab7.perlin.lattice_zero_and_fade", "[lab07][points:1]") {
     const Permutation P = make_permutation(1);
     for (int x = -3; x <= 3; ++x)
         for (int y = -3; y <= 3; ++y)
-            for (int z = 250; z <= 258; ++z) CHECK(perlin_noise(glm::dvec3(x, y, z), P) == 0.0);
+            for (int z = 250; z <= 258; ++z) {
+                INFO("lattice point (" << x << ", " << y << ", " << z << ")");
+                CHECK(perlin_noise(glm::dvec3(x, y, z), P) == 0.0);
+            }
 }
 
 TEST_CASE("lab7.perlin.matches_definition", "[lab07][points:1]") {
@@ -53,6 +56,7 @@ TEST_CASE("lab7.perlin.matches_definition", "[lab07][points:1]") {
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> U(-300.0, 300.0);
     for (int n = 0; n < 20000; ++n) {
+        INFO("sample " << n);
         const glm::dvec3 p(U(rng), U(rng), U(rng));
         REQUIRE(perlin_noise(p, P) == Approx(independent_noise(p, P)).margin(1e-12));
     }
@@ -103,12 +107,17 @@ TEST_CASE("lab7.perlin.seed_determinism", "[lab07][points:1]") {
     // A permutation of 0..255, stored twice.
     std::array<int, 256> seen{};
     for (int i = 0; i < 256; ++i) {
+        INFO("entry " << i);
         ++seen[a.p[static_cast<std::size_t>(i)]];
         CHECK(a.p[static_cast<std::size_t>(i)] == a.p[static_cast<std::size_t>(i + 256)]);
     }
-    for (int s : seen) CHECK(s == 1);
+    for (int s : seen) {
+        INFO("value " << (&s - seen.data()));
+        CHECK(s == 1);
+    }
     int differ = 0;
     for (int n = 0; n < 100; ++n) {
+        INFO("point " << n);
         const glm::dvec3 p(0.37 * n, 0.11 * n + 0.5, -0.23 * n + 0.25);
         CHECK(perlin_noise(p, a) == perlin_noise(p, b));
         if (perlin_noise(p, a) != perlin_noise(p, c)) ++differ;
@@ -125,6 +134,7 @@ TEST_CASE("lab7.perlin.fbm_marble", "[lab07][points:1]") {
     std::mt19937 rng(10);
     std::uniform_real_distribution<double> U(-10.0, 10.0);
     for (int n = 0; n < 2000; ++n) {
+        INFO("sample " << n);
         const glm::dvec3 q(U(rng), U(rng), U(rng));
         CHECK(std::abs(fbm(q, P, 5)) <= 2.0 * (1 + 0.5 + 0.25 + 0.125 + 0.0625));
         const glm::vec3 c = marble(q, P);

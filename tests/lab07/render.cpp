@@ -37,6 +37,9 @@ TEST_CASE("lab7.render.grazing_all_filters_finite", "[lab07][points:1][extreme]"
         CHECK(report.count(counters::fragments) > 1000);
         // Every texel colour is in [0, 1]; bicubic may ring by up to 0.28 of the range.
         for (float v : img.storage()) {
+            INFO("pixel (" << (&v - img.storage().data()) / img.channels() % img.width() << ", "
+                           << (&v - img.storage().data()) / img.channels() / img.width() << "), channel "
+                           << (&v - img.storage().data()) % img.channels());
             CHECK(v >= -0.29f);
             CHECK(v <= 1.29f);
             if (v < -0.29f || v > 1.29f) break;

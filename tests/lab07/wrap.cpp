@@ -37,10 +37,16 @@ TEST_CASE("lab7.wrap.texel_tables", "[lab07][points:1]") {
     }
     // n = 5 mirrored: period 10: 0 1 2 3 4 4 3 2 1 0
     const int mir5[] = {0, 1, 2, 3, 4, 4, 3, 2, 1, 0};
-    for (int i = -20; i <= 20; ++i) CHECK(wrap_texel(i, 5, Wrap::mirrored_repeat) == mir5[((i % 10) + 10) % 10]);
+    for (int i = -20; i <= 20; ++i) {
+        INFO("wrap_texel(" << i << ", 5, mirrored_repeat)");
+        CHECK(wrap_texel(i, 5, Wrap::mirrored_repeat) == mir5[((i % 10) + 10) % 10]);
+    }
     // n = 1: always 0.
     for (int i = -12; i <= 12; ++i)
-        for (Wrap m : {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge}) CHECK(wrap_texel(i, 1, m) == 0);
+        for (Wrap m : {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge}) {
+            INFO("wrap_texel(" << i << ", 1, " << wrap_name(m) << ")");
+            CHECK(wrap_texel(i, 1, m) == 0);
+        }
 }
 
 TEST_CASE("lab7.wrap.int_extremes", "[lab07][points:1][extreme]") {
@@ -58,7 +64,10 @@ TEST_CASE("lab7.wrap.int_extremes", "[lab07][points:1][extreme]") {
 TEST_CASE("lab7.wrap.nonfinite_uv", "[lab07][points:1][extreme]") {
     const double bad[] = {std::nan(""), INFINITY, -INFINITY};
     for (double u : bad)
-        for (Wrap m : {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge}) CHECK(wrap_uv(u, m) == 0.0);
+        for (Wrap m : {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge}) {
+            INFO("wrap_uv(" << u << ", " << wrap_name(m) << ")");
+            CHECK(wrap_uv(u, m) == 0.0);
+        }
     // Every filter of the table returns the texel at uv 0 region, finite.
     const ImageF tex = random_texture(8, 8, 3);
     for (const FilterMethod& f : filters()) {
@@ -75,12 +84,14 @@ TEST_CASE("lab7.wrap.large_uv_repeat_precision", "[lab07][points:1][extreme]") {
     // u = 10⁶ + f under repeat samples exactly like f: wrap_uv subtracts the
     // integer part in double before scaling (10⁶ + 0.3 carries 0.3 to ~1e-10).
     for (double f : {0.3, 0.0625, 0.99}) {
+        INFO("fraction " << f);
         const double big = 1e6 + f;
         CHECK(std::abs(wrap_uv(big, Wrap::repeat) - f) < 1e-9);
         CHECK(std::abs(wrap_uv(-1e6 + f, Wrap::repeat) - f) < 1e-9);
     }
     const ImageF tex = random_texture(64, 64, 11);
     for (double f : {0.3, 0.51, 0.77}) {
+        INFO("fraction " << f);
         const glm::dvec2 small(f, 1 - f), large(1e6 + f, -1e6 + (1 - f));
         CHECK(diff(sample_bilinear(tex, large), sample_bilinear(tex, small)) < 1e-6);
         CHECK(diff(sample_bicubic(tex, large), sample_bicubic(tex, small)) < 1e-6);

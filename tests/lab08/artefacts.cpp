@@ -13,6 +13,8 @@ double self_shadowed(const ShadowMap& map, const glm::dvec3& to_light, ShadowBia
     int dark = 0, n = 0;
     for (int b = 0; b < 120; ++b)
         for (int a = 0; a < 120; ++a) {
+            INFO("receiver point " << a << ", " << b << " of the 120x120 grid: x " << -1.5 + 3.0 * (a + 0.37) / 120
+                                   << ", z " << -1.5 + 3.0 * (b + 0.61) / 120);
             const glm::dvec3 P(-1.5 + 3.0 * (a + 0.37) / 120, 0.0, -1.5 + 3.0 * (b + 0.61) / 120);
             const ShadowCoord s = shadow_coord(map.camera.clip, P);
             REQUIRE(s.inside);

@@ -82,6 +82,7 @@ static void check_directional(const glm::dvec3& dir, const Box& box) {
     // Tight: every corner inside, and each side of [0,1]² and the depth range touched within the pad.
     glm::dvec3 smin(1e300), smax(-1e300);
     for (const glm::dvec3& p : corners) {
+        INFO("corner (" << p.x << ", " << p.y << ", " << p.z << ")");
         const ShadowCoord s = shadow_coord(cam.clip, p);
         CHECK(s.inside);
         smin = glm::min(smin, s.sc);
@@ -169,6 +170,7 @@ TEST_CASE("lab8.cube.face_cameras_vs_glm_and_cover", "[lab08][points:3]") {
     const glm::dvec3 axis[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     const glm::dvec3 up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
     for (int f = 0; f < 6; ++f) {
+        INFO("face " << f << ": axis (" << axis[f].x << ", " << axis[f].y << ", " << axis[f].z << ")");
         const LightCamera cam = point_light_face_camera(L, f, 0.1, 30);
         const glm::dmat4 gl = glm::perspective(glm::half_pi<double>(), 1.0, 0.1, 30.0) * glm::lookAt(L, L + axis[f], up[f]);
         CHECK(max_abs_diff(cam.clip, sz(gl)) < 1e-9);
@@ -181,6 +183,7 @@ TEST_CASE("lab8.cube.face_cameras_vs_glm_and_cover", "[lab08][points:3]") {
     std::mt19937 rng(3);
     std::normal_distribution<double> g;
     for (int k = 0; k < 2000; ++k) {
+        INFO("direction " << k);
         const glm::dvec3 d = glm::normalize(glm::dvec3(g(rng), g(rng), g(rng)));
         const int f = cube_face(d);
         REQUIRE(f >= 0);

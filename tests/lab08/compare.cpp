@@ -29,9 +29,13 @@ TEST_CASE("lab8.project.near_far_corners", "[lab08][points:3]") {
     CHECK(sc({0, 0, -10}).sc.z == Approx(1.0).margin(1e-12));
     CHECK(sc({0, 0, -5}).sc.x == Approx(0.5).margin(1e-12));
     // Window depth of view distance z: f(z − n) / (z(f − n)) (the hyperbola of Lab 5).
-    for (double z : {1.5, 2.0, 4.0, 9.0}) CHECK(sc({0, 0, -z}).sc.z == Approx(10.0 * (z - 1) / (z * 9.0)).margin(1e-12));
+    for (double z : {1.5, 2.0, 4.0, 9.0}) {
+        INFO("view distance z = " << z);
+        CHECK(sc({0, 0, -z}).sc.z == Approx(10.0 * (z - 1) / (z * 9.0)).margin(1e-12));
+    }
     // The frustum's corners (tan 45° = 1: x = ±z at distance z) land on the corners of [0,1]².
     for (double z : {1.0, 10.0}) {
+        INFO("view distance z = " << z);
         const ShadowCoord a = sc({-z, -z, -z}), b = sc({z, z, -z});
         CHECK(a.sc.x == Approx(0.0).margin(1e-12));
         CHECK(a.sc.y == Approx(0.0).margin(1e-12));
@@ -44,6 +48,7 @@ TEST_CASE("lab8.project.near_far_corners", "[lab08][points:3]") {
     // Orthographic: linear depth, (distance − near)/(far − near).
     const LightCamera o = directional_light_camera({0, 0, -1}, {{-1, -1, -4}, {1, 1, 0}});
     for (double z : {0.0, -1.0, -2.5, -4.0}) {
+        INFO("z = " << z);
         const double vz = -(o.view * glm::dvec4(0, 0, z, 1)).z;
         CHECK(shadow_coord(o.clip, {0, 0, z}).sc.z == Approx((vz - o.near) / (o.far - o.near)).margin(1e-12));
     }
@@ -114,6 +119,7 @@ TEST_CASE("lab8.compare.single_tap", "[lab08][points:3]") {
 TEST_CASE("lab8.compare.one_by_one_map", "[lab08][points:2][extreme]") {
     const ShadowMap one = map_of(1, 1, [](int, int) { return 0.25f; });
     for (double x : {0.0, 0.3, 1.0}) {
+        INFO("sc = (" << x << ", " << 1 - x << ")");
         CHECK(shadow_test(one, at(x, 1 - x, 0.3), 0.0f) == 0.0f);
         CHECK(shadow_test(one, at(x, 1 - x, 0.2), 0.0f) == 1.0f);
         CHECK(pcf(one, at(x, 1 - x, 0.3), 0.0f, 7) == 0.0f);  // every tap clamps to the one texel
@@ -140,11 +146,15 @@ TEST_CASE("lab8.pcf.straight_edge_coverage", "[lab08][points:4]") {
     }
     // The same edge horizontal.
     const ShadowMap h = map_of(16, 32, [](int, int j) { return j < 10 ? 0.1f : 1.0f; });
-    for (int c = 5; c < 15; ++c)
+    for (int c = 5; c < 15; ++c) {
+        INFO("row " << c);
         CHECK(pcf(h, at(0.5, (c + 0.5) / 32.0, 0.5), 0.0f, 5) == Approx(std::clamp(c + 2 - 10 + 1, 0, 5) / 5.0).margin(1e-6));
+    }
     // k = 1 is the single tap.
-    for (int c = 0; c < 32; ++c)
+    for (int c = 0; c < 32; ++c) {
+        INFO("column " << c);
         CHECK(pcf(m, at((c + 0.5) / 32.0, 0.5, 0.5), 0.0f, 1) == shadow_test(m, at((c + 0.5) / 32.0, 0.5, 0.5), 0.0f));
+    }
 }
 
 TEST_CASE("lab8.pcf.map_border_and_errors", "[lab08][points:1]") {
@@ -153,5 +163,8 @@ TEST_CASE("lab8.pcf.map_border_and_errors", "[lab08][points:1]") {
     CHECK(pcf(m, at(0.01, 0.5, 0.5), 0.0f, 3) == Approx(2.0 / 3.0).margin(1e-6));  // columns −1→0, 0, 1
     CHECK(pcf(m, at(0.01, 0.5, 0.5), 0.0f, 7) == Approx(4.0 / 7.0).margin(1e-6));  // −3..−1 → 0, 0, 1..3
     CHECK(pcf(m, at(0.99, 0.5, 0.5), 0.0f, 3) == 0.0f);
-    for (int k : {0, 2, 4, 9, -1}) CHECK_THROWS_AS(pcf(m, at(0.5, 0.5, 0.5), 0.0f, k), InputError);
+    for (int k : {0, 2, 4, 9, -1}) {
+        INFO("pcf k = " << k);
+        CHECK_THROWS_AS(pcf(m, at(0.5, 0.5, 0.5), 0.0f, k), InputError);
+    }
 }

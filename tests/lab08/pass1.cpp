@@ -56,7 +56,10 @@ TEST_CASE("lab8.pass1.plane_depth_against_analysis", "[lab08][points:3]") {
     // Straight down: a constant depth.
     const LightCamera down = spot_light_camera(L, {0, -1, 0}, outer, 1.0, 10.0);
     pass.render(casters, down, 16, CullMode::back, map, report);
-    for (float d : map.depth) CHECK(d == Approx(window_depth(4.0, 1.0, 10.0)).margin(1e-6));
+    for (float d : map.depth) {
+        INFO("texel (" << (&d - map.depth.data()) % map.width << ", " << (&d - map.depth.data()) / map.width << ")");
+        CHECK(d == Approx(window_depth(4.0, 1.0, 10.0)).margin(1e-6));
+    }
 }
 
 TEST_CASE("lab8.pass1.depth_only_counters", "[lab08][points:2]") {
@@ -101,7 +104,10 @@ TEST_CASE("lab8.pass1.same_culling_as_the_main_pass", "[lab08][points:2]") {
     RunReport r;
     pass.render(casters, below, 32, CullMode::back, map, r);
     CHECK(r.count(counters::shadow_fragments_stored) == 0);  // its back face: culled, as in the main pass
-    for (float d : map.depth) CHECK(d == 1.0f);
+    for (float d : map.depth) {
+        INFO("texel (" << (&d - map.depth.data()) % map.width << ", " << (&d - map.depth.data()) / map.width << ")");
+        CHECK(d == 1.0f);
+    }
     RunReport r2;
     pass.render(casters, below, 32, CullMode::none, map, r2);
     CHECK(r2.count(counters::shadow_fragments_stored) == 64);  // 8 × 8 texels of 32²

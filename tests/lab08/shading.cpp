@@ -63,17 +63,26 @@ TEST_CASE("lab8.shading.visibility_scales_direct_terms_only", "[lab08][points:3]
     CHECK(lab8::shadowed_blinn_phong(s, eye, m, lights, Ia, set) == L_all);  // bit for bit when lit
     set.per_light = {&dark, nullptr};
     const glm::vec3 a = lab8::shadowed_blinn_phong(s, eye, m, lights, Ia, set);
-    for (int c = 0; c < 3; ++c) CHECK(a[c] == Approx(L_sun[c]).margin(1e-6));  // the point light's terms removed
+    for (int c = 0; c < 3; ++c) {
+        INFO("channel " << c);
+        CHECK(a[c] == Approx(L_sun[c]).margin(1e-6));
+    }  // the point light's terms removed
     set.per_light = {&dark, &dark};  // both lights shadowed: emissive + ambient are left
     const glm::vec3 b = lab8::shadowed_blinn_phong(s, eye, m, lights, Ia, set);
-    for (int c = 0; c < 3; ++c) CHECK(b[c] == Approx(L0[c]).margin(1e-6));
+    for (int c = 0; c < 3; ++c) {
+        INFO("channel " << c);
+        CHECK(b[c] == Approx(L0[c]).margin(1e-6));
+    }
     // PCF 3 on a 2×1 map whose texel 1 is lit: P (x = −0.2; the light's view x is −world x:
     // texel 1) sees
     // columns 0, 1, 1 (clamped) → 2/3 lit.
     LightShadow half{{map_of(cam, 2, 1, 0.0f, 1.0f)}, {}, {0.0f, 0.0f, 0.0f}, 3};
     set.per_light = {&half, nullptr};
     const glm::vec3 h = lab8::shadowed_blinn_phong(s, eye, m, lights, Ia, set);
-    for (int c = 0; c < 3; ++c) CHECK(h[c] == Approx(L_sun[c] + (2.0f / 3.0f) * (L_pt[c] - L0[c])).margin(1e-6));
+    for (int c = 0; c < 3; ++c) {
+        INFO("channel " << c);
+        CHECK(h[c] == Approx(L_sun[c] + (2.0f / 3.0f) * (L_pt[c] - L0[c])).margin(1e-6));
+    }
     // No light arrives: nothing to shadow.
     const std::vector<lab6::PunctualLight> off{point({0, 3, 0}, 0.0f)};
     set.per_light = {&dark};
@@ -119,6 +128,7 @@ TEST_CASE("lab8.shading.fast_rows_match_reference", "[lab08][points:2]") {
     // the reference where the lit value does not clip at 1, darker where it does (this
     // scene's lit ground clips): so for PCF only "brighter than the reference" is an error.
     for (int k : {1, 3}) {
+        INFO("PCF " << k);
         LightShadow one = shadow;
         one.maps = {shadow.maps[neg_y]};
         one.pcf = k;

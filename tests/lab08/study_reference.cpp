@@ -5,6 +5,7 @@
 #include "support/catch.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "study_util.hpp"
@@ -13,6 +14,7 @@ using namespace lab8study;
 
 TEST_CASE("lab8.study.reference_matches_analytic_square", "[lab08][points:3]") {
     for (const glm::vec3 dir : {glm::vec3(-0.4f, -1.0f, -0.3f), glm::vec3(0.9f, -0.6f, 0.4f)}) {
+        INFO("light direction (" << dir.x << ", " << dir.y << ", " << dir.z << ")");
         const st::StudyScene s = st::square_scene(160, 120, dir);
         const Bvh bvh(st::world_triangles(s));
         REQUIRE(bvh.triangles() == 4);
@@ -22,6 +24,7 @@ TEST_CASE("lab8.study.reference_matches_analytic_square", "[lab08][points:3]") {
         int shadowed = 0, lit = 0;
         for (int i = 0; i <= 150; ++i)
             for (int j = 0; j <= 150; ++j) {
+                INFO("ground point " << i << ", " << j << ": x " << -3.75 + 0.05 * i << ", z " << -3.75 + 0.05 * j);
                 const glm::dvec3 Q(-3.75 + 0.05 * i, 0.0, -3.75 + 0.05 * j);
                 const double m = directional_margin(Q, l, 1.0);
                 if (std::abs(m) < 1e-6) continue;
@@ -40,6 +43,7 @@ TEST_CASE("lab8.study.reference_matches_analytic_square", "[lab08][points:3]") {
         const std::vector<float> ref = st::reference_visibility(s, bvh, e);
         int ground = 0, ground_shadowed = 0;
         for (std::size_t i = 0; i < ref.size(); ++i) {
+            INFO("pixel (" << i % e.width << ", " << i / e.width << ")");
             if (!e.shaded[i] || std::abs(e.p[i].y) > 1e-9) continue;
             const double m = directional_margin(e.p[i], l, 1.0);
             if (std::abs(m) < 1e-6) continue;
@@ -69,10 +73,15 @@ TEST_CASE("lab8.study.error_decreases_with_resolution", "[lab08][points:3]") {
     for (const st::StudyScene& s : {st::square_scene(160, 120), st::bench_scene(240, 135)}) {
         INFO(s.name);
         const std::vector<double> e = pcf1_errors(s, res);
-        for (std::size_t i = 0; i < e.size(); ++i) INFO(res[i] << "^2: " << 100 * e[i] << " %");
+        std::ostringstream table;  // the whole error table, shown with any failure below
+        for (std::size_t i = 0; i < e.size(); ++i) table << (i ? ", " : "") << res[i] << "^2: " << 100 * e[i] << " %";
+        INFO("wrong fraction by resolution: " << table.str());
         CHECK(e[0] > 0.0);         // a coarse map IS wrong somewhere
         CHECK(e[0] < 0.01);        // … but only near shadow edges (< 1 % of the pixels)
-        for (std::size_t i = 1; i < e.size(); ++i) CHECK(e[i] <= e[i - 1]);
+        for (std::size_t i = 1; i < e.size(); ++i) {
+            INFO(res[i] << "^2 against " << res[i - 1] << "^2");
+            CHECK(e[i] <= e[i - 1]);
+        }
         CHECK(e.back() <= e.front() / 3.0);
     }
 }
@@ -97,6 +106,7 @@ TEST_CASE("lab8.study.pcf_rmse_bounds", "[lab08][points:2]") {
             const st::Errors err = st::compare(e, ref, v);
             long long differ = 0, half = 0, fractional = 0;
             for (std::size_t i = 0; i < v.size(); ++i) {
+                INFO("pixel (" << i % e.width << ", " << i / e.width << ")");
                 if (!e.shaded[i]) continue;
                 REQUIRE(std::isfinite(v[i]));
                 REQUIRE(v[i] >= 0.0f);
@@ -123,6 +133,7 @@ TEST_CASE("lab8.study.pcf_rmse_bounds", "[lab08][points:2]") {
         }
     }
     for (std::size_t i = 0; i < 4; ++i) {
+        INFO("PCF " << (i * 2 + 1));
         CHECK(rmse2048[i] < rmse512[i]);  // a finer map helps every kernel
         CHECK(rmse2048[i] < 0.05);
     }

@@ -78,7 +78,11 @@ TEST_CASE("lab2.hidden.ortho.random_boxes", "[lab02][hidden][points:1]") {
         const glm::mat4 m = m_ortho(lf, rf, bf, tf, nf, ff);
         CHECK(close(m, flip_z() * glm::orthoRH_NO(double(lf), double(rf), double(bf), double(tf), -double(nf),
                                                  -double(ff))));
-        for (const Corner& c : box_corners(lf, rf, bf, tf, nf, ff)) CHECK(max_abs_diff(project(m, c.point), c.ndc) <= 1e-5);
+        for (const Corner& c : box_corners(lf, rf, bf, tf, nf, ff)) {
+            INFO("corner (" << c.point.x << ", " << c.point.y << ", " << c.point.z << ") -> NDC (" << c.ndc.x << ", "
+                            << c.ndc.y << ", " << c.ndc.z << ")");
+            CHECK(max_abs_diff(project(m, c.point), c.ndc) <= 1e-5);
+        }
     }
 }
 
@@ -93,8 +97,11 @@ TEST_CASE("lab2.hidden.persp.random_frusta", "[lab02][hidden][points:2]") {
         const glm::mat4 m = m_persp(lf, rf, bf, tf, nf, ff);
         CHECK(close(m, diag(-1, -1, 1, -1) * glm::frustumRH_NO(double(lf), double(rf), double(bf), double(tf),
                                                               -double(nf), -double(ff))));
-        for (const Corner& c : frustum_corners(lf, rf, bf, tf, nf, ff))
+        for (const Corner& c : frustum_corners(lf, rf, bf, tf, nf, ff)) {
+            INFO("corner (" << c.point.x << ", " << c.point.y << ", " << c.point.z << ") -> NDC (" << c.ndc.x << ", "
+                            << c.ndc.y << ", " << c.ndc.z << ")");
             CHECK(max_abs_diff(project(m, c.point), c.ndc) <= 1e-5);
+        }
         // The squish alone fixes the near plane and the far plane's z — up to the
         // float rounding of its entries n + f and nf, which is relative to |f|.
         const glm::mat4 s = m_persp_to_ortho(nf, ff);

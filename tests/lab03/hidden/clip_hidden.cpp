@@ -14,6 +14,7 @@ std::vector<Tri> project(const std::vector<glm::dvec3>& pts, const std::vector<s
     std::vector<Tri> out;
     const double g = guard_band(w, h);
     for (const auto& t : tris) {
+        INFO("triangle (" << t[0] << ", " << t[1] << ", " << t[2] << ")");
         const Vec4 a = mvp * glm::dvec4(pts[static_cast<std::size_t>(t[0])], 1.0);
         const Vec4 b = mvp * glm::dvec4(pts[static_cast<std::size_t>(t[1])], 1.0);
         const Vec4 c = mvp * glm::dvec4(pts[static_cast<std::size_t>(t[2])], 1.0);
@@ -21,6 +22,7 @@ std::vector<Tri> project(const std::vector<glm::dvec3>& pts, const std::vector<s
         if (p.count != 3 || p.v[0].clip != a) ++*clipped;
         std::array<FixedVec2, kMaxClipVertices> s{};
         for (int k = 0; k < p.count; ++k) {
+            INFO("clipped vertex " << k << " of " << p.count);
             const Vec4& v = p.v[static_cast<std::size_t>(k)].clip;
             REQUIRE(v.w > 0);
             const ScreenVertex sv = to_screen(v, w, h);

@@ -74,6 +74,7 @@ TEST_CASE("lab5.hidden.painter_many_ties_stable", "[lab05][points:2][hidden]") {
     const std::vector<int> o = painter_order(d);
     REQUIRE(o.size() == 1000);
     for (std::size_t i = 1; i < o.size(); ++i) {
+        INFO("painter_order positions " << i - 1 << " and " << i << ": triangles " << o[i - 1] << " then " << o[i]);
         const double a = d[static_cast<std::size_t>(o[i - 1])][0], b = d[static_cast<std::size_t>(o[i])][0];
         CHECK((a > b || (a == b && o[i - 1] < o[i])));
     }

@@ -92,7 +92,10 @@ TEST_CASE("lab6.gltf.zero_normals_and_a_light_from_a_file", "[lab06][points:2][h
     const Primitive& p = s.meshes[0].primitives[0];
     REQUIRE(p.normals.size() == 3);
     const auto n = repair_normals(p.positions, p.indices, p.normals);
-    for (const auto& v : n) CHECK(near(v, {0, 0, 1}));
+    for (const auto& v : n) {
+        INFO("vertex " << (&v - n.data()) << ": normal (" << v.x << ", " << v.y << ", " << v.z << ")");
+        CHECK(near(v, {0, 0, 1}));
+    }
     REQUIRE(s.lights.size() == 1);
     const PunctualLight L = make_light(s.lights[0], node_local_matrix_glm(s.nodes[1]));
     // At the origin: r = 2, window 1 − (2/10)⁴ = 0.9984, E = 12/4 · 0.9984 = 2.9952.

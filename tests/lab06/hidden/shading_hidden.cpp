@@ -18,6 +18,8 @@ TEST_CASE("lab6.specular.finite_everywhere", "[lab06][points:3][hidden][extreme]
         for (const auto& n : dirs)
             for (const auto& v : dirs)
                 for (const auto& l : {dirs[1], dirs[2], dirs[7], -v, v}) {
+                    INFO("p " << p << ", n = dirs[" << (&n - dirs.data()) << "], v = dirs[" << (&v - dirs.data())
+                              << "], l = (" << l.x << ", " << l.y << ", " << l.z << ")");
                     const glm::vec3 h = half_vector(v, l);
                     const float s = specular_term(one, one, n, h, p).x;
                     const float r = phong_specular_term(one, one, reflect_direction(n, l), v, p).x;
@@ -88,6 +90,7 @@ TEST_CASE("lab6.frequency.convergence_orders", "[lab06][points:3][hidden]") {
     CHECK(e[1][0] / e[1][1] == Approx(4.0).margin(0.7));
     CHECK(e[2][0] / e[2][1] == Approx(4.0).margin(0.7));
     for (int k = 0; k < 2; ++k) {
+        INFO("tessellation " << (k == 0 ? "32x16" : "64x32"));
         CHECK(e[2][k] < e[1][k]);
         CHECK(e[1][k] < e[0][k]);
     }

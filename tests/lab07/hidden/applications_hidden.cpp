@@ -30,6 +30,7 @@ TEST_CASE("lab7.hidden.cube_and_latlong_agree", "[lab07][hidden][points:1]") {
     std::mt19937 rng(21);
     std::normal_distribution<double> g(0, 1);
     for (int n = 0; n < 5000; ++n) {
+        INFO("direction " << n);
         glm::dvec3 d(g(rng), g(rng), g(rng));
         d = glm::normalize(d);
         const float want = f(d).x;

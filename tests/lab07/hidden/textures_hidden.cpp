@@ -52,6 +52,7 @@ TEST_CASE("lab7.hidden.bilinear_vs_opencv", "[lab07][hidden][points:2]") {
 TEST_CASE("lab7.hidden.halve_vs_opencv_area", "[lab07][hidden][points:2][extreme]") {
     // cv::resize INTER_AREA to ⌊W/2⌋ is the exact area-weighted box, for odd W too.
     for (const int w : {2, 3, 5, 7, 9, 16, 31}) {
+        INFO("W = " << w);
         const ImageF tex = random_texture(w, 3, static_cast<unsigned>(w));
         const ImageF ours = halve_axis(tex, 0);
         cv::Mat out;
@@ -93,6 +94,7 @@ TEST_CASE("lab7.hidden.sat_random_boxes", "[lab07][hidden][points:2]") {
         return static_cast<int>(r < n ? r : p - 1 - r);
     };
     for (int k = 0; k < 300; ++k) {
+        INFO("box " << k << ", wrap " << wrap_name(static_cast<Wrap>(k % 3)));
         const Wrap m = static_cast<Wrap>(k % 3);
         const double s0 = pos(rng), s1 = s0 + len(rng), t0 = pos(rng), t1 = t0 + len(rng);
         double sum = 0;
@@ -176,10 +178,12 @@ TEST_CASE("lab7.hidden.extreme_all_filters", "[lab07][hidden][points:2][extreme]
                 for (const glm::dvec2& uv : uvs)
                     for (const UvDerivatives& d : ds) {
                         const Texel v = t.sample(uv, d);
-                        INFO(f.name << " " << size.first << "x" << size.second << " uv " << uv.x << "," << uv.y);
+                        INFO(f.name << " " << size.first << "x" << size.second << " wrap " << wrap_name(m) << " uv "
+                                     << uv.x << "," << uv.y << " derivatives ds[" << (&d - ds) << "]");
                         REQUIRE(finite(v));
                         const float slack = f.kind == FilterKind::bicubic ? 0.28126f : 1e-5f;
                         for (int c = 0; c < 4; ++c) {
+                            INFO("channel " << c);
                             CHECK(v[c] >= -slack);
                             CHECK(v[c] <= 1.0f + slack);
                         }

@@ -31,7 +31,10 @@ TEST_CASE("lab8.hidden.extreme_near_far", "[lab08][hidden][points:3][extreme]") 
     // compare without bias, hidden by any constant bias larger than that.
     const LightCamera cam = spot_light_camera({0, 0, 0}, {0, 0, -1}, 0.6, 1e-4, 1e4);
     for (int a = 0; a < 4; ++a)
-        for (int b = 0; b < 4; ++b) CHECK(std::isfinite(cam.clip[a][b]));
+        for (int b = 0; b < 4; ++b) {
+            INFO("clip[" << a << "][" << b << "]");
+            CHECK(std::isfinite(cam.clip[a][b]));
+        }
     CHECK(shadow_coord(cam.clip, {0, 0, -1e-4}).sc.z == Approx(0.0).margin(1e-9));
     CHECK(shadow_coord(cam.clip, {0, 0, -1e4}).sc.z == Approx(1.0).margin(1e-9));
     const double d10 = shadow_coord(cam.clip, {0, 0, -10}).sc.z, d11 = shadow_coord(cam.clip, {0, 0, -11}).sc.z;
@@ -60,6 +63,7 @@ TEST_CASE("lab8.hidden.points_outside_the_map_frustum", "[lab08][hidden][points:
     sh.maps[0].depth.assign(sh.maps[0].depth.size(), 0.0f);  // a map that shadows everything inside
     CHECK(light_visibility(sh, {0, 0.5, 0}, 1.0) == 0.0f);
     for (const glm::dvec3 P : {glm::dvec3(5, 0.5, 0), glm::dvec3(0, 0.5, -5), glm::dvec3(0, -3, 0), glm::dvec3(0, 9, 0)}) {
+        INFO("P = (" << P.x << ", " << P.y << ", " << P.z << ")");
         CHECK(light_visibility(sh, P, 1.0) == 1.0f);
         sh.pcf = 7;
         CHECK(light_visibility(sh, P, 1.0) == 1.0f);
@@ -162,10 +166,12 @@ TEST_CASE("lab8.hidden.pcf_across_a_rendered_edge", "[lab08][hidden][points:2]")
     render_light_shadow(pass, casters, {cam}, glm::dvec3(0), 128, CullMode::back, sh, r);
     const double texel = (cam.r - cam.l) / 128.0;
     for (int k : {3, 5, 7}) {
+        INFO("PCF " << k);
         sh.pcf = k;
         const double rr = (k - 1) / 2 + 1;  // + 1: the edge may fall inside a texel
         float prev = 0.0f;
         for (double x = -1.0; x <= 1.0; x += texel / 4) {
+            INFO("x = " << x);
             const float v = light_visibility(sh, {x, 0, 0.37}, 1.0);
             CHECK(v >= prev);
             prev = v;

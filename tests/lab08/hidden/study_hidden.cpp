@@ -66,6 +66,7 @@ TEST_CASE("lab8.study.hidden.light_inside_view", "[lab08][points:1][hidden][extr
     const std::vector<float> ref = st::reference_visibility(s, bvh, e);
     int ground = 0, shadowed = 0;
     for (std::size_t i = 0; i < ref.size(); ++i) {
+        INFO("pixel (" << i % e.width << ", " << i / e.width << ")");
         if (!e.shaded[i] || std::abs(e.p[i].y) > 1e-9) continue;
         const double m = point_margin(e.p[i], Lp, 1.0);
         if (std::abs(m) < 1e-6) continue;
@@ -109,6 +110,7 @@ TEST_CASE("lab8.study.hidden.one_texel_map", "[lab08][points:1][hidden][extreme]
     const std::vector<float> v = st::method_visibility(m, e, 1);
     long long predicted_wrong = 0, checked = 0, dark = 0, lit = 0;
     for (std::size_t i = 0; i < v.size(); ++i) {
+        INFO("pixel (" << i % e.width << ", " << i / e.width << ")");
         if (!e.shaded[i]) continue;
         const double dz = glm::dot(e.p[i], d) - zx;
         // Near the dividing line: the front end snaps vertices to 1/256 of a texel,
@@ -145,6 +147,7 @@ TEST_CASE("lab8.study.hidden.bvh_bench_scene_matches_brute", "[lab08][points:1][
     int hits = 0, dark = 0;
     for (int k = 0; k < 150; ++k) {
         const int x = X(rng), y = Y(rng);
+        INFO("random pixel " << k << ": (" << x << ", " << y << ")");
         const glm::dvec4 f = inv * glm::dvec4(2.0 * (x + 0.5) / s.width - 1.0, 2.0 * (y + 0.5) / s.height - 1.0, 1.0, 1.0);
         const Ray r{s.camera.eye, glm::dvec3(f) / f.w - s.camera.eye};
         const RayHit hb = closest_hit_brute(tris, r, 0.0, 1.0);
@@ -185,6 +188,7 @@ TEST_CASE("lab8.study.hidden.outside_the_map_is_lit", "[lab08][points:1][hidden]
     const std::vector<float> v = st::method_visibility(m, e, 1);
     long long outside = 0, outside_dark = 0, inside = 0, inside_wrong = 0;
     for (std::size_t i = 0; i < v.size(); ++i) {
+        INFO("pixel (" << i % e.width << ", " << i / e.width << ")");
         if (!e.shaded[i]) continue;
         const glm::dvec3& P = e.p[i];
         const double a = std::max(std::abs(P.x), std::abs(P.z)) / (3.0 - P.y);
