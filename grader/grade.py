@@ -744,10 +744,27 @@ def batch(args, labs) -> int:
     if args.csv:
         write_gradebook(os.path.abspath(args.csv), rows)
         log(f"gradebook: {args.csv}")
+    if not args.build_only:
+        review_batch(base, out, graded)
     if failed:
         log("not graded (grader error): " + ", ".join(failed))
         return 1
     return 0
+
+
+def review_batch(base: str, out: str, graded: list) -> None:
+    """The instructor's review (grader/review: similarity with the skeleton subtracted,
+    constructs no lab needs) into OUT/review.html and OUT/review.json. Advice only: it reads
+    no score and changes none; it runs in a process of its own, after the grading, so a
+    failure (or a libclang crash) is one log line and the batch's result stands."""
+    import subprocess
+    cmd = [sys.executable, os.path.join(HERE, "review"), base, "--out", out, "--labs", *map(str, graded)]
+    try:
+        r = subprocess.run(cmd, stdin=subprocess.DEVNULL, timeout=900)
+        if r.returncode != 0:
+            log(f"review: not written (exit status {r.returncode})")
+    except (OSError, subprocess.TimeoutExpired) as ex:
+        log(f"review: not written: {type(ex).__name__}")
 
 
 def write_gradebook(path: str, rows: dict) -> None:

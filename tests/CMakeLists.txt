@@ -102,6 +102,8 @@ if(RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_SOLUTIONS AND NOT RASTERLAB_SANITIZ
   set_tests_properties(grader.sandbox PROPERTIES LABELS grader TIMEOUT 120)
   add_test(NAME grader.hints COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_hints.py)
   set_tests_properties(grader.hints PROPERTIES LABELS grader TIMEOUT 120)
+  add_test(NAME grader.review COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_review.py)
+  set_tests_properties(grader.review PROPERTIES LABELS grader TIMEOUT 120)
   if(TARGET test_common)
     set_tests_properties(grader.hints PROPERTIES ENVIRONMENT "RASTERLAB_TEST_COMMON=$<TARGET_FILE:test_common>")
   endif()
