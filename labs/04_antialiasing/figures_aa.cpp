@@ -13,6 +13,7 @@
 #include "04_antialiasing/study.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
+#include "rasterlab/label.hpp"
 #include "rasterlab/plot.hpp"
 
 namespace {
@@ -28,23 +29,6 @@ ImageF zoom(const ImageF& in, int x0, int y0, int w, int h, int k) {
             const int sx = std::clamp(x0 + x / k, 0, in.width() - 1), sy = std::clamp(y0 + y / k, 0, in.height() - 1);
             for (int c = 0; c < 4; ++c) out.at(x, y, c) = in.at(sx, sy, c);
         }
-    return out;
-}
-
-// Tiles (all the same size) side by side in `cols` columns, `gap` px apart.
-ImageF mosaic(const std::vector<ImageF>& tiles, int cols, int gap, glm::vec4 bg) {
-    const int tw = tiles[0].width(), th = tiles[0].height();
-    const int rows = (static_cast<int>(tiles.size()) + cols - 1) / cols;
-    ImageF out(cols * tw + (cols - 1) * gap, rows * th + (rows - 1) * gap, 4);
-    for (int y = 0; y < out.height(); ++y)
-        for (int x = 0; x < out.width(); ++x)
-            for (int c = 0; c < 4; ++c) out.at(x, y, c) = bg[c];
-    for (std::size_t i = 0; i < tiles.size(); ++i) {
-        const int col = static_cast<int>(i) % cols, row = rows - 1 - static_cast<int>(i) / cols;  // first row on top
-        for (int y = 0; y < th; ++y)
-            for (int x = 0; x < tw; ++x)
-                for (int c = 0; c < 4; ++c) out.at(col * (tw + gap) + x, row * (th + gap) + y, c) = tiles[i].at(x, y, c);
-    }
     return out;
 }
 
@@ -104,7 +88,11 @@ RASTERLAB_FIGURE(aa_methods_gallery, 4,
         tiles.push_back(zoom(ref.image, wx, wy, 32, 24, 8));
     }
     const int cols = static_cast<int>(tiles.size()) / rows;
-    write_png(ctx.png(), mosaic(tiles, cols, 6, {1, 1, 1, 1}));
+    std::vector<std::string> columns, row_names;
+    for (const Method& m : methods()) columns.push_back(std::string(m.name));
+    columns.push_back("exact coverage");
+    for (const AaScene& sc : study_scenes(1)) row_names.push_back(sc.name);
+    write_png(ctx.png(), labelled_grid(tiles, cols, columns, row_names, 6));
     std::string order;
     for (const Method& m : methods()) order += std::string(m.name) + ", ";
     ctx.notes.push_back("columns: " + order + "exact coverage; rows: starburst, text, objects");
@@ -153,7 +141,8 @@ RASTERLAB_FIGURE(aa_black_edge, 4,
     MethodRenderer<> r(1);
     RunReport report;
     const ImageF right = r.render(find_method("msaa4"), draws, w, h, bg, CullMode::none, report);
-    write_png(ctx.png(), mosaic({zoom(wrong, 0, 0, w, h, 12), zoom(right, 0, 0, w, h, 12)}, 2, 8, {1, 1, 1, 1}));
+    write_png(ctx.png(), labelled_row({zoom(wrong, 0, 0, w, h, 12), zoom(right, 0, 0, w, h, 12)},
+                                      {"blend coverage per triangle (seam)", "colour per sample + resolve"}, 8));
     ctx.notes.push_back(fmt::format("on the diagonal, pixel (12, 12): mistake R = {:.3f}, resolve R = {:.3f} (colour {:.3f})",
                                     wrong.at(12, 12, 0), right.at(12, 12, 0), colour.r));
 }
@@ -165,21 +154,27 @@ RASTERLAB_FIGURE(aa_error_vs_time, 4,
     for (int n : {1, 2, 4, 16, 32}) ms.push_back(taa_frames(n));
     const std::vector<StudyRow> rows = run_study(study_scenes(2), ms, 1, 9);  // one thread: less noise
     std::vector<Plot> plots;
+    // Point labels placed so that none overlaps another label, a point or the key
+    // (ssaa4, ssaa-rgss4 and msaa4 nearly coincide): the axes' decades and the
+    // margins are fixed here, so that the label placer knows where each point
+    // lands. 1800x600 in 3 columns: plots 600 px wide; margins in characters of
+    // the 11-pt font (9 x 17 px), so the plot area is 600 - 13*9 by 600 - 6*17 px.
+    const double area_w = 600 - 13 * 9, area_h = 600 - 6 * 17;
     for (const char* scene : {"starburst", "text", "objects"}) {
         Plot pl;
         pl.title = scene;
         pl.xlabel = "median CPU time per picture (ms, 1 thread)";
         pl.ylabel = "RMSE vs exact coverage";
         pl.logx = pl.logy = true;
-        pl.extra = {"set key bottom left", "set grid"};
         Series all{"methods", {}, {}, "points", "pt 7 ps 1.3 lc rgb '#1f77b4'"};
         Series front{"best trade-offs", {}, {}, "linespoints", "pt 6 ps 2.2 lw 2 lc rgb '#d62728'"};
         std::vector<std::pair<double, double>> f;
+        std::vector<std::string> names;
         for (const StudyRow& r : rows) {
             if (r.scene != scene) continue;
             all.x.push_back(r.median_ms);
             all.y.push_back(r.rmse);
-            pl.extra.push_back(fmt::format("set label '{}' at {:.6g},{:.6g} offset 0.8,0.4 font ',9'", r.method, r.median_ms, r.rmse));
+            names.push_back(std::string(r.method));
             if (r.front) f.emplace_back(r.median_ms, r.rmse);
         }
         std::sort(f.begin(), f.end());
@@ -187,6 +182,19 @@ RASTERLAB_FIGURE(aa_error_vs_time, 4,
             front.x.push_back(x);
             front.y.push_back(y);
         }
+        const auto [x_lo, x_hi] = std::minmax_element(all.x.begin(), all.x.end());
+        const auto [y_lo, y_hi] = std::minmax_element(all.y.begin(), all.y.end());
+        const AxisBox axes{std::pow(10.0, std::floor(std::log10(*x_lo))), std::pow(10.0, std::ceil(std::log10(*x_hi))),
+                           std::pow(10.0, std::floor(std::log10(*y_lo))), std::pow(10.0, std::ceil(std::log10(*y_hi))),
+                           true, true};
+        pl.xrange = fmt::format("[{:g}:{:g}]", axes.x0, axes.x1);
+        pl.yrange = fmt::format("[{:g}:{:g}]", axes.y0, axes.y1);
+        pl.extra = {"set key bottom left", "set grid", "set lmargin 10", "set rmargin 3", "set tmargin 2.5",
+                    "set bmargin 3.5"};
+        // The key's box, bottom left, is kept clear too.
+        for (const std::string& c : placed_point_labels(all.x, all.y, names, axes, area_w, area_h, {{0.0, 0.0, 0.40, 0.13}},
+                                                         8.0, 16.0, ",10"))
+            pl.extra.push_back(c);
         pl.series = {all, front};
         plots.push_back(pl);
     }

@@ -15,6 +15,7 @@
 #include "rasterlab/assets.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
+#include "rasterlab/label.hpp"
 #include "rasterlab/plot.hpp"
 
 namespace {
@@ -37,10 +38,14 @@ ImageF normalised(const ImageF& img) {
     return normalised(img, *lo, *hi > *lo ? *hi : *lo + 1.0f);
 }
 
-// Panels side by side on a white canvas, 8 px apart, bottoms aligned. Values are
-// display values (written with the linear PNG encoding, so 0.5 is mid-grey).
-ImageF row_of(const std::vector<ImageF>& panels) {
+// Panels side by side on a white canvas, 8 px apart, bottoms aligned, each named
+// above (rasterlab/label.hpp). Values are display values (written with the
+// linear PNG encoding, so 0.5 is mid-grey).
+ImageF row_of(const std::vector<ImageF>& bare, const std::vector<std::string>& labels) {
     int w = 8, h = 0;
+    for (const ImageF& p : bare) w += p.width() + 8;
+    const std::vector<ImageF> panels = labelled_panels(bare, labels, w, true);
+    w = 8;
     for (const ImageF& p : panels) {
         w += p.width() + 8;
         h = std::max(h, p.height());
@@ -100,7 +105,9 @@ RASTERLAB_FIGURE(spectra_log_magnitude, 4,
     const ImageF cam_spec = sample_image(spectrum_view(camera), 2, SampleMode::decimate);
     const ImageF coffee_spec = spectrum_view(coffee, DftPadding::optimal);
     write_display(ctx, row_of({srgb_view(cam_half), cam_spec, srgb_view(coffee), coffee_spec, stripes,
-                               spectrum_view(stripes), disc, spectrum_view(disc)}));
+                               spectrum_view(stripes), disc, spectrum_view(disc)},
+                              {"camera photo", "its spectrum", "coffee crop", "its spectrum (padded)", "slanted stripes",
+                               "its spectrum", "disc", "its spectrum"}));
     ctx.notes.push_back(fmt::format("camera 512x512: {:.1f}% of the AC energy above 0.25 cycles/px",
                                     100 * energy_fraction_above(camera, 0.25)));
     ctx.notes.push_back(fmt::format("coffee crop 299x199 padded to {}x{} with its mean", coffee_spec.width(),
@@ -150,7 +157,9 @@ RASTERLAB_FIGURE(zone_plate_sampled_spectra, 4,
     const ImageF s2 = sample_image(zp, 2, SampleMode::impulse_train), s4 = sample_image(zp, 4, SampleMode::impulse_train);
     write_display(ctx, row_of({enlarge(zp, 2), enlarge(spectrum_view(zp), 2), enlarge(spectrum_view(s2), 2),
                                enlarge(spectrum_view(s4), 2),
-                               enlarge(sample_image(zp, 4, SampleMode::decimate), 8)}));
+                               enlarge(sample_image(zp, 4, SampleMode::decimate), 8)},
+                              {"zone plate", "its spectrum", "spectrum, every 2nd px", "spectrum, every 4th px",
+                               "every 4th px, shown 8x"}));
 }
 
 // Test: lab4.alias.moire (the grating), lab4.alias.frequency.
@@ -164,7 +173,8 @@ RASTERLAB_FIGURE(moire, 4,
     const ImageF g2 = sample_image(grating, 2, SampleMode::decimate);
     const ImageF zp = zone_plate(256, 256, 0.5);
     write_display(ctx, row_of({crop(grating, 0, 0, 240, 60), enlarge(g2, 2), zp,
-                               enlarge(sample_image(zp, 4, SampleMode::decimate), 4)}));
+                               enlarge(sample_image(zp, 4, SampleMode::decimate), 4)},
+                              {"grating 0.45 cycles/px", "every 2nd px (2x)", "zone plate to 0.5", "every 4th px (4x)"}));
     const double a = alias_frequency(0.45 * 2, 1.0);
     ctx.notes.push_back(fmt::format("grating: 0.9 cycles/sample aliases to {:.2f}: period {:.0f} samples", a, 1 / std::abs(a)));
 }
@@ -179,7 +189,8 @@ RASTERLAB_FIGURE(jaggies, 4,
         for (int x = 0; x < w * f; ++x) fine.at(x, y) = (y + 0.5) / f < 0.37 * (x + 0.5) / f + 3.1 ? 1.0f : 0.0f;
     const ImageF point = sample_image(fine, f, SampleMode::decimate);
     const ImageF smooth = sample_image(box_filter(fine, f), f, SampleMode::decimate);
-    write_display(ctx, row_of({enlarge(point, 16), enlarge(srgb_view(smooth), 16)}));
+    write_display(ctx, row_of({enlarge(point, 16), enlarge(srgb_view(smooth), 16)},
+                              {"point-sampled (1 sample per pixel)", "box-filtered, then sampled"}));
     int grey = 0;
     for (float v : smooth.storage()) grey += v > 0 && v < 1;
     ctx.notes.push_back(fmt::format("{} edge pixels get an intermediate value after filtering; 0 without", grey));
@@ -199,7 +210,9 @@ RASTERLAB_FIGURE(wagon_wheel, 4,
         for (int t = 0; t < 96; ++t) marked.at(t, 48) = marked.at(48, t) = 0.25f;
         shown.push_back(marked);
     }
-    write_display(ctx, row_of(shown));
+    std::vector<std::string> names;
+    for (int i = 0; i < 8; ++i) names.push_back(fmt::format("frame {}", i));
+    write_display(ctx, row_of(shown, names));
     ctx.notes.push_back(fmt::format("true {} turns/s; alias_frequency predicts {:+.3f}; measured from the frames {:+.4f}",
                                     rate, alias_frequency(rate * spokes, fps) / spokes,
                                     measured_rotation_rate(frames, spokes, fps)));
@@ -251,7 +264,8 @@ RASTERLAB_FIGURE(convolution_theorem, 4,
         worst = std::max(worst, d);
         diff.data()[i] = static_cast<float>(d * 1e6);
     }
-    write_display(ctx, row_of({srgb_view(space), srgb_view(freq), normalised(diff, 0, 1)}));
+    write_display(ctx, row_of({srgb_view(space), srgb_view(freq), normalised(diff, 0, 1)},
+                              {"9x9 box in space", "inverse DFT of the product", "|difference| x 1e6"}));
     ctx.notes.push_back(fmt::format("max |box in space - DFT product| = {:.2e} (float rounding)", worst));
 }
 
@@ -338,7 +352,9 @@ RASTERLAB_FIGURE(filter_then_sample, 4,
     auto share = [&](auto&& method) { return ac_energy(method(high)) / ac_energy(method(zp)); };
     write_display(ctx, row_of({zp, enlarge(normalised(point(zp), 0, 1), s), enlarge(normalised(sample_filter(zp), 0, 1), s),
                                enlarge(normalised(filter_sample(zp), 0, 1), s),
-                               enlarge(normalised(ideal(zp), 0, 1), s)}));
+                               enlarge(normalised(ideal(zp), 0, 1), s)},
+                              {"zone plate", "point sampling", "sample, then 3x3 box", "4x4 box, then sample",
+                               "ideal low-pass, then sample"}));
     ctx.notes.push_back(fmt::format("aliased share of the energy: point {:.3f}, sample then box {:.3f}, box then sample "
                                     "{:.3f}, ideal low-pass then sample {:.1e}",
                                     share(point), share(sample_filter), share(filter_sample), share(ideal)));

@@ -19,6 +19,7 @@
 #include "05_visibility/renderer.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
+#include "rasterlab/label.hpp"
 #include "rasterlab/plot.hpp"
 #include "rasterlab/procedural.hpp"
 #include "rasterlab/timer.hpp"
@@ -146,7 +147,8 @@ RASTERLAB_FIGURE(painter_cyclic_overlap, 5,
         if (best_wrong < 0 || n < best_wrong) best_wrong = n, best = o;
     } while (std::next_permutation(o.begin(), o.end()));
     const ImageF best_img = render<lab4::NoDepth>(sc.draws(best), w, h);
-    write_png(ctx.png(), hstack({lab4::enlarge(painter, 4), lab4::enlarge(best_img, 4), lab4::enlarge(z, 4)}, 12));
+    write_png(ctx.png(), labelled_row({lab4::enlarge(painter, 4), lab4::enlarge(best_img, 4), lab4::enlarge(z, 4)},
+                                      {"painter: far to near by mean depth", "painter: best of the 6 orders", "z-buffer"}, 12));
     ctx.notes.push_back(fmt::format("painter order {} {} {}: {} pixels wrong; best of the 6 orders: {} pixels wrong",
                                     order[0], order[1], order[2], count_differing(painter, z), best_wrong));
 }
@@ -165,7 +167,8 @@ RASTERLAB_FIGURE(painter_interpenetration, 5,
     const std::vector<int> other{order[1], order[0]};
     const ImageF z = render<engine::ZBuffer>(sc.draws(order), w, h);
     const ImageF p1 = render<lab4::NoDepth>(sc.draws(order), w, h), p2 = render<lab4::NoDepth>(sc.draws(other), w, h);
-    write_png(ctx.png(), hstack({lab4::enlarge(p1, 5), lab4::enlarge(p2, 5), lab4::enlarge(z, 5)}, 12));
+    write_png(ctx.png(), labelled_row({lab4::enlarge(p1, 5), lab4::enlarge(p2, 5), lab4::enlarge(z, 5)},
+                                      {"painter: far to near", "painter: the other order", "z-buffer"}, 12));
     ctx.notes.push_back(fmt::format("pixels wrong: {} and {} for the two orders, 0 for the z-buffer",
                                     count_differing(p1, z), count_differing(p2, z)));
 }
@@ -184,7 +187,8 @@ RASTERLAB_FIGURE(msaa_depth_per_sample, 5,
     const std::vector<DrawCall> d = sc.draws({0, 1, 2});
     const ImageF good = render<engine::ZBuffer>(d, w, h, 4, {0, 0, 0, 1});
     const ImageF bad = render<lab5::PixelDepth>(d, w, h, 4, {0, 0, 0, 1});
-    write_png(ctx.png(), hstack({lab4::enlarge(good, 8), lab4::enlarge(bad, 8)}, 12));
+    write_png(ctx.png(), labelled_row({lab4::enlarge(good, 8), lab4::enlarge(bad, 8)},
+                                      {"4x MSAA, depth per sample", "4x MSAA, depth per pixel (wrong)"}, 12));
     ctx.notes.push_back(fmt::format("{} pixels differ between per-sample and per-pixel depth", count_differing(good, bad)));
 }
 
@@ -232,7 +236,8 @@ RASTERLAB_FIGURE(transparency_limitation, 5,
         return img;
     };
     const ImageF right = draw({0, 1}), wrong = draw({1, 0});
-    write_png(ctx.png(), hstack({lab4::enlarge(right, 5), lab4::enlarge(wrong, 5)}, 12));
+    write_png(ctx.png(), labelled_row({lab4::enlarge(right, 5), lab4::enlarge(wrong, 5)},
+                                      {"opaque drawn first (right)", "transparent drawn first (wrong)"}, 12));
     ctx.notes.push_back(fmt::format("{} pixels differ between the two orders", count_differing(right, wrong)));
 }
 
@@ -260,7 +265,7 @@ RASTERLAB_FIGURE(benchmark_depth, 5,
             const float v = std::pow(r.depth().depth(x, y), 64.0f);
             for (int c = 0; c < 3; ++c) depth.at(x, y, c) = v;
         }
-    write_png(ctx.png(), hstack({fb.color(), depth}, 8));
+    write_png(ctx.png(), labelled_row({fb.color(), depth}, {"with the depth test", "depth buffer d^64 (near black, far white)"}, 8));
     ctx.notes.push_back(fmt::format("{} fragments shaded, {} rejected by the early depth test",
                                     report.count(counters::fragments),
                                     report.count(counters::fragments_rejected_early)));

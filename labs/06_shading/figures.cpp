@@ -3,12 +3,14 @@
 // the three Blinn-Phong terms and their sum, a sweep of the shininess p, the
 // light falloff I/r², and Phong's vs Blinn-Phong's highlight.
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "06_shading/shading.hpp"
 #include "rasterlab/figures.hpp"
+#include "rasterlab/label.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/plot.hpp"
 #include "rasterlab/procedural.hpp"
@@ -47,15 +49,9 @@ ImageF sphere_panel(F&& shade) {
     return img;
 }
 
-// Panels side by side with a 4-pixel gap.
-ImageF row_of(const std::vector<ImageF>& panels) {
-    const int gap = 4, n = static_cast<int>(panels.size());
-    ImageF out(n * kPanel + (n - 1) * gap, kPanel, 3, 1.0f);
-    for (int k = 0; k < n; ++k)
-        for (int y = 0; y < kPanel; ++y)
-            for (int x = 0; x < kPanel; ++x)
-                for (int c = 0; c < 3; ++c) out.at(k * (kPanel + gap) + x, y, c) = panels[static_cast<std::size_t>(k)].at(x, y, c);
-    return out;
+// Panels side by side with a 4-pixel gap, each named above.
+ImageF row_of(const std::vector<ImageF>& panels, const std::vector<std::string>& labels) {
+    return labelled_row(panels, labels, 4);
 }
 
 BlinnPhongMaterial demo_material() {
@@ -95,7 +91,7 @@ RASTERLAB_FIGURE(blinn_phong_terms, 6,
         return specular_term(m.k_s, s.E, n, half_vector(safe_normalize(eye - P), s.l), m.p);
     }));
     panels.push_back(sphere_panel([&](Vec3 P, Vec3 n, Vec3 eye) { return blinn_phong({P, n}, eye, m, {light}, kAmbient); }));
-    write_png(ctx.png(), row_of(panels));
+    write_png(ctx.png(), row_of(panels, {"ambient", "diffuse", "specular (p = 64)", "sum: Blinn-Phong"}));
     ctx.notes.push_back("point light of 41 cd at (3, 4, 4): E = 41/r² ≈ 1 on the sphere's lit side; I_a = 0.15");
 }
 
@@ -109,7 +105,7 @@ RASTERLAB_FIGURE(shininess_sweep, 6,
         m.p = p;
         panels.push_back(sphere_panel([&](Vec3 P, Vec3 n, Vec3 eye) { return blinn_phong({P, n}, eye, m, {light}, kAmbient); }));
     }
-    write_png(ctx.png(), row_of(panels));
+    write_png(ctx.png(), row_of(panels, {"p = 1", "p = 8", "p = 64", "p = 512", "p = 10^4"}));
     // The lobes themselves: max(0, cos α)^p against α.
     Plot plot;
     plot.title = "specular lobe max(0, n·h)^p";
@@ -188,7 +184,7 @@ RASTERLAB_FIGURE(phong_vs_blinn_phong, 6,
     panels.push_back(sphere_panel([&](Vec3 P, Vec3 n, Vec3 eye) { return blinn_phong({P, n}, eye, m, {light}, kAmbient); }));
     m.p = 256.0f;
     panels.push_back(sphere_panel([&](Vec3 P, Vec3 n, Vec3 eye) { return blinn_phong({P, n}, eye, m, {light}, kAmbient); }));
-    write_png(ctx.png(), row_of(panels));
+    write_png(ctx.png(), row_of(panels, {"Phong (r.v)^p, p = 64", "Blinn-Phong (n.h)^p, p = 64", "Blinn-Phong, p = 256"}));
 }
 
 RASTERLAB_FIGURE(vertex_normal_weighting, 6,

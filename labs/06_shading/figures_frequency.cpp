@@ -23,6 +23,7 @@
 #include "02_viewing/viewing.hpp"
 #include "06_shading/shade_draw.hpp"
 #include "rasterlab/figures.hpp"
+#include "rasterlab/label.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/plot.hpp"
 #include "rasterlab/procedural.hpp"
@@ -180,22 +181,19 @@ RASTERLAB_FIGURE(frequency_grid, 6,
                  "8×4, 16×8, 32×16, 64×32, 128×64 segments×rings, then the exact sphere (reference)") {
     const int s = 192, gap = 4;
     const ImageF ref = reference_image(s, s);
-    ImageF grid(6 * s + 5 * gap, 3 * s + 2 * gap, 3, 1.0f);
-    auto put = [&](const ImageF& img, int col, int row) {
-        const ImageF c = rgb(img);
-        for (int y = 0; y < s; ++y)
-            for (int x = 0; x < s; ++x)
-                for (int k = 0; k < 3; ++k) grid.at(col * (s + gap) + x, (2 - row) * (s + gap) + y, k) = c.at(x, y, k);
-    };
+    std::vector<ImageF> cells;  // row-major, flat's row on top
+    std::vector<std::string> columns;
     for (int f = 0; f < 3; ++f) {
         for (int k = 0; k < 5; ++k) {
             const auto m = make_any(f, kLevels[k][0], kLevels[k][1], s, s);
             m->frame();
-            put(m->fb.color(), k, f);
+            cells.push_back(rgb(m->fb.color()));
+            if (f == 0) columns.push_back(fmt::format("{}x{}\n{} triangles", kLevels[k][0], kLevels[k][1], m->triangles));
         }
-        put(ref, 5, f);
+        cells.push_back(rgb(ref));
     }
-    write_png(ctx.png(), grid);
+    columns.push_back("exact sphere\n(reference)");
+    write_png(ctx.png(), labelled_grid(cells, 6, columns, {kNames[0], kNames[1], kNames[2]}, gap));
 }
 
 RASTERLAB_FIGURE(frequency_error, 6,

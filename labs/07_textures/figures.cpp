@@ -11,6 +11,7 @@
 #include "07_textures/study.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
+#include "rasterlab/label.hpp"
 
 namespace {
 
@@ -51,7 +52,7 @@ RASTERLAB_FIGURE(magnification, 7,
     std::vector<ImageF> p;
     for (FilterKind k : {FilterKind::nearest, FilterKind::bilinear, FilterKind::bicubic})
         p.push_back(magnify(s.texture, k, u0, u1, v0, v1, 288));
-    write_png(ctx.png(), hstack(p));
+    write_png(ctx.png(), labelled_row(p, {"nearest", "bilinear", "bicubic (Catmull-Rom)"}));
     ctx.notes.push_back(s.texture_source);
 }
 
@@ -62,7 +63,8 @@ RASTERLAB_FIGURE(perspective_vs_screen_uv, 7,
     st::Scene7 s = st::checker_plane(320, 240);
     s.mesh = make_plane(2.0f, 1, 1.0f);
     s.mvp = st::camera({0.0f, 1.2f, 2.6f}, {0.0f, 0.0f, 0.0f}, 50.0f, 320, 240, 20.0f);
-    write_png(ctx.png(), hstack({render(s, "trilinear", Interpolation::screen), render(s, "trilinear")}));
+    write_png(ctx.png(), labelled_row({render(s, "trilinear", Interpolation::screen), render(s, "trilinear")},
+                                      {"uv interpolated in screen space", "perspective-correct (attr/w, 1/w)"}));
 }
 
 RASTERLAB_FIGURE(minification_mipmap, 7,
@@ -70,7 +72,8 @@ RASTERLAB_FIGURE(minification_mipmap, 7,
                  "point queries (moiré, 摩尔纹), then trilinear mipmapping, then the 16x16-supersampled reference") {
     const st::Scene7 s = st::checker_plane(320, 240);
     const st::Reference ref = st::reference(s);
-    write_png(ctx.png(), hstack({render(s, "nearest"), render(s, "bilinear"), render(s, "trilinear"), ref.image}));
+    write_png(ctx.png(), labelled_row({render(s, "nearest"), render(s, "bilinear"), render(s, "trilinear"), ref.image},
+                                      {"nearest", "bilinear", "trilinear mipmap", "reference (16x16 supersampled)"}));
 }
 
 RASTERLAB_FIGURE(mip_chain, 7,
@@ -78,7 +81,23 @@ RASTERLAB_FIGURE(mip_chain, 7,
                  "with area weights): levels 0..8 side by side, 1/3 extra storage") {
     const st::Scene7 s = st::photo_plane(8, 8);
     const MipChain chain = build_mipmap(s.texture);
-    write_png(ctx.png(), hstack(chain.levels, 4));
+    // Levels 0-3 each named (0 and 1 with their size); levels 4 and smaller (18x12
+    // and below) are too narrow for a label each, so they share one.
+    std::vector<ImageF> panels;
+    std::vector<std::string> labels;
+    for (int k = 0; k < chain.count(); ++k) {
+        const ImageF& l = chain.levels[static_cast<std::size_t>(k)];
+        if (k < 4 || chain.count() <= 5) {
+            panels.push_back(l);
+            labels.push_back(k < 2 ? fmt::format("level {}\n{}x{}", k, l.width(), l.height()) : std::to_string(k));
+        }
+    }
+    if (chain.count() > 5) {
+        const std::vector<ImageF> rest(chain.levels.begin() + 4, chain.levels.end());
+        panels.push_back(hstack(rest, 4));
+        labels.push_back(fmt::format("4-{}", chain.count() - 1));
+    }
+    write_png(ctx.png(), labelled_row(panels, labels, 4));
     ctx.notes.push_back(fmt::format("{} levels, {} texels = 1 + {:.4f} x level 0", chain.count(), chain.texels(),
                                     static_cast<double>(chain.texels()) / (s.texture.width() * s.texture.height()) - 1));
 }
@@ -89,6 +108,7 @@ RASTERLAB_FIGURE(overblur_anisotropic, 7,
     const st::Scene7 s = st::photo_plane(240, 180);
     const st::Reference ref = st::reference(s);
     write_png(ctx.png(),
-              hstack({render(s, "trilinear"), render(s, "ripmap"), render(s, "sat"), render(s, "ewa"), ref.image}));
+              labelled_row({render(s, "trilinear"), render(s, "ripmap"), render(s, "sat"), render(s, "ewa"), ref.image},
+                           {"trilinear", "ripmap", "summed-area table", "EWA", "reference"}));
     ctx.notes.push_back(s.texture_source);
 }

@@ -17,6 +17,7 @@
 #include "07_textures/surface_shader.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
+#include "rasterlab/label.hpp"
 #include "rasterlab/plot.hpp"
 #include "rasterlab/procedural.hpp"
 #include "rasterlab/timer.hpp"
@@ -156,7 +157,7 @@ RASTERLAB_FIGURE(envmap_distortion, 7,
                 (((ci + cj) & 1) ? 1.0f : 0.7f);
             for (int c = 0; c < 3; ++c) b.pixel(x, y)[c] = std::clamp(t[c], 0.0f, 1.0f);
         }
-    write_png(ctx.side("_views.png"), hstack({a, b}));
+    write_png(ctx.side("_views.png"), hstack({a, b}));  // the bare views, for reuse
 
     Plot p;
     p.title = "solid angle per texel / uniform";
@@ -205,9 +206,8 @@ RASTERLAB_FIGURE(envmap_distortion, 7,
     const double t_cube_clamped = ns_per_lookup([&](const glm::dvec3& d) { return sample_cube_clamped(big, d); }, dirs);
 
     // The main picture: the two views and the plot.
-    const ImageF views = read_image(ctx.side("_views.png"));
     const ImageF plot = read_image(ctx.side("_solid_angle.png"));
-    write_png(ctx.png(), hstack({views, plot}));
+    write_png(ctx.png(), hstack({labelled_row({a, b}, {"lat-long 64x32 (zenith)", "cube map 6 x 18^2 (zenith)"}), plot}));
     ctx.notes.push_back(fmt::format("lat-long 64x32: max/min texel solid angle {:.1f} (= cot(pi/2H) = {:.1f}); "
                                     "cube 18^2: {:.2f} (-> 3 sqrt 3 = 5.20 as N grows)",
                                     ll_max / ll_min, 1.0 / std::tan(kPi / (2 * H)), c_max / c_min));
@@ -240,7 +240,7 @@ RASTERLAB_FIGURE(cube_map_seams, 7,
             }
             jump = std::max(jump, static_cast<double>(std::abs(ta.x - tb.x)));
         }
-    write_png(ctx.png(), hstack({a, b}));
+    write_png(ctx.png(), labelled_row({a, b}, {"each face clamped (seams)", "seamless lookup (T18)"}));
     ctx.notes.push_back(fmt::format("largest difference clamped vs seamless: {:.3f} (red channel)", jump));
 }
 
@@ -263,7 +263,7 @@ RASTERLAB_FIGURE(mirror_sphere, 7,
         sh.env = env;
         panels.push_back(render(objs, sh, cam, W, H, env));
     }
-    write_png(ctx.png(), hstack(panels));
+    write_png(ctx.png(), labelled_row(panels, {"lat-long map 1024x512", "cube map 6 x 256^2"}));
 }
 
 RASTERLAB_FIGURE(bump_vs_displacement, 7,
@@ -315,7 +315,7 @@ RASTERLAB_FIGURE(bump_vs_displacement, 7,
         }
         panels.push_back(render(objs, sh, cam, W, H, nullptr));
     }
-    write_png(ctx.png(), hstack(panels));
+    write_png(ctx.png(), labelled_row(panels, {"smooth 48x24", "bump map 48x24", "normal map 48x24", "displaced 512x256"}));
 }
 
 RASTERLAB_FIGURE(marble_sphere, 7,
@@ -341,7 +341,7 @@ RASTERLAB_FIGURE(marble_sphere, 7,
         objs[0].draw.marble_octaves = oct;
         panels.push_back(render(objs, sh, cam, W, H, nullptr));
     }
-    write_png(ctx.png(), hstack(panels));
+    write_png(ctx.png(), labelled_row(panels, {"marble, 1 octave", "marble, 5 octaves (fBm)"}));
 }
 
 RASTERLAB_FIGURE(ao_baked_vs_per_pixel, 7,
@@ -444,5 +444,5 @@ RASTERLAB_FIGURE(ao_baked_vs_per_pixel, 7,
             std::fclose(f);
         }
     }
-    write_png(ctx.png(), hstack({shown, ref, diff}));
+    write_png(ctx.png(), labelled_row({shown, ref, diff}, {"AO baked 64x64 (T33)", "AO per pixel (T32, reference)", "|difference| x 4"}));
 }

@@ -4,6 +4,7 @@
 // of a 1-thread render — as a CSV, a Markdown table and an error-vs-time plot
 // with the best-trade-off (Pareto) front marked.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 
 #include "07_textures/study.hpp"
 #include "rasterlab/figures.hpp"
+#include "rasterlab/label.hpp"
 #include "rasterlab/plot.hpp"
 #include "rasterlab/timer.hpp"
 
@@ -86,12 +88,26 @@ RASTERLAB_FIGURE(filter_study, 7,
         front.style = "linespoints";
         front.options = "lw 2 pt 6 ps 2 lc rgb '#d62728'";
         std::vector<const Row*> fr;
+        std::vector<std::string> names;
         for (const Row& row : rows) {
             pts.x.push_back(row.ms);
             pts.y.push_back(row.rmse);
-            p.extra.push_back(fmt::format("set label \"{}\" at {},{} offset 0.6,0.4 font ',9'", row.filter, row.ms, row.rmse));
+            names.push_back(row.filter);
             if (row.front) fr.push_back(&row);
         }
+        // Point labels placed clear of each other, the points and the key (top
+        // right): fixed ranges and margins (11-pt characters, 9 x 17 px) so the
+        // placer knows the plot area of each 800 x 550 plot of the 2 x 2 layout.
+        const double x_hi = *std::max_element(pts.x.begin(), pts.x.end()) * 1.08;
+        const auto [y_lo, y_hi] = std::minmax_element(pts.y.begin(), pts.y.end());
+        const AxisBox axes{0.0, std::ceil(x_hi / 5) * 5, std::max(0.0, std::floor(*y_lo * 100 - 1) / 100),
+                           std::ceil(*y_hi * 100 + 1) / 100};
+        p.xrange = fmt::format("[{:g}:{:g}]", axes.x0, axes.x1);
+        p.yrange = fmt::format("[{:g}:{:g}]", axes.y0, axes.y1);
+        for (const char* m : {"set lmargin 10", "set rmargin 3", "set tmargin 2.5", "set bmargin 3.5"}) p.extra.push_back(m);
+        for (const std::string& c : placed_point_labels(pts.x, pts.y, names, axes, 800 - 13 * 9, 550 - 6 * 17,
+                                                         {{0.55, 0.86, 1.0, 1.0}}, 8.0, 16.0, ",10"))
+            p.extra.push_back(c);
         std::sort(fr.begin(), fr.end(), [](const Row* a, const Row* b) { return a->ms < b->ms; });
         for (const Row* row : fr) {
             front.x.push_back(row->ms);

@@ -10,6 +10,7 @@
 #include "08_shadows/shadow_scene.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
+#include "rasterlab/label.hpp"
 
 namespace {
 
@@ -46,7 +47,8 @@ RASTERLAB_FIGURE(bias_artefacts, 8,
     const demo::RenderResult a = demo::render(s, 1024, {0.0f, 0.0f, 0.0f}, 1);
     const demo::RenderResult b = demo::render(s, 1024, {0.0002f, 0.0015f, 0.02f}, 1);
     const demo::RenderResult c = demo::render(s, 1024, {0.06f, 0.0f, 0.06f}, 1);
-    write_png(ctx.png(), hstack({a.image, b.image, c.image}));
+    write_png(ctx.png(), labelled_row({a.image, b.image, c.image},
+                                      {"no bias: shadow acne", "slope-scaled bias c + s tan(theta)", "bias 40x too large: peter-panning"}));
     ctx.notes.push_back(fmt::format("dark share of the near ground: no bias {:.3f}, slope-scaled {:.3f}, too large {:.3f}",
                                     dark_fraction(a.image), dark_fraction(b.image), dark_fraction(c.image)));
 }
@@ -57,9 +59,11 @@ RASTERLAB_FIGURE(pcf_sizes, 8,
                  "would widen away from the caster") {
     const demo::Scene8 s = demo::make_scene(Light::Type::directional);
     std::vector<ImageF> p;
+    std::vector<std::string> names;
     for (int k : {1, 3, 5, 7}) {
         const demo::RenderResult r = demo::render(s, 256, pcf_bias({0.0005f, 0.004f, 0.03f}, k), k);
         p.push_back(zoom(r.image, 150, 40, 80, 60, 4));
+        names.push_back(fmt::format("PCF k = {}", k));
     }
-    write_png(ctx.png(), hstack(p));
+    write_png(ctx.png(), labelled_row(p, names));
 }
