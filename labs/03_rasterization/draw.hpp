@@ -38,7 +38,8 @@
 
 #include "03_rasterization/rasterization.hpp"
 #include "rasterlab/framebuffer.hpp"
-#include "rasterlab/pipeline.hpp"
+#include "rasterlab/engine/cull_mode.hpp"
+#include "rasterlab/engine/tiles.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/thread_pool.hpp"
 #include "rasterlab/engine/counters.hpp"

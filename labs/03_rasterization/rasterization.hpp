@@ -42,7 +42,7 @@
 #include <glm/glm.hpp>
 
 #include "rasterlab/framebuffer.hpp"  // PixelRect, CoverageMask, kTileSize
-#include "rasterlab/pipeline.hpp"     // CullMode
+#include "rasterlab/engine/cull_mode.hpp"     // CullMode
 
 namespace rasterlab::lab3 {
 

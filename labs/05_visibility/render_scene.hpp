@@ -17,7 +17,7 @@
 #include "03_rasterization/draw.hpp"
 #include "04_antialiasing/methods.hpp"
 #include "05_visibility/renderer.hpp"
-#include "rasterlab/pipeline.hpp"
+#include "rasterlab/engine/render_plan.hpp"
 #include "rasterlab/engine/counters.hpp"
 
 namespace rasterlab::lab5 {

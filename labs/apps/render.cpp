@@ -86,7 +86,7 @@
 #include "rasterlab/gltf.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/options.hpp"
-#include "rasterlab/pipeline.hpp"
+#include "rasterlab/engine/render_plan.hpp"
 #include "rasterlab/procedural.hpp"
 #include "rasterlab/report.hpp"
 

@@ -38,7 +38,7 @@
 #include "apps/scene_shadows.hpp"
 #include "apps/work_counters.hpp"
 #include "rasterlab/error.hpp"
-#include "rasterlab/pipeline.hpp"
+#include "rasterlab/engine/render_plan.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/engine/counters.hpp"
 

@@ -50,7 +50,7 @@
 #include "07_textures/texture_shader.hpp"
 #include "08_shadows/shadow_shader.hpp"
 #include "rasterlab/error.hpp"
-#include "rasterlab/pipeline.hpp"
+#include "rasterlab/engine/render_plan.hpp"
 #include "rasterlab/scene.hpp"
 #include "apps/lab_probes.hpp"
 #include "apps/scene_shader.hpp"

@@ -36,7 +36,7 @@
 #include "apps/draw_culling.hpp"
 #include "apps/scene_shading.hpp"
 #include "rasterlab/error.hpp"
-#include "rasterlab/pipeline.hpp"
+#include "rasterlab/engine/render_plan.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/engine/counters.hpp"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "rasterlab/pipeline.hpp"
+#include "rasterlab/framebuffer.hpp"
 #include "rasterlab/engine/counters.hpp"
 #include "rasterlab/report.hpp"
 

@@ -26,7 +26,6 @@
 
 #include "05_visibility/visibility.hpp"
 #include "rasterlab/framebuffer.hpp"
-#include "rasterlab/pipeline.hpp"
 
 #if RASTERLAB_FAST_LAB05
 #include "rasterlab/engine/fast/depth_test_sse2.hpp"

@@ -1,89 +1,23 @@
 #pragma once
-// The tiled pipeline: screen tiles, binning, and the parallel tile loop.
-//
-// The order of a frame (no lesson in it; the labs supply the per-triangle work):
-//   1. the caller sets up its triangles in submission order (vertex transform,
-//      clipping, snapping, setup: lab code) and gives each its screen bounding box;
-//   2. Binner::build puts every triangle index into the bin of every tile its box
-//      overlaps, in submission order (a counting sort: two passes, no per-triangle
-//      allocation);
-//   3. for_each_tile runs the tiles on a ThreadPool; a worker takes a whole tile
-//      and processes that tile's bin in order.
-// Each pixel belongs to exactly one tile and each tile sees its triangles in
-// submission order, so the picture is bit-identical at any thread count.
-//
-// How the labs plug in: for_each_tile is a template, instantiated by the program
-// with the lab's coverage and shading as plain callables, so the per-triangle and
-// per-pixel calls are direct (inlinable) calls, not virtual ones. Common never
-// includes labs/.
-#include <cstdint>
-#include <span>
+// The render plan: decided from the scene and the options before any work is done
+// (what runs, which buffers exist, which attributes are interpolated, what is left
+// out and why), printed by --explain and checked by the plan tests (counters, not
+// prose: labs/apps/test_render_plan.cpp). The lessons fill in their parts
+// (AntialiasingOptions from Lab 4's method table, ShadingPlan from Labs 6-8); the
+// depth-buffer rule is Lab 5's.
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "rasterlab/engine/cull_mode.hpp"
 #include "rasterlab/framebuffer.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/scene.hpp"
-#include "rasterlab/thread_pool.hpp"
 
 namespace rasterlab {
 
-// The screen cut into tile x tile squares (the last column/row may be smaller),
-// numbered row by row from the bottom-left.
-struct TileGrid {
-    int width = 0, height = 0, tile = kTileSize;
-    int cols = 0, rows = 0;
-
-    TileGrid() = default;
-    TileGrid(int width, int height, int tile = kTileSize);
-    int count() const noexcept { return cols * rows; }
-    PixelRect rect(int index) const noexcept;
-    PixelRect screen() const noexcept { return {0, 0, width, height}; }
-};
-
-// Per-tile lists of triangle indices. Storage is kept between frames (build
-// reuses its vectors), so a steady stream of frames allocates nothing.
-class Binner {
-public:
-    // Bins triangle i (box boxes[i], already clipped to the screen or empty)
-    // into every tile it overlaps, in increasing i.
-    void build(const TileGrid& grid, std::span<const PixelRect> boxes);
-    std::span<const std::uint32_t> bin(int tile) const noexcept {
-        return {items_.data() + offsets_[static_cast<std::size_t>(tile)],
-                items_.data() + offsets_[static_cast<std::size_t>(tile) + 1]};
-    }
-    // Sum of all bin sizes (a triangle in k tiles counts k times).
-    std::size_t entries() const noexcept { return items_.size(); }
-
-private:
-    std::vector<std::uint32_t> offsets_, cursor_, items_;
-};
-
-// Runs fn(tile_rect, bin, worker) for every tile of the grid on the pool. fn
-// typically walks the bin in order with worker-private scratch (indexed by
-// worker), writing only pixels of tile_rect.
-template <class Fn>
-void for_each_tile(ThreadPool& pool, const TileGrid& grid, const Binner& bins, Fn&& fn) {
-    // The lambda captures one pointer, so std::function stores it in place:
-    // no heap allocation per frame.
-    struct Ctx {
-        const TileGrid& grid;
-        const Binner& bins;
-        Fn& fn;
-    } ctx{grid, bins, fn};
-    const ThreadPool::Body body = [c = &ctx](int tile, int worker) {
-        c->fn(c->grid.rect(tile), c->bins.bin(tile), worker);
-    };
-    pool.parallel_for(grid.count(), body);
-}
-
-// ---------------------------------------------------------------- render plan
-
-enum class CullMode { none, back };
-
 // The antialiasing method of a render, as the plan needs to know it (the
-// program fills it from Lab 4's method table; common knows no method).
+// program fills it from Lab 4's method table; the plan links no lab).
 struct AntialiasingOptions {
     std::string method = "none";      // its name in the method table
     int samples = 1;                  // samples per pixel; a sample buffer exists only when > 1
@@ -92,7 +26,7 @@ struct AntialiasingOptions {
     int frames = 1;                   // TAA: jittered frames accumulated into a history (> 1)
 };
 
-// What the program's shading adds to the plan. Common knows no shading model,
+// What the program's shading adds to the plan. The plan knows no shading model,
 // light or texture filter: the program fills this from the labs it links
 // (rasterlab_render: Labs 6 and 7) and make_render_plan copies it as given.
 // Left undeclared, the plan describes flat colour per material (Lab 3) and

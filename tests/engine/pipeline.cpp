@@ -1,58 +1,22 @@
-// The tiled pipeline of common/: thread pool, tile grid, binning, the parallel
-// tile loop and the render plan. The "rasterizer" here is a tiny one written in
+// The engine's tiled pipeline (tiles.hpp: tile grid, binning, the parallel tile loop)
+// and its render plan (render_plan.hpp). The "rasterizer" here is a tiny one written in
 // the test (boxes filled in order), so these tests need no lab.
 #include "support/catch.hpp"
 
 #include <array>
-#include <bit>
-#include <atomic>
 #include <random>
-#include <stdexcept>
 #include <vector>
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "rasterlab/error.hpp"
+#include "rasterlab/engine/render_plan.hpp"
+#include "rasterlab/engine/tiles.hpp"
 #include "rasterlab/framebuffer.hpp"
-#include "rasterlab/pipeline.hpp"
 #include "rasterlab/procedural.hpp"
 
 using namespace rasterlab;
 
-TEST_CASE("common.pipeline.thread_pool.every_item_once", "[common]") {
-    for (int threads : {1, 2, 7}) {
-        ThreadPool pool(threads);
-        REQUIRE(pool.size() == threads);
-        std::vector<std::atomic<int>> hits(1000);
-        std::atomic<int> bad_worker{0};
-        for (int round = 0; round < 3; ++round)
-            pool.parallel_for(1000, [&](int item, int worker) {
-                hits[static_cast<std::size_t>(item)].fetch_add(1);
-                if (worker < 0 || worker >= threads) bad_worker.fetch_add(1);
-            });
-        int wrong = 0;
-        for (auto& h : hits) wrong += h.load() != 3;
-        CHECK(wrong == 0);
-        CHECK(bad_worker.load() == 0);
-        pool.parallel_for(0, [&](int, int) { FAIL("no items"); });
-    }
-    CHECK(ThreadPool(0).size() == ThreadPool::hardware_threads());
-}
-
-TEST_CASE("common.pipeline.thread_pool.rethrows", "[common]") {
-    ThreadPool pool(3);
-    CHECK_THROWS_AS(pool.parallel_for(100,
-                                      [](int item, int) {
-                                          if (item == 57) throw NotImplemented("lab 3: cover_tile");
-                                      }),
-                    NotImplemented);
-    // The pool still works afterwards.
-    std::atomic<int> n{0};
-    pool.parallel_for(10, [&](int, int) { n.fetch_add(1); });
-    CHECK(n.load() == 10);
-}
-
-TEST_CASE("common.pipeline.tile_grid.partitions_screen", "[common]") {
+TEST_CASE("engine.tiles.grid.partitions_screen", "[engine]") {
     const TileGrid g(200, 130);
     CHECK(g.cols == 4);
     CHECK(g.rows == 3);
@@ -68,7 +32,7 @@ TEST_CASE("common.pipeline.tile_grid.partitions_screen", "[common]") {
     CHECK(g.rect(g.count() - 1) == PixelRect{192, 128, 200, 130});
 }
 
-TEST_CASE("common.pipeline.binning.covers_in_order", "[common]") {
+TEST_CASE("engine.tiles.binning.covers_in_order", "[engine]") {
     const TileGrid g(300, 200);
     std::mt19937 rng(1);
     std::uniform_int_distribution<int> u(-50, 350);
@@ -124,7 +88,7 @@ ImageF render_boxes(int threads, const std::vector<PixelRect>& boxes) {
 }
 }  // namespace
 
-TEST_CASE("common.pipeline.for_each_tile.deterministic", "[common]") {
+TEST_CASE("engine.tiles.for_each_tile.deterministic", "[engine]") {
     std::mt19937 rng(9);
     std::uniform_int_distribution<int> u(0, 333);
     std::vector<PixelRect> boxes;
@@ -141,22 +105,7 @@ TEST_CASE("common.pipeline.for_each_tile.deterministic", "[common]") {
     CHECK(p[2] == float(boxes.size() - 1) / float(boxes.size()));
 }
 
-TEST_CASE("common.pipeline.framebuffer.write_masks", "[common]") {
-    Framebuffer fb(70, 10);
-    fb.clear({0, 0, 0, 0});
-    CoverageMask m;
-    m.tile = {64, 0, 70, 10};
-    m.rows[3] = (std::uint64_t{1} << 0) | (std::uint64_t{1} << 5) | (std::uint64_t{1} << 40);  // bit 40 is off screen
-    CHECK(m.count() == 3);
-    fb.write(m, {1, 2, 3, 4});
-    CHECK(fb.color().at(64, 3, 1) == 2.0f);
-    CHECK(fb.color().at(69, 3, 3) == 4.0f);
-    CHECK(fb.color().at(65, 3, 0) == 0.0f);
-    CHECK(m.covered(69, 3));
-    CHECK_FALSE(m.covered(69, 4));
-}
-
-TEST_CASE("common.pipeline.render_plan.explains", "[common]") {
+TEST_CASE("engine.render_plan.explains", "[engine]") {
     const Scene s = make_benchmark_scene();
     RenderOptions o;
     o.width = 640;
@@ -182,7 +131,7 @@ TEST_CASE("common.pipeline.render_plan.explains", "[common]") {
     CHECK(r.omissions().size() == p.left_out.size());
 }
 
-TEST_CASE("common.pipeline.render_plan.sample_buffers", "[common]") {
+TEST_CASE("engine.render_plan.sample_buffers", "[engine]") {
     // A sample buffer is planned only when a method takes more than one sample
     // per pixel, and then per worker for one tile, never for the whole frame.
     const Scene s = make_benchmark_scene();
@@ -265,7 +214,7 @@ Node node(int mesh, glm::vec3 t = glm::vec3(0), glm::quat q = glm::quat(1, 0, 0,
 
 }  // namespace
 
-TEST_CASE("common.pipeline.render_plan.depth_buffer_rule", "[common]") {
+TEST_CASE("engine.render_plan.depth_buffer_rule", "[engine]") {
     // The plan drops the depth buffer exactly when drawing in submission order
     // cannot differ from the depth test: at most one triangle, or every
     // triangle in one plane and no two overlapping (scene_depth_need).
@@ -312,7 +261,7 @@ TEST_CASE("common.pipeline.render_plan.depth_buffer_rule", "[common]") {
     CHECK(scene_depth_need(twins).needed);
 }
 
-TEST_CASE("common.pipeline.render_plan.no_pass_that_does_not_run", "[common]") {
+TEST_CASE("engine.render_plan.no_pass_that_does_not_run", "[engine]") {
     // The benchmark scene has a light, but no build has a shadow pass yet: the
     // plan must not list one (it once did), and without declared shading the
     // light and the texture are listed as not used.
@@ -332,7 +281,7 @@ TEST_CASE("common.pipeline.render_plan.no_pass_that_does_not_run", "[common]") {
     CHECK(textures == 1);
 }
 
-TEST_CASE("common.pipeline.render_plan.declared_shading", "[common]") {
+TEST_CASE("engine.render_plan.declared_shading", "[engine]") {
     // A program that declares its shading gets exactly its items in the plan
     // (after the colour and depth buffers), and none of the undeclared
     // defaults ("texture(s) not sampled", "light(s) not used").
@@ -378,19 +327,4 @@ TEST_CASE("common.pipeline.render_plan.declared_shading", "[common]") {
     int none = 0;
     for (const auto& [what, why] : q.left_out) none += what == "vertex attributes";
     CHECK(none == 1);
-}
-
-TEST_CASE("common.pipeline.count_bits_equals_popcount", "[common]") {
-    // The inline bit count of mask rows against the standard library's.
-    std::uint64_t x = 0x9e3779b97f4a7c15ull;
-    CHECK(count_bits(0) == 0);
-    CHECK(count_bits(~std::uint64_t{0}) == 64);
-    for (int k = 0; k < 64; ++k) CHECK(count_bits(std::uint64_t{1} << k) == 1);
-    for (int i = 0; i < 10000; ++i) {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        const std::uint64_t m = i % 3 == 0 ? x & (x >> 5) : x;  // sparse and dense rows
-        REQUIRE(count_bits(m) == std::popcount(m));
-    }
 }
