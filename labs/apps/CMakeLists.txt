@@ -316,7 +316,7 @@ endif()
 # view.http: its HTTP answers, Ctrl-C, dropped frames (no browser); view.browser: Debian's
 # headless Chromium driven through chromium-driver (./lab test installs both; the test skips,
 # exit 77, only when they are not installed). The browser test also uses two worker variants
-# (reference builds only): Lab 3, 5 or 6 = its starter code (every body throws NotImplemented), and
+# (reference builds only): Lab 3, 4, 5 or 6 = its starter code (every body throws NotImplemented), and
 # Lab 6 = the reference with a hostile ambient_term (view/test_hostile.hpp: it crashes or hangs
 # on chosen colours). Both link the worker's objects compiled once; the lab's objects given
 # here define every Lab 6 symbol, so liblab06.a (still on the link line through lab07) is not used.
@@ -332,7 +332,7 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_VIEW)
                    --bin "$<TARGET_FILE_DIR:rasterlab_view>" --render $<TARGET_FILE:rasterlab_render> --out "${view_out}/http")
   set_tests_properties(view.cli view.http PROPERTIES LABELS "apps;view" TIMEOUT 240)
   if(RASTERLAB_HAVE_SOLUTIONS AND RASTERLAB_STUDENT_LABS STREQUAL "none")
-    foreach(lab 03_rasterization 05_visibility 06_shading)
+    foreach(lab 03_rasterization 04_antialiasing 05_visibility 06_shading)
       string(SUBSTRING "${lab}" 0 2 num)
       file(GLOB starter RELATIVE "${CMAKE_SOURCE_DIR}/solutions/${lab}" "${CMAKE_SOURCE_DIR}/solutions/${lab}/*.cpp")
       list(TRANSFORM starter PREPEND "${CMAKE_SOURCE_DIR}/labs/${lab}/")

@@ -12,13 +12,16 @@
 //   normals       the shading normal, 0.5 + 0.5 n (world space)         Lab 6 T8-T12 (and culling)
 //   uv            TEXCOORD_0: fract(u) red, fract(v) green              Lab 7 T1 (perspective-correct)
 //   mip           the level of detail (Lab 7 mip_level) as colours     Lab 7 T7-T9
-//   overdraw      fragments covering each pixel (no depth test)         Lab 3 coverage, Lab 5's saving
+//   overdraw      fragments covering each pixel (no depth test; Lab 3's  Lab 3 coverage, Lab 5's saving
+//                 own coverage while Lab 4 is unfinished)
 //   triangles     one colour per triangle                               Lab 3 (setup, clipping, fill rule)
 //   coverage      the MSAA 4x frame, and which triangle covers each of  Lab 4 T1-T3 (pattern, coverage,
 //                 the 4 samples of one picked pixel                      resolve)
-//   shadow-map    a light's shadow map(s), seen from the light          Lab 8 T1-T5
+//   shadow-map    one light's stored shadow map(s): 1 (directional,     Lab 8 T1-T5
+//                 spot) or 6 cube faces (point), each stretched
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -41,6 +44,7 @@
 #include "apps/scene_shader.hpp"
 #include "rasterlab/framebuffer.hpp"
 #include "rasterlab/image.hpp"
+#include "rasterlab/thread_pool.hpp"
 
 namespace rasterlab::view {
 
@@ -60,13 +64,17 @@ inline constexpr DebugView kDebugViews[] = {
      "Lab 7 T1 (perspective_weights): straight lines of uv stay straight in perspective"},
     {"mip", "the level of detail (Lab 7 mip_level) as colours: 0 red, 1 orange, 2 yellow, 3 green, 4 cyan, 5 blue, 6 violet, 7+ magenta to white; magnified (level < 0) paler red",
      "Lab 7 T7-T9 (quad_derivatives, mip_level, trilinear): the level grows with the distance and the slant"},
-    {"overdraw", "how many triangles cover each pixel (no depth test): 1 blue, 2 green, 3 yellow, 4 orange, 5-7 red, 8+ white",
+    {"overdraw", "how many triangles cover each pixel (no depth test): 1 blue, 2 green, 3 yellow, 4 orange, 5-7 red, 8+ white; "
+                 "counted by Lab 3's coverage (cover_tile) while Lab 4 is unfinished",
      "Lab 3's coverage and Lab 5: every layer above 1 is work the early depth test may save"},
     {"triangles", "one colour per triangle (draw, primitive)",
      "Lab 3 T4-T9 (setup, edge functions, the fill rule: no gaps, no overlaps) and clipping"},
     {"coverage", "the MSAA 4x picture; click a pixel: which triangle covers each of its 4 samples",
      "Lab 4 T1-T3 (msaa4_pattern, cover_sample, resolve): an edge pixel averages its samples"},
-    {"shadow-map", "a light's shadow map(s) seen from the light: window depth, near dark (a point light: its 6 cube faces)",
+    {"shadow-map", "one light's shadow map(s) as its depth pass stored them (the first light with a map; --light N: light N): "
+                   "one map for a directional or spot light, a point light's 6 cube faces (+x -x +y over -y +z -z; dark red: "
+                   "a face with no pass); each map's window depth stretched from its nearest texel (black) to its farthest "
+                   "(grey 0.9), white where nothing was drawn",
      "Lab 8 T1-T5 (light_cameras, the depth pass, cube faces, bias)"},
 };
 
@@ -369,7 +377,34 @@ inline ImageF draw_debug_view(std::string_view name, const apps::PreparedFrame& 
         CountShader s;
         s.counts = &counts;
         s.width = w;
-        draw<lab4::NoDepth>(f, s, black, report);
+        std::string lab3_only;  // why Lab 4's sample renderer could not count (Lab 3's coverage did)
+        try {
+            draw<lab4::NoDepth>(f, s, black, report);
+        } catch (const NotImplemented& e) {
+            if (std::string_view(e.what()).find("lab 4:") == std::string_view::npos) throw;
+            // Lab 4 unfinished: as the triangles view, Lab 3's own path. Its front end (clip,
+            // setup, bins) and cover_tile, one pixel centre per pixel, every triangle counted
+            // in every tile it covers (no depth test): the same count as Lab 4's at one sample.
+            lab3_only = apps::detail::unfinished(e);
+            std::fill(counts.begin(), counts.end(), 0);
+            ThreadPool pool(f.rq.options.threads);
+            lab3::FrontEnd fe;
+            lab3::FrontEndOptions fo;
+            fo.cull = f.plan.cull;
+            fe.run(pool, f.view.draws, w, h, fo, report);
+            for_each_tile(pool, fe.grid(), fe.bins(), [&](const PixelRect& tile, std::span<const std::uint32_t> bin, int) {
+                CoverageMask m;  // a pixel belongs to one tile, drawn by one worker: no race
+                for (const std::uint32_t i : bin) {
+                    if (lab3::cover_tile(fe.setup(i), tile, m) == 0) continue;
+                    for (int j = 0; j < tile.height(); ++j)
+                        for (std::uint64_t row = m.rows[static_cast<std::size_t>(j)]; row; row &= row - 1) {
+                            const int x = tile.x0 + std::countr_zero(row), y = tile.y0 + j;
+                            if (x < w && y < h)
+                                ++counts[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) + static_cast<std::size_t>(x)];
+                        }
+                }
+            });
+        }
         ImageF img(w, h, 4);
         long long total = 0, covered = 0;
         int most = 0;
@@ -382,8 +417,12 @@ inline ImageF draw_debug_view(std::string_view name, const apps::PreparedFrame& 
                 img.at(x, y, 3) = 1.0f;
             }
         info.legend = fmt::format("fragments per covered pixel: {:.2f} on average, {} at most (1 blue, 2 green, 3 yellow, "
-                                  "4 orange, 5-7 red, 8+ white)",
-                                  covered ? static_cast<double>(total) / static_cast<double>(covered) : 0.0, most);
+                                  "4 orange, 5-7 red, 8+ white){}",
+                                  covered ? static_cast<double>(total) / static_cast<double>(covered) : 0.0, most,
+                                  lab3_only.empty() ? std::string()
+                                                    : fmt::format("; counted by Lab 3's coverage (cover_tile), without Lab "
+                                                                  "4's sample renderer: {}",
+                                                                  lab3_only));
         info.json = fmt::format(",\"fragments\":{},\"covered_pixels\":{},\"most\":{}", total, covered, most);
         return img;
     }
@@ -435,7 +474,14 @@ inline ImageF draw_debug_view(std::string_view name, const apps::PreparedFrame& 
                 li = static_cast<int>(i);
                 break;
             }
-        if (li < 0) return {};  // the caller says why (the plan's shadow-pass line)
+        if (li < 0) {  // the caller says why: the plan's shadow-pass line, or this
+            std::string with;
+            for (std::size_t i = 0; i < sh.set.per_light.size(); ++i)
+                if (sh.set.per_light[i]) with += (with.empty() ? "" : ", ") + std::to_string(i);
+            if (light >= 0 && !with.empty())
+                info.legend = fmt::format("light {} has no shadow map (the lights with one: {})", light, with);
+            return {};
+        }
         const lab8::LightShadow& ls = *sh.set.per_light[static_cast<std::size_t>(li)];
         const int n = static_cast<int>(ls.maps.size());
         const int cols = n >= 6 ? 3 : n, rows = n >= 6 ? 2 : 1;

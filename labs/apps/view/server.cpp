@@ -23,7 +23,7 @@
 // reason.
 //
 // HTTP: GET / (the page), GET /info (the scene, the starting camera and
-// options), GET /frame?OPTIONS (JSON: the plan, the counters, messages, and
+// options, the menus' choices: view/choices.hpp), GET /frame?OPTIONS (JSON: the plan, the counters, messages, and
 // png_url), GET /frames/N.png (that frame's PNG; the last 16 are kept), POST
 // /screenshot?OPTIONS (writes DIR/NAME.png, default out/view), GET
 // /outputs/NAME (a file this server wrote). Anything else: 404
@@ -69,6 +69,7 @@
 #include <fmt/format.h>
 #include <httplib.h>
 
+#include "apps/view/choices.hpp"
 #include "apps/view/protocol.hpp"
 #include "rasterlab/error.hpp"
 #include "rasterlab/image_io.hpp"
@@ -101,16 +102,26 @@ struct ViewArgs {
     std::vector<std::pair<std::string, std::string>> options;  // rasterlab_render's, checked by the worker
 };
 
-constexpr const char* kUsage =
-    "usage: rasterlab_view SCENE.gltf|SCENE.glb|--scene benchmark [--host H --port P --out DIR\n"
-    "                      --frame-timeout S] [rasterlab_render's options: --width W --height H\n"
-    "                      --threads N --aa METHOD --shading MODE --filter NAME --shadows MODE\n"
-    "                      --shadow-res N --cull back|none --tone-map clamp|reinhard\n"
-    "                      --background R,G,B --env FILE|DIR --camera N --eye X,Y,Z --target X,Y,Z\n"
-    "                      --up X,Y,Z --fov DEG --near N --far F --debug VIEW]\n"
-    "       rasterlab_view SCENE --record OUT.gif|OUT.mp4|DIR [--frames N --fps N --orbit DEG] [options]\n"
-    "  serves the scene, drawn by the labs of this build, at http://127.0.0.1:8420/ (--port 0: any\n"
-    "  free port); default size 960x540. Ctrl-C stops it.\n";
+// The usage text (the menus' choices from view/choices.hpp, as the page's).
+std::string usage() {
+    return fmt::format(
+        "usage: rasterlab_view SCENE.gltf|SCENE.glb|--scene benchmark [--host H --port P --out DIR\n"
+        "                      --frame-timeout S] [rasterlab_render's options: --width W --height H\n"
+        "                      --threads N --aa METHOD --shading MODE --filter NAME\n"
+        "                      --shadows {} --shadow-res N\n"
+        "                      --cull back|none --tone-map clamp|reinhard\n"
+        "                      --background R,G,B --env FILE|DIR --camera N --eye X,Y,Z --target X,Y,Z\n"
+        "                      --up X,Y,Z --fov DEG --near N --far F] [--debug VIEW --light N --pixel X,Y]\n"
+        "       rasterlab_view SCENE --record OUT.gif|OUT.mp4|DIR [--frames N --fps N --orbit DEG] [options]\n"
+        "  serves the scene, drawn by the labs of this build, at http://127.0.0.1:8420/ (--port 0: any\n"
+        "  free port); default size 960x540. Ctrl-C stops it. The page starts from these options.\n"
+        "  The camera: --eye and --target (with --up, --fov, --near, --far) as rasterlab_render's; without\n"
+        "  them, the file's camera (--camera N, else its first) or a framing of the scene's bounds, and\n"
+        "  --fov DEG and --near N --far F then change only that camera's field of view and depth range.\n"
+        "  --debug VIEW: the debug view to start with; --light N: the shadow-map view's light;\n"
+        "  --pixel X,Y: the coverage view's pixel (from the bottom-left).\n",
+        shadow_modes_bar());
+}
 
 // The page's parameters: rasterlab_render's options of a frame, the view's own,
 // and seq (the page's frame number, echoed back).
@@ -470,6 +481,8 @@ int record(const ViewArgs& va, Worker& worker, const std::string& camera_json) {
         std::fprintf(stderr, "rasterlab_view: --record: the renderer sent no starting camera\n");
         return 1;
     }
+    double fixed_near = 0.0, fixed_far = 0.0;  // the command line's depth range, kept for every frame
+    const bool fixed_range = parse_num(camera_json, "near", fixed_near) && parse_num(camera_json, "far", fixed_far);
     const double dx = eye[0] - target[0], dy = eye[1] - target[1], dz = eye[2] - target[2];
     const double dist = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double pitch = std::clamp(std::asin(std::clamp(dy / dist, -1.0, 1.0)), -1.55, 1.55), yaw = std::atan2(dx, dz);
@@ -513,7 +526,9 @@ int record(const ViewArgs& va, Worker& worker, const std::string& camera_json) {
                              target[2] + dist * std::cos(pitch) * std::cos(a)};
         const double d = std::sqrt((e[0] - centre[0]) * (e[0] - centre[0]) + (e[1] - centre[1]) * (e[1] - centre[1]) +
                                    (e[2] - centre[2]) * (e[2] - centre[2]));
-        const double r = std::max(radius, 1e-6), znear = std::max(d - 1.5 * r, 1e-3 * std::max(d, r)), zfar = d + 1.5 * r;
+        const double r = std::max(radius, 1e-6);
+        const double znear = fixed_range ? fixed_near : std::max(d - 1.5 * r, 1e-3 * std::max(d, r));
+        const double zfar = fixed_range ? fixed_far : d + 1.5 * r;
         std::vector<std::string> args = base;
         for (const std::string& s :
              {std::string("--eye"), fmt::format("{:.9g},{:.9g},{:.9g}", e[0], e[1], e[2]), std::string("--target"),
@@ -692,8 +707,9 @@ struct ViewServer {
     std::string info() const {
         std::string opts;
         for (const auto& [k, v] : va.options) opts += fmt::format("{}{}:{}", opts.empty() ? "" : ",", json_string(k), json_string(v));
-        return fmt::format("{{\"ready\":{},\"camera\":{},\"options\":{{{}}},\"render\":{},\"frame_timeout\":{},\"out\":{}}}",
-                           worker.ready(), camera_json, opts, json_string(render_command(va, {}, "out.png")),
+        return fmt::format("{{\"ready\":{},\"camera\":{},\"options\":{{{}}},\"choices\":{{\"shadows\":{}}},\"render\":{},"
+                           "\"frame_timeout\":{},\"out\":{}}}",
+                           worker.ready(), camera_json, opts, shadow_modes_json(), json_string(render_command(va, {}, "out.png")),
                            va.frame_timeout, json_string(va.out.string()));
     }
 
@@ -771,7 +787,7 @@ int main(int argc, char** argv) {
         va = parse_args(argc, argv);
     } catch (const OptionError& e) {
         if (e.message.empty()) {
-            std::fputs(kUsage, stdout);
+            std::fputs(usage().c_str(), stdout);
             return 0;
         }
         std::fprintf(stderr, "rasterlab_view: %s (--help for usage)\n", e.message.c_str());

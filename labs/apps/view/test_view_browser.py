@@ -12,6 +12,9 @@ path (rasterlab_render, run on the command the page reports):
      says: the plan drops the shadow pass, the counter 'shadow passes' goes to 0,
      no pixel gets darker and some get lighter, and the picture equals
      `./lab render ... --shadows none`; the screenshot button writes that PNG;
+  2b. the --shadows menu is rasterlab_render's list; the command line's --fov
+     (without --eye/--target), --near, --far, --pixel, --light and --debug are the
+     page's first frame, and --near/--far/--fov stay after a drag;
   3. an unimplemented lab shows its message: a worker built with Lab 6's starter
      code (every body throws NotImplemented) makes the page say
      "Lab 6: `...` not implemented yet: flat colour";
@@ -87,6 +90,13 @@ def main() -> int:
         first = settle(wd, 0, "the first frame")
         check(first["reply"].get("status") == "ok" and first["shown"] is not None, "the page shows the first frame")
         cam0 = first["shown"]["camera"]
+        # The --shadows menu offers exactly what rasterlab_render takes (its --help's list).
+        import re
+        import subprocess
+        m = re.search(r"--shadows ([a-z0-9|-]+)", subprocess.run([a.render, "--help"], capture_output=True, text=True).stdout)
+        modes = sorted(m.group(1).split("|")) if m else []
+        menu = wd.js("return [...document.querySelectorAll('#opt-shadows option')].map((o) => o.value)")
+        check(len(modes) >= 5 and sorted(menu) == modes, f"the --shadows menu is rasterlab_render's list: {menu} vs {modes}")
         img = wd.find("#frame")
         n = first["frames"] + first["errors"]
         wd.drag(img, [(12, 4)] * 5)
@@ -138,6 +148,37 @@ def main() -> int:
         with open(os.path.join(a.out, "page.png"), "wb") as f:
             f.write(wd.screenshot())
         check(os.path.getsize(os.path.join(a.out, "page.png")) > 10000, "a screenshot of the page (page.png)")
+
+        # ---------------------------------------------------------- 2b. the command line's options
+        # --fov (without --eye/--target: the default camera's), --near, --far, --pixel and --light
+        # given to ./lab view are the page's first frame, and stay as the camera moves.
+        from urllib.parse import parse_qs
+        v2 = vt.View(view_exe, ["--scene", "benchmark", *small, "--fov", "30", "--near", "0.5", "--far", "50",
+                                "--pixel", "40,30", "--light", "0", "--debug", "coverage"], os.path.join(a.out, "view_options.log"))
+        views.append(v2)
+        wd.go(v2.url + "/")
+        f2 = settle(wd, 0, "the first frame with the command line's options")
+        q = parse_qs(f2["shown"]["query"]) if f2["shown"] else {}
+        got = {k: q.get(k, [None])[0] for k in ("fov", "near", "far", "pixel", "debug")}
+        check(got == {"fov": "30", "near": "0.5", "far": "50", "pixel": "40,30", "debug": "coverage"}
+              and f2["reply"].get("view", {}).get("pixel") == [40, 30],
+              f"the first frame has the command line's --fov, --near, --far, --pixel, --debug: {got}")
+        check("--fov 30 --near 0.5 --far 50" in f2["shown"]["command"], f"and its command: {f2['shown']['command']}")
+        n = f2["frames"] + f2["errors"]
+        wd.drag(wd.find("#frame"), [(10, 3)] * 3)
+        f2b = settle(wd, n, "a frame after a drag with the command line's range")
+        q = parse_qs(f2b["shown"]["query"])
+        check(q.get("near") == ["0.5"] and q.get("far") == ["50"] and q.get("fov") == ["30"]
+              and f2b["shown"]["camera"] != f2["shown"]["camera"],
+              f"after a drag the page keeps --near 0.5 --far 50 --fov 30 ({f2b['shown']['camera']})")
+        n = f2b["frames"] + f2b["errors"]
+        wd.click(wd.find("#opt-debug"))
+        wd.click(wd.find("#opt-debug option[value='shadow-map']"))
+        f2c = settle(wd, n, "the shadow-map view with the command line's --light")
+        q = parse_qs(f2c["shown"]["query"])
+        check(q.get("light") == ["0"] and f2c["reply"].get("view", {}).get("light") == 0,
+              f"the shadow-map view gets the command line's --light 0: {f2c['shown']['query']}")
+        v2.stop()
 
         # ---------------------------------------------------------- 3. an unfinished lab
         starter = os.path.join(a.bin, "rasterlab_view_worker_lab06_starter")

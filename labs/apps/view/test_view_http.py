@@ -4,7 +4,9 @@
   test_view_http.py [--cli] --bin DIR --render RASTERLAB_RENDER --out DIR
 
 --cli: the command line: bad options and files are one line and exit 2 / 1
-(checked by rasterlab_render's own parser, in the worker); --record writes a
+(checked by rasterlab_render's own parser, in the worker); --help lists
+rasterlab_render's --shadows choices; --fov and --near/--far without --eye/--target
+apply to the default camera; --record writes a
 directory of PNGs (each frame equal to `./lab render` of the camera it lists in
 cameras.txt) and an animated GIF; .mp4 needs ffmpeg and says so.
 
@@ -13,9 +15,11 @@ reports; a malformed request is a 4xx with a one-line reason; no file outside
 the page and the view's own outputs is served; a frame request still waiting
 when a newer one arrives is dropped (409), never queued; every debug view
 answers with what it should (the MSAA pattern of Lab 4, the ground's normal,
-window depth 1 for the background ...); a lab's starter code (Labs 3, 5, 6:
-every body throws NotImplemented) is a message naming the function, with the
-lower labs' picture; Ctrl-C stops the server and its worker, also in the middle
+window depth 1 for the background, the shadow map as its title says ...); /info
+sends the --shadows choices rasterlab_render takes and the command line's camera
+range, --light and --pixel; a lab's starter code (Labs 3, 4, 5, 6: every body throws
+NotImplemented) is a message naming the function, with the lower labs' picture
+(Lab 4's: the overdraw view counted by Lab 3's coverage, the same as Lab 4's); Ctrl-C stops the server and its worker, also in the middle
 of a frame.
 """
 from __future__ import annotations
@@ -24,6 +28,7 @@ import argparse
 import base64
 import json
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -69,6 +74,17 @@ def one_line(text: str) -> bool:
     return len(text.strip().splitlines()) == 1
 
 
+def help_choices(help_text: str, option: str) -> list[str]:
+    """The choices a --help lists for `option`, as "--shadows a|b|c" (rasterlab_render's
+    usage line and the view's)."""
+    m = re.search(re.escape(option) + r" ([a-z0-9-]+(?:\|[a-z0-9-]+)+)", help_text)
+    return m.group(1).split("|") if m else []
+
+
+def render_shadow_modes(render: str) -> list[str]:
+    return help_choices(run([render, "--help"]).stdout, "--shadows")
+
+
 def cli(a) -> None:
     view = os.path.join(a.bin, "rasterlab_view")
     for args, code, expect in [
@@ -83,6 +99,34 @@ def cli(a) -> None:
         r = run([view, *args])
         check(r.returncode == code and expect in r.stderr and one_line(r.stderr),
               f"rasterlab_view {' '.join(args)}: exit {r.returncode} (want {code}), {r.stderr.strip()!r}")
+    # The shadow modes the view's --help lists are rasterlab_render's (one list, view/choices.hpp).
+    modes = render_shadow_modes(a.render)
+    vmodes = help_choices(run([view, "--help"]).stdout, "--shadows")
+    check(len(modes) >= 5 and "pcf1" in modes and sorted(vmodes) == sorted(modes),
+          f"rasterlab_view --help lists rasterlab_render's --shadows choices: {vmodes} vs {modes}")
+    # --fov (and --near/--far) without --eye/--target: the default camera with that fov and depth
+    # range (rasterlab_render takes them only with an explicit camera; the view applies them to
+    # the camera it starts from). Bad values: rasterlab_render's reasons.
+    for args, code, expect in [
+        (["--scene", "benchmark", "--fov", "180"], 2, "--fov: '180' is not a vertical field of view"),
+        (["--scene", "benchmark", "--near", "0.5"], 2, "--near: needs --far too"),
+        (["--scene", "benchmark", "--fov", "30", "--fov", "40"], 2, "--fov: given twice"),
+        (["--scene", "benchmark", "--up", "0,0,1"], 2, "--up: only with --eye and --target"),
+    ]:
+        r = run([view, *args])
+        check(r.returncode == code and expect in r.stderr and one_line(r.stderr),
+              f"rasterlab_view {' '.join(args)}: exit {r.returncode} (want {code}), {r.stderr.strip()!r}")
+    rec = os.path.join(a.out, "fov_alone")
+    r = run([view, "--scene", "benchmark", "--width", "96", "--height", "54", "--shadow-res", "256", "--fov", "30",
+             "--near", "0.5", "--far", "50", "--record", rec, "--frames", "2"], 300)
+    cams = open(os.path.join(rec, "cameras.txt")).read().splitlines() if os.path.exists(os.path.join(rec, "cameras.txt")) else []
+    check(r.returncode == 0 and len(cams) == 2 and all("--fov 30 " in c and "--near 0.5 --far 50 " in c for c in cams),
+          f"--fov 30 --near 0.5 --far 50 without --eye/--target: the default camera with that fov and range "
+          f"(exit {r.returncode}, {r.stderr.strip()[-160:]!r}, {cams[:1]})")
+    if r.returncode == 0 and cams:
+        pic = vt.pngio.read_png(os.path.join(rec, "frame_000.png"))
+        ref = vt.render_like(a.render, cams[0], os.path.join(a.out, "fov_alone_render.png"))
+        check(ref.pixels == pic.pixels, "and its frame equals ./lab render of the camera it lists")
     # --record DIR: frames of an orbit; each listed camera reproduces its frame.
     rec = os.path.join(a.out, "orbit")
     r = run([view, "--scene", "benchmark", "--width", "96", "--height", "54", "--shadow-res", "256", "--record", rec,
@@ -137,6 +181,13 @@ def http(a) -> None:
         status, info = vt.get_json(v.url + "/info")
         check(status == 200 and info["ready"]["triangles"] == 73728 and len(info["camera"]["eye"]) == 3,
               "GET /info: the scene and the starting camera")
+        # The menus' choices (view/choices.hpp): --shadows as rasterlab_render's --help lists, each drawn.
+        modes = render_shadow_modes(a.render)
+        check(sorted(info.get("choices", {}).get("shadows", [])) == sorted(modes) and "pcf1" in modes,
+              f"GET /info: the --shadows choices are rasterlab_render's {modes}: {info.get('choices')}")
+        for m in modes:
+            status, j, _ = frame(v, f"{SMALL}&{CAM}&shadows={m}")
+            check(status == 200, f"GET /frame?shadows={m}: {status} {j.get('error', '')!r}")
         status, j, _ = frame(v, f"{SMALL}&{CAM}&seq=7")
         ok = status == 200 and j["seq"] == "7"
         check(ok, f"GET /frame draws a frame ({status})")
@@ -244,16 +295,32 @@ def http(a) -> None:
               "coverage: the picked pixel, every sample covered (inside the sphere)")
         status, j, pic = view_of("overdraw")
         check(j["view"]["fragments"] > j["view"]["covered_pixels"] > 0, "overdraw: more fragments than covered pixels")
+        overdraw_ref = (j["view"]["fragments"], j["view"]["covered_pixels"], j["view"]["most"], pic.pixels)
         status, j, pic = view_of("shadow-map")
         faces = j["view"].get("faces", [])
         check(len(faces) == 6 and sum(f["pass"] for f in faces) == 5,
               "shadow map: the point light's 6 cube faces, 5 drawn (one sees no visible receiver)")
+        # What its text says is what it draws: the first light with a map (the benchmark's point
+        # light 0); a point light's 6 cube faces, a face with no pass dark red; each map's depth
+        # stretched from black (its nearest texel) to grey 0.9 (its farthest); white: nothing drawn.
+        title = j["view"]["title"]
+        rgb = {tuple(pic.pixels[i:i + 3]) for i in range(0, len(pic.pixels), pic.channels)}
+        greys = sorted(c[0] for c in rgb if c[0] == c[1] == c[2] and c[0] < 255)
+        check(j["view"]["light"] == 0 and "the first light with a map" in title and "6 cube faces" in title
+              and "directional or spot" in title and "dark red: a face with no pass" in title
+              and (89, 13, 13) in rgb and "grey 0.9" in title and (255, 255, 255) in rgb
+              and greys and greys[0] == 0 and 220 <= greys[-1] <= 230,
+              f"shadow map: the title says what the view draws ({title!r}; greys {greys[:1]}..{greys[-1:]})")
+        status, j, pic = view_of("shadow-map", "&light=5")
+        check(status == 200 and "light 5 has no shadow map (the lights with one: 0)" in j["view"]["note"],
+              f"shadow map --light 5: says that light has none: {j.get('view', {}).get('note')!r}")
         status, j, pic = view_of("mip")
         c = pic.channels
         check(len(set(bytes(pic.pixels[i:i + 3]) for i in range(0, len(pic.pixels), c * 97))) > 3, "mip: several levels show")
 
         # Unfinished labs (their starter code): a message naming the function, the lower labs' picture.
-        for lab, expect in (("03", "nothing can be drawn"), ("05", "no depth test"), ("06", "flat colour")):
+        for lab, expect in (("03", "nothing can be drawn"), ("04", "flat colour, one sample per pixel"),
+                            ("05", "no depth test"), ("06", "flat colour")):
             vs = vt.View(view, ["--scene", "benchmark", "--width", "160", "--height", "90", "--shadow-res", "256",
                                 "--worker", os.path.join(a.bin, f"rasterlab_view_worker_lab{lab}_starter")],
                          os.path.join(a.out, f"view_lab{lab}.log"))
@@ -270,12 +337,36 @@ def http(a) -> None:
                     status, j, _ = frame(vs, f"{SMALL}&{CAM}&debug=coverage&pixel=80,45")
                     check(status == 200 and len(j.get("view", {}).get("samples", [])) == 4 and not j["view"]["note"],
                           f"Lab 5 unfinished: the coverage view without a depth test ({status}, {j.get('view', {}).get('note')!r})")
+                if lab == "04":  # the overdraw view without Lab 4's sample renderer: Lab 3's coverage
+                    status, j, _ = frame(vs, f"{SMALL}&{CAM}&debug=overdraw")
+                    w = j.get("view", {})
+                    pic = png_of(vs, j) if status == 200 else None
+                    check(status == 200 and not w.get("note") and "counted by Lab 3's coverage" in w.get("legend", "")
+                          and "lab 4: " in w["legend"] and pic is not None
+                          and (w.get("fragments"), w.get("covered_pixels"), w.get("most"), pic.pixels) == overdraw_ref,
+                          f"Lab 4 unfinished: the overdraw view counts with Lab 3's coverage, the same counts and "
+                          f"picture as Lab 4's ({status}, {w.get('note')!r}, {w.get('legend')!r})")
                 if lab == "03" and status == 200:
                     pic = png_of(vs, j)
                     check(len(set(bytes(pic.pixels[i:i + 3]) for i in range(0, len(pic.pixels), pic.channels))) == 1,
                           "Lab 3 unfinished: the background only")
             finally:
                 vs.stop()
+
+        # The command line's starting options reach the page through /info: --fov, --near and --far
+        # without --eye/--target (the default camera's), --light and --pixel.
+        vo = vt.View(view, ["--scene", "benchmark", "--width", "160", "--height", "90", "--fov", "30", "--near", "0.5",
+                            "--far", "50", "--light", "0", "--pixel", "10,20", "--debug", "coverage"],
+                     os.path.join(a.out, "view_options.log"))
+        try:
+            status, oi = vt.get_json(vo.url + "/info")
+            c, o = oi.get("camera", {}), oi.get("options", {})
+            check(status == 200 and c.get("fov") == 30 and c.get("near") == 0.5 and c.get("far") == 50
+                  and "--fov 30" in c.get("source", "") and o.get("light") == "0" and o.get("pixel") == "10,20",
+                  f"GET /info: the starting camera has the command line's fov and range, the options its --light, --pixel "
+                  f"({c}, {o})")
+        finally:
+            vo.stop()
 
         # Ctrl-C in the middle of a slow frame: the server and its worker stop.
         worker_pid = vt.get_json(v.url + "/info")[1]["ready"]["pid"]

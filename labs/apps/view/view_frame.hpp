@@ -305,7 +305,8 @@ inline FrameOutput draw_frame(const Scene& scene, const SceneFacts& facts, const
                 try {
                     image = draw_debug_view(fa.debug, f, fa.pixel, fa.light, report, info);
                     if (image.width() == 0) debug_note = fmt::format("no {} to show: {}", fa.debug,
-                                                                     left_out_reason(plan, "shadow pass").empty()
+                                                                     !info.legend.empty() ? info.legend
+                                                                     : left_out_reason(plan, "shadow pass").empty()
                                                                          ? std::string("nothing is lit")
                                                                          : left_out_reason(plan, "shadow pass"));
                 } catch (const NotImplemented& e) {

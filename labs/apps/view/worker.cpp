@@ -8,7 +8,8 @@
 //   init ARGS   check the view's command-line options and return the camera the
 //               page starts from (the options' --eye/--target, else the file's
 //               camera --camera N or its first placed one, else a framing of the
-//               scene's bounds as ./lab render's default)
+//               scene's bounds as ./lab render's default; without --eye/--target,
+//               --fov and --near/--far change only that camera's fov and depth range)
 //   frame ARGS  draw one frame (the page's options); a quick PNG (not deflated)
 //   screenshot ARGS  the picture of ARGS as the PNG bytes ./lab render writes
 // It dies with the server (PR_SET_PDEATHSIG) and ignores Ctrl-C (the server
@@ -17,6 +18,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -51,8 +53,41 @@ void walk_cameras(const Scene& s, int node, const glm::mat4& parent, std::vector
 
 std::string vec_json(const glm::vec3& v) { return fmt::format("[{:.9g},{:.9g},{:.9g}]", v.x, v.y, v.z); }
 
+// The default camera's own --fov and --near/--far (the command line's, without --eye and
+// --target: rasterlab_render takes them only with an explicit camera, so the view takes
+// them out, applies them to the camera it starts from, and the page sends them with it).
+struct CameraOverrides {
+    std::string fov, znear, zfar;  // "" = not given
+};
+
+// Takes --fov, --near and --far out of `args` when there is no --eye/--target; checks
+// them by rasterlab_render's own rules (OptionError with its one-line reasons).
+CameraOverrides take_camera_overrides(std::vector<std::string>& args) {
+    CameraOverrides o;
+    bool look_at = false;
+    for (std::size_t i = 0; i < args.size(); i += 2) look_at = look_at || args[i] == "--eye" || args[i] == "--target";
+    if (look_at) return o;
+    std::vector<std::string> rest, check{"--eye", "0,0,1", "--target", "0,0,0"};
+    for (std::size_t i = 0; i < args.size(); i += 2) {
+        const bool ours = args[i] == "--fov" || args[i] == "--near" || args[i] == "--far";
+        if (ours && i + 1 < args.size()) {
+            std::string& slot = args[i] == "--fov" ? o.fov : args[i] == "--near" ? o.znear : o.zfar;
+            if (!slot.empty()) throw OptionError{fmt::format("{}: given twice", args[i])};
+            slot = args[i + 1];
+            check.push_back(args[i]);
+            check.push_back(args[i + 1]);
+            continue;
+        }
+        rest.push_back(args[i]);
+        if (i + 1 < args.size()) rest.push_back(args[i + 1]);
+    }
+    apps::parse_render_args(check, apps::ArgsMode::view);  // the values, by rasterlab_render's rules
+    args = std::move(rest);
+    return o;
+}
+
 // The camera the page starts from, as JSON; InputError("--camera", …) for a bad --camera.
-std::string initial_camera(const Scene& scene, const SceneFacts& facts, const FrameArgs& fa) {
+std::string initial_camera(const Scene& scene, const SceneFacts& facts, const FrameArgs& fa, const CameraOverrides& over) {
     glm::vec3 eye, target, up(0.0f, 1.0f, 0.0f);
     float fov_deg = 45.0f;
     std::string source;
@@ -99,8 +134,20 @@ std::string initial_camera(const Scene& scene, const SceneFacts& facts, const Fr
             source = "a framing of the scene's bounds (the file has no camera)";
         }
     }
-    return fmt::format("{{\"eye\":{},\"target\":{},\"up\":{},\"fov\":{:.9g},\"source\":{}}}", vec_json(eye),
-                       vec_json(target), vec_json(up), fov_deg, json_string(source));
+    std::string fov_json = fmt::format("{:.9g}", fov_deg), range;
+    if (!over.fov.empty()) {
+        fov_json = fmt::format("{:.9g}", std::strtod(over.fov.c_str(), nullptr));  // checked: a number in (0, 180)
+        source += ", with the command line's --fov " + over.fov;
+    }
+    if (!over.znear.empty()) {
+        range = fmt::format(",\"near\":{:.9g},\"far\":{:.9g}", std::strtod(over.znear.c_str(), nullptr),
+                            std::strtod(over.zfar.c_str(), nullptr));
+        source += fmt::format(", --near {} --far {}", over.znear, over.zfar);
+    } else if (fa.render.look_at && fa.render.look_at->znear > 0.0f) {
+        range = fmt::format(",\"near\":{:.9g},\"far\":{:.9g}", fa.render.look_at->znear, fa.render.look_at->zfar);
+    }
+    return fmt::format("{{\"eye\":{},\"target\":{},\"up\":{},\"fov\":{}{},\"source\":{}}}", vec_json(eye),
+                       vec_json(target), vec_json(up), fov_json, range, json_string(source));
 }
 
 bool reply(const std::string& status, const std::string& json, const std::vector<unsigned char>& png = {}) {
@@ -156,8 +203,10 @@ int main(int argc, char** argv) {
         if (kind == "quit") return 0;
         if (kind == "init") {
             try {
-                const FrameArgs fa = parse_frame_args(rargs);
-                if (!reply("ok", initial_camera(scene, facts, fa))) return 1;
+                std::vector<std::string> init = rargs;
+                const CameraOverrides over = take_camera_overrides(init);
+                const FrameArgs fa = parse_frame_args(init);
+                if (!reply("ok", initial_camera(scene, facts, fa, over))) return 1;
             } catch (const OptionError& e) {
                 if (!reply("option", error_json(e.message.empty() ? "--help: see rasterlab_view --help" : e.message))) return 1;
             } catch (const InputError& e) {
