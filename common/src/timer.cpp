@@ -1,6 +1,14 @@
 #include "rasterlab/timer.hpp"
 
+#include <ctime>
+
 namespace rasterlab {
+
+double process_cpu_ms() {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
+}
 
 TimingStats summarize_ms(std::vector<double> samples) {
     TimingStats s;

@@ -6,7 +6,6 @@
 // Used by the figures (labs/04_antialiasing/figures_aa.cpp), the demo and the
 // diagnostic test that prints the handout's table.
 #include <span>
-#include <time.h>
 #include <string>
 #include <vector>
 
@@ -28,13 +27,6 @@ struct StudyRow {
     long long shader_invocations = 0;  // per picture (TAA: all its frames)
     bool front = false;                // on the scene's best-trade-off front
 };
-
-// CPU time of the whole process (all threads), ms.
-inline double process_cpu_ms() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
 
 // The reference of a scene (the triangles of Lab 3's FrontEnd, one thread).
 inline Reference scene_reference(const AaScene& s) {

@@ -23,7 +23,6 @@
 //     same for every row and is left out.
 #include <cmath>
 #include <string>
-#include <time.h>
 #include <vector>
 
 #include <fmt/format.h>
@@ -368,14 +367,8 @@ inline StudyScene square_scene(int width = 160, int height = 120, glm::vec3 dir 
 }
 
 // ----------------------------------------------------------------------------
-// Timing
+// Timing (CPU time: rasterlab::process_cpu_ms)
 // ----------------------------------------------------------------------------
-
-inline double process_cpu_ms() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
 
 struct StudyRow {
     std::string scene;

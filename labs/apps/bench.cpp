@@ -73,7 +73,6 @@
 #include <string_view>
 #include <vector>
 
-#include <time.h>
 
 #include <fmt/format.h>
 
@@ -156,14 +155,6 @@ Args parse(int argc, char** argv) {
 constexpr const char* kUsage =
     "usage: rasterlab_bench [--variant a|b|c|d|e|flat] [--threads N] [--frames N] [--warmup N]\n"
     "                       [--png FILE] [--compare LLVMPIPE.png]\n";
-
-// CPU time of the whole process (all threads), ms: less disturbed than wall
-// time by other processes on a busy machine.
-double process_cpu_ms() {
-    timespec ts{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) * 1e3 + static_cast<double>(ts.tv_nsec) * 1e-6;
-}
 
 std::string stats_text(const TimingStats& s) {
     return fmt::format("{:.2f} [{:.2f}-{:.2f}]", s.median_ms, s.min_ms, s.max_ms);

@@ -25,6 +25,10 @@ struct TimingStats {
     int runs = 0;
 };
 
+// CPU time of the whole process so far (all its threads), in ms: less disturbed
+// than wall time by other processes on a busy machine.
+double process_cpu_ms();
+
 // Summary of a set of run times (ms); empty input gives all zeros.
 TimingStats summarize_ms(std::vector<double> samples);
 

@@ -18,7 +18,6 @@
 //   "Lab 6: `blinn_phong` not implemented yet: flat colour (the base colour, unlit)".
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <regex>
 #include <set>
 #include <span>
@@ -40,6 +39,7 @@
 #include "rasterlab/report.hpp"
 #include "rasterlab/scene.hpp"
 #include "rasterlab/engine/counters.hpp"
+#include "rasterlab/timer.hpp"
 
 namespace rasterlab::view {
 
@@ -203,13 +203,6 @@ struct FrameOutput {
     std::vector<unsigned char> png;
 };
 
-// The worker's CPU time so far (all its threads), in ms: a frame's cost whatever else runs.
-inline double cpu_ms() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
-}
-
 inline std::string error_json(const std::string& message) {
     return "{\"error\":" + json_string(message) + "}";
 }
@@ -227,7 +220,7 @@ inline FrameOutput draw_frame(const Scene& scene, const SceneFacts& facts, const
                               std::span<const std::string> args, FrameCache* cache = nullptr, bool screenshot = false) {
     using Ms = std::chrono::duration<double, std::milli>;
     const auto t0 = Clock::now();
-    const double cpu0 = cpu_ms();
+    const double cpu0 = process_cpu_ms();  // the worker's CPU time (all threads): a frame's cost whatever else runs
     FrameOutput out;
     FrameArgs fa;
     try {
@@ -409,7 +402,7 @@ inline FrameOutput draw_frame(const Scene& scene, const SceneFacts& facts, const
                      counted(counters::fragments), counted(counters::shader_invocations), counted(counters::shadow_passes),
                      counted(counters::shadow_maps_reused), counted(counters::triangles_in));
     j += fmt::format(",\"render_ms\":{:.3f},\"encode_ms\":{:.3f},\"cpu_ms\":{:.3f},\"png_bytes\":{}", Ms(t1 - t0).count(),
-                     Ms(t2 - t1).count(), cpu_ms() - cpu0, out.png.size());
+                     Ms(t2 - t1).count(), process_cpu_ms() - cpu0, out.png.size());
     j += "}";
     out.json = std::move(j);
     return out;
