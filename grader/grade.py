@@ -32,6 +32,7 @@ from concurrent.futures import ThreadPoolExecutor
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import build as B  # noqa: E402
+from files import atomic_write  # noqa: E402
 import hints as H  # noqa: E402
 import runner as R  # noqa: E402
 import session as S  # noqa: E402
@@ -45,16 +46,6 @@ LAB_COLUMNS = max(e.number for e in B.registry.load(B.registry.Path(REPO) / "lab
 def log(msg: str) -> None:
     sys.stderr.write(f"grade: {msg}\n")  # one write: lines of two threads never interleave
     sys.stderr.flush()
-
-
-def atomic_write(path: str, text: str) -> None:
-    d = os.path.dirname(os.path.abspath(path))
-    os.makedirs(d, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=d)
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
 
 
 def read_text(path: str) -> str:

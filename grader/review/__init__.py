@@ -13,8 +13,9 @@ import html
 import json
 import os
 import sys
-import tempfile
 import time
+
+from files import atomic_write  # grader/files.py (grader/ is on sys.path: __main__.py, the tests)
 
 from . import constructs as C
 from . import similarity as SIM
@@ -22,16 +23,6 @@ from . import tokens as T
 
 HTML_NAME, JSON_NAME = "review.html", "review.json"
 SHOW_BLOCKS = 12  # matching regions shown per pair
-
-
-def _atomic_write(path: str, text: str) -> None:
-    d = os.path.dirname(os.path.abspath(path))
-    os.makedirs(d, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", dir=d)
-    with os.fdopen(fd, "w", encoding="utf-8") as f:
-        f.write(text)
-    os.chmod(tmp, 0o644)
-    os.replace(tmp, path)
 
 
 def _text(data) -> str:
@@ -174,8 +165,8 @@ def summary_lines(rep: dict, top: int = 5) -> list:
 
 def write_reports(out_dir: str, submissions: dict, labs: list, repo: str, log=None, **kw) -> dict:
     rep = review(submissions, labs, repo, **kw)
-    _atomic_write(os.path.join(out_dir, JSON_NAME), json.dumps(rep, indent=1, ensure_ascii=False) + "\n")
-    _atomic_write(os.path.join(out_dir, HTML_NAME), render_html(rep))
+    atomic_write(os.path.join(out_dir, JSON_NAME), json.dumps(rep, indent=1, ensure_ascii=False) + "\n")
+    atomic_write(os.path.join(out_dir, HTML_NAME), render_html(rep))
     if log:
         for line in summary_lines(rep):
             log("review: " + line)
