@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "04_antialiasing/sampling.hpp"
 #include "04_antialiasing/study.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
@@ -21,16 +22,8 @@ namespace {
 using namespace rasterlab;
 using namespace rasterlab::lab4;
 
-// Nearest-neighbour enlargement of a window of an RGBA image (row 0 = bottom).
-ImageF zoom(const ImageF& in, int x0, int y0, int w, int h, int k) {
-    ImageF out(w * k, h * k, 4);
-    for (int y = 0; y < h * k; ++y)
-        for (int x = 0; x < w * k; ++x) {
-            const int sx = std::clamp(x0 + x / k, 0, in.width() - 1), sy = std::clamp(y0 + y / k, 0, in.height() - 1);
-            for (int c = 0; c < 4; ++c) out.at(x, y, c) = in.at(sx, sy, c);
-        }
-    return out;
-}
+// The w×h window of an image whose bottom-left pixel is (x0, y0), enlarged k times (nearest).
+ImageF zoom(const ImageF& in, int x0, int y0, int w, int h, int k) { return enlarge(crop(in, x0, y0, w, h), k); }
 
 }  // namespace
 

@@ -35,8 +35,11 @@ bool above(int u, int v, int w, int h, double cutoff) {
 ImageF to_gray(const ImageF& img) {
     if (img.channels() == 1) return img;
     if (img.channels() < 3) throw InputError("to_gray", "expected 1, 3 or 4 channels");
-    // Luminance of linear Rec. 709 RGB. (cv::cvtColor's RGB2GRAY weights are Rec. 601's,
-    // 0.299/0.587/0.114, meant for gamma-encoded video, so cv::transform with these.)
+    // Luminance of linear Rec. 709 RGB, the contract (sampling.hpp). Not cv::cvtColor:
+    // its RGB2GRAY is Rec. 601's luma, 0.299/0.587/0.114 (for float input in float; for
+    // 8-bit in 14-bit fixed point), meant for gamma-encoded video: pure green would give
+    // 0.587, not 0.7152, and Lab 4's spectra of the photos would change. cv::transform
+    // with a 1x3 (1x4: alpha weighs 0) matrix is the same weighted sum with these weights.
     const cv::Matx<float, 1, 4> w(0.2126f, 0.7152f, 0.0722f, 0.0f);
     cv::Mat out;
     if (img.channels() == 3) cv::transform(mat_view(img), out, cv::Matx<float, 1, 3>(w(0), w(1), w(2)));
@@ -52,9 +55,13 @@ ImageF crop(const ImageF& img, int x0, int y0, int w, int h) {
 
 ImageF enlarge(const ImageF& img, int factor) {
     if (factor < 1) throw InputError("enlarge", "factor must be at least 1");
+    // INTER_NEAREST takes source pixel floor(x * (1.0 / factor)): exact pixel replication
+    // for every factor up to 64 except 49 (49 * (1.0 / 49) < 1), at widths up to 2048 with
+    // OpenCV 4.6 (tests/common/test_cv_bridge.cpp pins factors up to 48). INTER_NEAREST_EXACT
+    // is not: its 16-bit fixed point picks a neighbour for factor 10 from 821 px wide on.
+    // The factors used (2 to 16) are exact in both, so no figure changed.
     cv::Mat out;
-    cv::resize(mat_view(img), out, cv::Size(img.width() * factor, img.height() * factor), 0, 0,
-               cv::INTER_NEAREST_EXACT);
+    cv::resize(mat_view(img), out, cv::Size(img.width() * factor, img.height() * factor), 0, 0, cv::INTER_NEAREST);
     return image_from_mat(out);
 }
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "04_antialiasing/sampling.hpp"
 #include "08_shadows/shadow_scene.hpp"
 #include "rasterlab/figures.hpp"
 #include "rasterlab/image_io.hpp"
@@ -16,15 +17,6 @@ namespace {
 
 using namespace rasterlab;
 using namespace rasterlab::lab8;
-
-// A crop (x0, y0, w, h) enlarged `zoom` times (nearest).
-ImageF zoom(const ImageF& img, int x0, int y0, int w, int h, int z) {
-    ImageF out(w * z, h * z, 4, 1.0f);
-    for (int y = 0; y < h * z; ++y)
-        for (int x = 0; x < w * z; ++x)
-            for (int c = 0; c < 4; ++c) out.pixel(x, y)[c] = img.pixel(x0 + x / z, y0 + y / z)[c];
-    return out;
-}
 
 // The fraction of ground pixels darker than the lit value's half (shadowed).
 double dark_fraction(const ImageF& img) {
@@ -62,7 +54,7 @@ RASTERLAB_FIGURE(pcf_sizes, 8,
     std::vector<std::string> names;
     for (int k : {1, 3, 5, 7}) {
         const demo::RenderResult r = demo::render(s, 256, pcf_bias({0.0005f, 0.004f, 0.03f}, k), k);
-        p.push_back(zoom(r.image, 150, 40, 80, 60, 4));
+        p.push_back(lab4::enlarge(lab4::crop(r.image, 150, 40, 80, 60), 4));  // a crop, 4x (nearest)
         names.push_back(fmt::format("PCF k = {}", k));
     }
     write_png(ctx.png(), labelled_row(p, names));

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/quality/qualityssim.hpp>
 
+#include "rasterlab/cv_bridge.hpp"
 #include "rasterlab/error.hpp"
 #include "rasterlab/image_io.hpp"
 #include "rasterlab/metrics.hpp"
@@ -29,12 +30,6 @@ ImageF grid_noise(int w, int h, int ch, unsigned seed) {
         v = static_cast<float>((s >> 24) % 224) / 256.0f;  // <= 0.875, room for +1/8
     }
     return img;
-}
-
-cv::Mat as_mat(const ImageF& img) {
-    return cv::Mat(img.height(), img.width(), CV_32FC(img.channels()),
-                   const_cast<float*>(img.data()))
-        .clone();
 }
 
 // Wang et al. 2004 SSIM, range L = 1, written out here with OpenCV primitives in double.
@@ -103,8 +98,8 @@ TEST_CASE("common.metrics.ssim.matches_opencv", "[common]") {
     // OpenCV's quality module called directly: its constants are for 8-bit range,
     // so feed it 0..255 per channel.
     std::vector<cv::Mat> ca, cb;
-    cv::split(as_mat(a), ca);
-    cv::split(as_mat(b), cb);
+    cv::split(to_mat(a), ca);
+    cv::split(to_mat(b), cb);
     double cv_sum = 0, wang_sum = 0;
     for (int c = 0; c < 3; ++c) {
         cv_sum += cv::quality::QualitySSIM::compute(ca[c] * 255.0, cb[c] * 255.0, cv::noArray())[0];

@@ -17,15 +17,10 @@ namespace {
 // OpenCV's box filter on a wrap-padded copy, cropped back: an independent
 // periodic box (cv::blur's default anchor is k/2, the contract's window).
 ImageF box_opencv(const ImageF& img, int k) {
-    cv::Mat m(img.height(), img.width(), CV_64F), padded, blurred;
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x) m.at<double>(y, x) = img.at(x, y);
-    cv::copyMakeBorder(m, padded, k, k, k, k, cv::BORDER_WRAP);
+    cv::Mat padded, blurred;
+    cv::copyMakeBorder(to_mat(img, CV_64F), padded, k, k, k, k, cv::BORDER_WRAP);
     cv::blur(padded, blurred, cv::Size(k, k), cv::Point(-1, -1), cv::BORDER_CONSTANT);
-    ImageF out(img.width(), img.height(), 1);
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x) out.at(x, y) = static_cast<float>(blurred.at<double>(y + k, x + k));
-    return out;
+    return image_from_mat(blurred(cv::Rect(k, k, img.width(), img.height())));
 }
 
 // |DFT| at bin u of a one-row signal, as an amplitude (2|F|/N).
@@ -33,10 +28,8 @@ double amplitude(const ImageF& row, int u) { return 2.0 * std::abs(dft_bin(row, 
 
 // Absolute spectral energy of the bins with max(|u|/W, |v|/H) in (lo, hi].
 double band_energy(const ImageF& img, double lo, double hi) {
-    cv::Mat m(img.height(), img.width(), CV_64F), f;
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x) m.at<double>(y, x) = img.at(x, y);
-    cv::dft(m, f, cv::DFT_COMPLEX_OUTPUT);
+    cv::Mat f;
+    cv::dft(to_mat(img, CV_64F), f, cv::DFT_COMPLEX_OUTPUT);
     double e = 0;
     for (int v = 0; v < f.rows; ++v)
         for (int u = 0; u < f.cols; ++u) {

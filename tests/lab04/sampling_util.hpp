@@ -16,6 +16,7 @@
 
 #include "04_antialiasing/sampling.hpp"
 #include "rasterlab/assets.hpp"
+#include "rasterlab/cv_bridge.hpp"
 #include "rasterlab/image.hpp"
 #include "rasterlab/image_io.hpp"
 
@@ -122,10 +123,8 @@ inline bool all_finite(const ImageF& a) {
 // The share of the AC energy above `cutoff` cycles/pixel along x or y (the
 // contract of energy_fraction_above), computed here with cv::dft directly.
 inline double energy_above_ref(const ImageF& img, double cutoff) {
-    cv::Mat m(img.height(), img.width(), CV_64F), f;
-    for (int y = 0; y < img.height(); ++y)
-        for (int x = 0; x < img.width(); ++x) m.at<double>(y, x) = img.at(x, y);
-    cv::dft(m, f, cv::DFT_COMPLEX_OUTPUT);
+    cv::Mat f;
+    cv::dft(to_mat(img, CV_64F), f, cv::DFT_COMPLEX_OUTPUT);
     double total = 0, high = 0;
     for (int v = 0; v < f.rows; ++v)
         for (int u = 0; u < f.cols; ++u) {

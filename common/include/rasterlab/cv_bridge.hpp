@@ -1,13 +1,17 @@
 #pragma once
 // rasterlab images as OpenCV matrices: the one bridge between the two (common's
-// metrics, Lab 4's DFT and filters). Include it only where OpenCV is linked;
-// common's other public headers never mention OpenCV.
+// metrics, Lab 4's DFT, filters and given functions, and the tests that check
+// code against OpenCV). Include it only where OpenCV is linked; common's other
+// public headers never mention OpenCV.
 //
-// Rows are NOT flipped: cv::Mat row r is Image row r (row 0 = bottom). That is
-// what per-pixel maths wants (metrics, DFT); only image files care which row is
-// the top, and image_io handles that.
-#include <algorithm>
-
+// Rows are NOT flipped: cv::Mat row r is Image row r, and Image row 0 is the
+// BOTTOM row of the picture, so a bridged Mat is the picture upside down as
+// OpenCV sees it (its row 0 is the top). That is what per-pixel maths wants
+// (metrics, DFT, filters, resampling: y0 of a crop is a Mat row, "bottom" of
+// cv::copyMakeBorder is the picture's top); only image files and text drawing
+// care which row is the top (image_io writes rows top first; a caller that
+// needs OpenCV's orientation does cv::flip(m, m, 0) itself). Channels keep
+// their order (RGB(A), not OpenCV's BGR).
 #include <opencv2/core.hpp>
 
 #include "rasterlab/image.hpp"
@@ -30,16 +34,12 @@ inline cv::Mat to_mat(const ImageF& img, int depth = CV_32F) {
     return m;
 }
 
-// A copy of a Mat of any channel count into an Image (converted to float).
+// A copy of a Mat of any depth and channel count into an Image (converted to
+// float with cv::Mat::convertTo, i.e. a plain cast; a ROI is fine).
 inline ImageF image_from_mat(const cv::Mat& m) {
-    cv::Mat f = m;
-    if (m.depth() != CV_32F) m.convertTo(f, CV_32F);
-    ImageF img(f.cols, f.rows, f.channels());
-    const std::size_t row = static_cast<std::size_t>(f.cols) * static_cast<std::size_t>(f.channels());
-    for (int y = 0; y < f.rows; ++y) {
-        const float* s = f.ptr<float>(y);
-        std::copy(s, s + row, img.pixel(0, y));
-    }
+    ImageF img(m.cols, m.rows, m.channels());
+    cv::Mat dst = mat_view(img);  // the right size and type: convertTo writes into img
+    m.convertTo(dst, CV_32F);
     return img;
 }
 

@@ -36,6 +36,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/ext/matrix_transform.hpp>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -183,16 +184,15 @@ inline std::size_t vertex_count(const Scene& s) {
 }
 
 // Local matrix of a node via GLM (T * R * S, or the stored matrix). For tools
-// and tests; the labs build it themselves (Lab 2).
+// and tests; the labs build it themselves (Lab 2). glm::translate and glm::scale
+// of the identity give the same bits as T and S written out entry by entry,
+// except the sign of an exact zero: with a negative scale, glm::scale's 0·s is
+// -0, which can reach zero entries of the product (equal under ==; no scene of
+// the tests or the benchmark mirrors). tests/common/test_scene_matrix.cpp checks it.
 inline glm::mat4 node_local_matrix_glm(const Node& n) {
     if (n.matrix) return *n.matrix;
-    glm::mat4 t(1.0f);
-    t[3] = glm::vec4(n.translation, 1.0f);
-    glm::mat4 s(1.0f);
-    s[0][0] = n.scale.x;
-    s[1][1] = n.scale.y;
-    s[2][2] = n.scale.z;
-    return t * glm::mat4_cast(n.rotation) * s;
+    const glm::mat4 id(1.0f);
+    return glm::translate(id, n.translation) * glm::mat4_cast(n.rotation) * glm::scale(id, n.scale);
 }
 
 }  // namespace rasterlab

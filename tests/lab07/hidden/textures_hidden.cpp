@@ -10,18 +10,15 @@
 #include <opencv2/imgproc.hpp>
 
 #include "07_textures/texture_shader.hpp"
+#include "rasterlab/cv_bridge.hpp"
 #include "../lab07_util.hpp"
 
 using namespace lab7test;
 
 namespace {
-cv::Mat to_mat(const ImageF& t) {  // channels 0..2 as CV_32FC3, row j = our row j
-    cv::Mat m(t.height(), t.width(), CV_32FC3);
-    for (int j = 0; j < t.height(); ++j)
-        for (int i = 0; i < t.width(); ++i) {
-            const float* p = t.pixel(i, j);
-            m.at<cv::Vec3f>(j, i) = cv::Vec3f(p[0], p[1], p[2]);
-        }
+cv::Mat rgb_mat(const ImageF& t) {  // channels 0..2 of an RGBA texture as CV_32FC3, row j = our row j
+    cv::Mat m;
+    cv::cvtColor(rasterlab::mat_view(t), m, cv::COLOR_RGBA2RGB);  // drops alpha, keeps the order
     return m;
 }
 }  // namespace
@@ -30,7 +27,7 @@ TEST_CASE("lab7.hidden.bilinear_vs_opencv", "[lab07][hidden][points:2]") {
     // cv::getRectSubPix (1×1 patch, replicated border = clamp-to-edge) is bilinear
     // with OpenCV's pixel centres at integers: our (u·W − ½, v·H − ½).
     const ImageF tex = random_texture(13, 9, 31);
-    const cv::Mat m = to_mat(tex);
+    const cv::Mat m = rgb_mat(tex);
     const WrapMode clamp{Wrap::clamp_to_edge, Wrap::clamp_to_edge};
     std::mt19937 rng(4);
     std::uniform_real_distribution<double> u(0.02, 0.98);
@@ -56,7 +53,7 @@ TEST_CASE("lab7.hidden.halve_vs_opencv_area", "[lab07][hidden][points:2][extreme
         const ImageF tex = random_texture(w, 3, static_cast<unsigned>(w));
         const ImageF ours = halve_axis(tex, 0);
         cv::Mat out;
-        cv::resize(to_mat(tex), out, cv::Size(std::max(1, w / 2), 3), 0, 0, cv::INTER_AREA);
+        cv::resize(rgb_mat(tex), out, cv::Size(std::max(1, w / 2), 3), 0, 0, cv::INTER_AREA);
         REQUIRE(ours.width() == out.cols);
         double worst = 0;
         for (int j = 0; j < 3; ++j)
