@@ -209,7 +209,8 @@ ImageF to_gray(const ImageF& img);
 // A cropped copy: the w×h block whose bottom-left pixel is (x0, y0).
 ImageF crop(const ImageF& img, int x0, int y0, int w, int h);
 
-// Nearest-neighbour enlargement by an integer factor (to show small images).
+// Nearest-neighbour enlargement by an integer factor 1..48 (to show small images);
+// other factors throw InputError.
 ImageF enlarge(const ImageF& img, int factor);
 
 // A zone plate (波带片): 0.5 + 0.5·cos(π·f_edge·r²/R), r = distance of the pixel

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -55,6 +56,8 @@ ImageF crop(const ImageF& img, int x0, int y0, int w, int h) {
 
 ImageF enlarge(const ImageF& img, int factor) {
     if (factor < 1) throw InputError("enlarge", "factor must be at least 1");
+    if (factor > 48)  // beyond what is checked to be exact (below): refused, never a wrong picture
+        throw InputError("enlarge", "factor " + std::to_string(factor) + " is above 48, the largest checked to replicate pixels exactly");
     // INTER_NEAREST takes source pixel floor(x * (1.0 / factor)): exact pixel replication
     // for every factor up to 64 except 49 (49 * (1.0 / 49) < 1), at widths up to 2048 with
     // OpenCV 4.6 (tests/common/test_cv_bridge.cpp pins factors up to 48). INTER_NEAREST_EXACT
