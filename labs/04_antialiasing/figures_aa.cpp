@@ -192,7 +192,7 @@ RASTERLAB_FIGURE(aa_error_vs_time, 4,
         plots.push_back(pl);
     }
     write_plots(ctx.png(), plots, 1, 3, 1800, 600);
-    // The table the handout shows, beside the picture.
+    // The table of docs/labs/appendix/04-antialiasing-studies.md, beside the picture.
     const std::string table = study_table(rows);
     if (std::FILE* out = std::fopen(ctx.side("_table.md").c_str(), "w")) {
         std::fputs(table.c_str(), out);

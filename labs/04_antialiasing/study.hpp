@@ -4,7 +4,7 @@
 // its median run time, and which methods form the front of best trade-offs
 // (no other method is both at least as fast and at least as accurate).
 // Used by the figures (labs/04_antialiasing/figures_aa.cpp), the demo and the
-// diagnostic test that prints the handout's table.
+// diagnostic test that prints the table of docs/labs/appendix/04-antialiasing-studies.md.
 #include <span>
 #include <string>
 #include <vector>
@@ -99,7 +99,7 @@ inline std::vector<StudyRow> run_study(const std::vector<AaScene>& scenes, std::
     return rows;
 }
 
-// A Markdown table of the rows (what the handout shows).
+// A Markdown table of the rows (docs/labs/appendix/04-antialiasing-studies.md).
 inline std::string study_table(const std::vector<StudyRow>& rows) {
     std::string t = "| scene | method | samples/px | shader calls | RMSE | max error | median CPU ms | front |\n";
     t += "|---|---|---:|---:|---:|---:|---:|:---:|\n";

@@ -18,8 +18,8 @@
 //
 // Every function below is yours to write in labs/07_textures/textures.cpp; each
 // opens with its contract, the notes' section 「chapter › heading」, a task tag
-// `Lab7.Tn` (the handout docs/labs/07-textures.md uses the same tags) and what
-// the tests check. filters.hpp (the method table) and texture_shader.hpp (the
+// `Lab7.Tn` (the handouts docs/labs/07-textures.md, T1-T14, and
+// docs/labs/07-textures-part2.md, T15-T33, use the same tags) and what the tests check. filters.hpp (the method table) and texture_shader.hpp (the
 // renderer glue) call your functions; you read them, you do not edit them.
 //
 // Conventions of the whole lab (docs/conventions.md, "Texture coordinates")

@@ -272,7 +272,7 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
              COMMAND sh -c "echo 'assimp-testmodels is not installed (${assimp_dir}): no model tests'; exit 77")
     set_tests_properties(apps.assimp.package_missing PROPERTIES LABELS apps SKIP_RETURN_CODE 77)
   endif()
-  # The models refused today, each with a one-line reason (the Lab 8 handout lists them):
+  # The models refused today, each with a one-line reason (docs/labs/appendix/08-shadows-studies.md lists them):
   # required extensions we do not implement (KHR_technique_webgl, KHR_draco_mesh_compression),
   # points/lines primitive modes, and the package's deliberately broken files. Every other
   # model must render: a model moving from rendered to refused (or back) fails its test.

@@ -24,7 +24,7 @@ struct Bound {
     const char* method;
     double rmse[3];  // starburst, text, objects (study_scenes(1)); measured × ~1.2
 };
-// Measured with the reference solution (docs/labs/04-antialiasing.md's table),
+// Measured with the reference solution (the table of docs/labs/appendix/04-antialiasing-studies.md),
 // rounded up by about 20 %: a correct implementation meets them with room.
 constexpr Bound kBounds[] = {
     {"none", {0.135, 0.135, 0.0115}},
