@@ -8,7 +8,8 @@
 rasterlab_render's --shadows choices; --fov and --near/--far without --eye/--target
 apply to the default camera; --record writes a
 directory of PNGs (each frame equal to `./lab render` of the camera it lists in
-cameras.txt) and an animated GIF; .mp4 needs ffmpeg and says so.
+cameras.txt), an animated GIF, and an MP4 through ffmpeg (frames and size read back with
+ffprobe), or without ffmpeg the one line that says it is needed.
 
 Default: the HTTP server. A frame equals `./lab render` of the command it
 reports; a malformed request is a 4xx with a one-line reason; no file outside
@@ -153,7 +154,12 @@ def cli(a) -> None:
     r = run([view, "--scene", "benchmark", "--width", "96", "--height", "54", "--shadow-res", "256", "--record", mp4,
              "--frames", "2"], 300)
     if any(os.access(os.path.join(d, "ffmpeg"), os.X_OK) for d in ("/usr/bin", "/usr/local/bin", "/bin")):
-        check(r.returncode == 0 and os.path.getsize(mp4) > 0, "--record OUT.mp4 through ffmpeg")
+        # ffprobe (Debian's ffmpeg package has both) counts the frames and reads the size.
+        probe = run(["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+                     "stream=width,height,nb_read_frames", "-of", "csv=p=0", mp4], 60) \
+            if r.returncode == 0 and os.path.exists(mp4) else None
+        got = probe.stdout.strip() if probe and probe.returncode == 0 else f"exit {r.returncode}: {r.stderr.strip()!r}"
+        check(got == "96,54,2", f"--record OUT.mp4 through ffmpeg: 2 frames of 96x54 (ffprobe: {got})")
     else:
         check(r.returncode == 1 and "ffmpeg" in r.stderr and one_line(r.stderr),
               f"--record OUT.mp4 without ffmpeg says so: {r.stderr.strip()!r}")
