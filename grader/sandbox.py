@@ -146,6 +146,7 @@ def setup_mounts(cfg: dict) -> None:
 REPORT_NAME_MAX = 64
 REPORT_FILES_MAX = 48
 REPORT_FILE_BYTES = 16 << 20
+CODEC_MODULE = "librasterlab_image_codec.so"  # common/codec/codec.hpp, kModuleName
 REPORT_DIRS_MAX = 256
 
 
@@ -267,7 +268,11 @@ def become_test(cfg: dict, exe_fd: int) -> None:
     os.set_inheritable(0, True)
     os.set_inheritable(1, True)
     os.set_inheritable(2, True)
-    os.execve(exe_fd, cfg["argv"], cfg["env"])
+    env = cfg["env"]
+    if cfg.get("codec_fd") is not None:
+        os.set_inheritable(cfg["codec_fd"], True)
+        env = dict(env, RASTERLAB_IMAGE_CODEC_FD=str(cfg["codec_fd"]))
+    os.execve(exe_fd, cfg["argv"], env)
 
 
 def supervise(cfg: dict, exe_fd: int, status_fd: int, is_init: bool) -> int:
@@ -311,6 +316,13 @@ def main() -> int:
     status_fd = cfg["status_fd"]
     os.set_inheritable(status_fd, False)
     exe_fd = os.open(cfg["exe"], os.O_RDONLY | os.O_CLOEXEC)
+    # The image codec module beside the test program (common/codec/codec.hpp), opened here
+    # like the program itself: the test's uid may not be able to reach the tree's folders
+    # (a repository under a 0700 home), so the test loads it from this descriptor.
+    try:
+        cfg["codec_fd"] = os.open(os.path.join(os.path.dirname(cfg["exe"]), CODEC_MODULE), os.O_RDONLY | os.O_CLOEXEC)
+    except OSError:
+        cfg["codec_fd"] = None
     if not cfg.get("namespaces"):
         return supervise(cfg, exe_fd, status_fd, is_init=False)
     enter_namespaces(cfg)

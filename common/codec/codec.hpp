@@ -53,7 +53,9 @@ struct Api {
 inline constexpr int kApiVersion = 1;
 
 // The caller's side (common/src/codec_module.cpp): the module beside the running
-// program (/proc/self/exe's folder), loaded once on the first call, thread-safe.
+// program (/proc/self/exe's folder), or the descriptor RASTERLAB_IMAGE_CODEC_FD names
+// (the grader's sandbox opens the module for a test whose user may not reach the
+// tree), loaded once on the first call, thread-safe.
 // Throws rasterlab::Error when it cannot be loaded: the build is incomplete.
 const Api& module();
 inline constexpr const char* kModuleName = "librasterlab_image_codec.so";

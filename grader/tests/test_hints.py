@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import random
 import subprocess
 import sys
@@ -328,6 +329,27 @@ class EndToEnd(unittest.TestCase):
             recs = H.collect(rep, out, "probe")
             self.assertEqual(recs[0]["label"], "probe")
             self.assertTrue(os.path.exists(os.path.join(out, recs[0]["diff"])))
+
+    @unittest.skipUnless(os.geteuid() == 0, "the tests run as another uid only when the grader is root")
+    def test_codec_module_from_a_tree_the_test_cannot_reach(self):
+        """A repository under a 0700 folder (root's home, a Debian 13 home): the test runs as
+        an unprivileged uid that cannot open files there, so the image codec module the
+        program loads on its first image write comes from a descriptor the sandbox opened."""
+        exe = os.environ["RASTERLAB_TEST_COMMON"]
+        plan = R.detect([], [])
+        with tempfile.TemporaryDirectory() as locked, tempfile.TemporaryDirectory() as private, \
+                tempfile.TemporaryDirectory() as scratch:
+            os.chmod(locked, 0o700)
+            tree = os.path.join(locked, "bin")
+            os.mkdir(tree)
+            for f in (exe, *(os.path.join(os.path.dirname(exe), n) for n in ("librasterlab_image_codec.so", "catch2-version.txt"))):
+                shutil.copy2(f, tree)
+            os.chmod(scratch, 0o711)
+            rep = tempfile.mkdtemp(dir=scratch)
+            o = R.run_test(plan, os.path.join(tree, os.path.basename(exe)), "common.test_support.images_match",
+                           R.Limits(timeout=20), private, scratch, uid=G.slot_uids(1, 64150)[0], report_dir=rep)
+            self.assertTrue(o.passed, o.message)
+            self.assertIn("000.json", os.listdir(rep), f"namespaces={plan.namespaces}")
 
     def test_report_out_of_a_test_server(self):
         """The same through a test server (one program start, a forked process per test): the
