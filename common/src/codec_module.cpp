@@ -27,8 +27,13 @@ std::string module_path() {
         throw Error("rasterlab: RASTERLAB_IMAGE_CODEC_FD='" + n + "' is not a descriptor number");
     }
     std::error_code ec;
-    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) throw Error("rasterlab: cannot find the image codec module: /proc/self/exe: " + ec.message());
+    std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) {  // no /proc (not Linux): the file this code was linked into, the program
+        Dl_info info{};
+        if (dladdr(reinterpret_cast<const void*>(&module_path), &info) == 0 || !info.dli_fname)
+            throw Error("rasterlab: cannot find the image codec module: /proc/self/exe: " + ec.message());
+        exe = std::filesystem::absolute(info.dli_fname, ec);
+    }
     return (exe.parent_path() / kModuleName).string();
 }
 
