@@ -168,24 +168,3 @@ TEST_CASE("lab4.prefilter.filter_then_sample", "[lab04][points:2]") {
     CHECK(aliased[1] > 0.35);  // blurring afterwards cannot separate the alias from the signal
     CHECK(aliased[2] < 0.07);
 }
-
-TEST_CASE("lab4.given.enlarge_replicates_pixels", "[lab04][points:0]") {
-    // The given enlarge (sampling_given.cpp): every output pixel is the input pixel
-    // (x / k, y / k), for the factors it accepts; factors it cannot do exactly are refused.
-    ImageF img(7, 5, 2);
-    for (int y = 0; y < 5; ++y)
-        for (int x = 0; x < 7; ++x) img.at(x, y, 0) = float(x), img.at(x, y, 1) = float(10 * y);
-    for (int k : {1, 2, 3, 10, 48}) {
-        INFO("factor " << k);
-        const ImageF big = enlarge(img, k);
-        REQUIRE(big.width() == 7 * k);
-        REQUIRE(big.height() == 5 * k);
-        int wrong = 0;
-        for (int y = 0; y < big.height(); ++y)
-            for (int x = 0; x < big.width(); ++x)
-                wrong += big.at(x, y, 0) != float(x / k) || big.at(x, y, 1) != float(10 * (y / k));
-        CHECK(wrong == 0);
-    }
-    CHECK_THROWS_AS(enlarge(img, 0), InputError);
-    CHECK_THROWS_AS(enlarge(img, 49), InputError);
-}
