@@ -147,6 +147,8 @@ REPORT_NAME_MAX = 64
 REPORT_FILES_MAX = 48
 REPORT_FILE_BYTES = 16 << 20
 CODEC_MODULE = "librasterlab_image_codec.so"  # common/codec/codec.hpp, kModuleName
+# This repository's common/assets (rasterlab::assets_dir(), common/src/assets.cpp).
+ASSETS_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "common", "assets")
 REPORT_DIRS_MAX = 256
 
 
@@ -272,6 +274,9 @@ def become_test(cfg: dict, exe_fd: int) -> None:
     if cfg.get("codec_fd") is not None:
         os.set_inheritable(cfg["codec_fd"], True)
         env = dict(env, RASTERLAB_IMAGE_CODEC_FD=str(cfg["codec_fd"]))
+    if cfg.get("assets_fd") is not None:
+        os.set_inheritable(cfg["assets_fd"], True)
+        env = dict(env, RASTERLAB_ASSETS_FD=str(cfg["assets_fd"]))
     os.execve(exe_fd, cfg["argv"], env)
 
 
@@ -323,6 +328,11 @@ def main() -> int:
         cfg["codec_fd"] = os.open(os.path.join(os.path.dirname(cfg["exe"]), CODEC_MODULE), os.O_RDONLY | os.O_CLOEXEC)
     except OSError:
         cfg["codec_fd"] = None
+    # The course's assets (common/assets: the photographs Lab 4's tests read), the same way.
+    try:
+        cfg["assets_fd"] = os.open(ASSETS_DIR, os.O_RDONLY | os.O_DIRECTORY | os.O_CLOEXEC)
+    except OSError:
+        cfg["assets_fd"] = None
     if not cfg.get("namespaces"):
         return supervise(cfg, exe_fd, status_fd, is_init=False)
     enter_namespaces(cfg)
