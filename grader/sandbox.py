@@ -147,6 +147,8 @@ REPORT_NAME_MAX = 64
 REPORT_FILES_MAX = 48
 REPORT_FILE_BYTES = 16 << 20
 CODEC_MODULE = "librasterlab_image_codec.so"  # common/codec/codec.hpp, kModuleName
+# The variables that name the descriptors of the files passed to the test (common/src/fd_env.hpp).
+CODEC_FD_VAR, ASSETS_FD_VAR = "RASTERLAB_IMAGE_CODEC_FD", "RASTERLAB_ASSETS_FD"
 # This repository's common/assets (rasterlab::assets_dir(), common/src/assets.cpp).
 ASSETS_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "common", "assets")
 REPORT_DIRS_MAX = 256
@@ -270,13 +272,10 @@ def become_test(cfg: dict, exe_fd: int) -> None:
     os.set_inheritable(0, True)
     os.set_inheritable(1, True)
     os.set_inheritable(2, True)
-    env = cfg["env"]
-    if cfg.get("codec_fd") is not None:
-        os.set_inheritable(cfg["codec_fd"], True)
-        env = dict(env, RASTERLAB_IMAGE_CODEC_FD=str(cfg["codec_fd"]))
-    if cfg.get("assets_fd") is not None:
-        os.set_inheritable(cfg["assets_fd"], True)
-        env = dict(env, RASTERLAB_ASSETS_FD=str(cfg["assets_fd"]))
+    env = dict(cfg["env"])
+    for var, fd in cfg.get("passed_fds", {}).items():
+        os.set_inheritable(fd, True)
+        env[var] = str(fd)
     os.execve(exe_fd, cfg["argv"], env)
 
 
@@ -321,18 +320,16 @@ def main() -> int:
     status_fd = cfg["status_fd"]
     os.set_inheritable(status_fd, False)
     exe_fd = os.open(cfg["exe"], os.O_RDONLY | os.O_CLOEXEC)
-    # The image codec module beside the test program (common/codec/codec.hpp), opened here
-    # like the program itself: the test's uid may not be able to reach the tree's folders
-    # (a repository under a 0700 home), so the test loads it from this descriptor.
-    try:
-        cfg["codec_fd"] = os.open(os.path.join(os.path.dirname(cfg["exe"]), CODEC_MODULE), os.O_RDONLY | os.O_CLOEXEC)
-    except OSError:
-        cfg["codec_fd"] = None
-    # The course's assets (common/assets: the photographs Lab 4's tests read), the same way.
-    try:
-        cfg["assets_fd"] = os.open(ASSETS_DIR, os.O_RDONLY | os.O_DIRECTORY | os.O_CLOEXEC)
-    except OSError:
-        cfg["assets_fd"] = None
+    # Files the test's uid may not reach (a tree under a 0700 folder), opened here like the
+    # program itself and passed by number: the image codec module beside the program
+    # (common/codec/codec.hpp) and the course's assets (rasterlab::assets_dir()).
+    cfg["passed_fds"] = {}
+    for var, path, flags in ((CODEC_FD_VAR, os.path.join(os.path.dirname(cfg["exe"]), CODEC_MODULE), 0),
+                             (ASSETS_FD_VAR, ASSETS_DIR, os.O_DIRECTORY)):
+        try:
+            cfg["passed_fds"][var] = os.open(path, os.O_RDONLY | os.O_CLOEXEC | flags)
+        except OSError:
+            pass
     if not cfg.get("namespaces"):
         return supervise(cfg, exe_fd, status_fd, is_init=False)
     enter_namespaces(cfg)

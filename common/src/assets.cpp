@@ -1,8 +1,6 @@
 #include "rasterlab/assets.hpp"
 
-#include <algorithm>
-#include <cstdlib>
-#include <string>
+#include "fd_env.hpp"
 
 namespace rasterlab {
 
@@ -10,11 +8,7 @@ namespace rasterlab {
 // for a test whose uid may not reach the repository (a tree under a 0700 folder); the
 // folder is then read through /proc/self/fd/N. Otherwise the folder of this build's tree.
 std::filesystem::path assets_dir() {
-    if (const char* fd = std::getenv("RASTERLAB_ASSETS_FD"); fd && *fd) {
-        const std::string n(fd);
-        if (n.size() <= 9 && std::all_of(n.begin(), n.end(), [](char c) { return c >= '0' && c <= '9'; }))
-            return "/proc/self/fd/" + n;
-    }
+    if (auto passed = passed_fd_path("RASTERLAB_ASSETS_FD")) return *passed;
     return RASTERLAB_ASSETS_DIR;
 }
 

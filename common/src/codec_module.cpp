@@ -3,13 +3,12 @@
 
 #include <dlfcn.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <string>
 #include <system_error>
 
+#include "fd_env.hpp"
 #include "rasterlab/error.hpp"
 
 namespace rasterlab::codec {
@@ -20,12 +19,7 @@ namespace {
 // a user who may not reach the tree's folders (RASTERLAB_IMAGE_CODEC_FD, opened through
 // /proc/self/fd), else the running program's folder.
 std::string module_path() {
-    if (const char* fd = std::getenv("RASTERLAB_IMAGE_CODEC_FD"); fd && *fd) {
-        const std::string n(fd);
-        if (n.size() <= 9 && std::all_of(n.begin(), n.end(), [](char c) { return c >= '0' && c <= '9'; }))
-            return "/proc/self/fd/" + n;
-        throw Error("rasterlab: RASTERLAB_IMAGE_CODEC_FD='" + n + "' is not a descriptor number");
-    }
+    if (auto passed = passed_fd_path("RASTERLAB_IMAGE_CODEC_FD")) return *passed;
     std::error_code ec;
     std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
     if (ec) {  // no /proc (not Linux): the file this code was linked into, the program
