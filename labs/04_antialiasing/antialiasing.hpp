@@ -123,14 +123,25 @@ int cover_sample(const TriangleSetup& t, FixedVec2 off, const PixelRect& tile, C
 // Lab4.T3 — the pixel colour from its sample colours: the plain average (a box
 // filter over the pixel) of all four channels. 「抗锯齿方法 › MSAA」:
 // "将该像素颜色定义为各个采样点颜色的均值". `samples` holds 1..kMaxSamples colours.
-// Per channel: sum the samples in index order in double precision, divide by
-// the count, round to float once (so a pixel whose samples are all equal gets
-// exactly that colour back, and every renderer and test gets the same bits).
-// Tests: constants stay constant; the average of known values; the "black
-// edge" test — two abutting triangles of one colour over another colour leave
-// no seam (which they would if coverage fractions were averaged without a
-// colour per sample).
+// Per channel: the mean μ = (Σ sᵢ)/n. The lesson is the average itself (every
+// sample weighs 1/n); how you add is yours — in float or double, in any order,
+// dividing by n or multiplying by 1/n. The tests accept any result within
+//   |r − μ| ≤ 2⁻¹⁹ · (Σ |sᵢ|)/n        (kResolveTolerance below)
+// of the exact mean: that is 32 float roundings (u = 2⁻²⁴) of the samples'
+// size, and a float sum of n ≤ 16 samples in any order errs by at most
+// (n − 1)·u·Σ|sᵢ|, the division or the reciprocal by 2u more — under 18u. The
+// mistakes the tests look for (a sample dropped, a wrong divisor, a coverage
+// fraction instead of a colour per sample) are off by orders of magnitude more. (The reference sums in double in index order and divides once, which
+// gives equal samples back exactly; the engine's fast path reproduces the
+// reference's bits, tests/engine, and never runs in a build of your code.)
+// Tests: constants stay constant; the average of known values; random samples
+// against the exact mean; the "black edge" test — two abutting triangles of one
+// colour over another colour leave no seam (which they would if coverage
+// fractions were averaged without a colour per sample).
 glm::vec4 resolve(std::span<const glm::vec4> samples);
+
+// The resolve's stated tolerance, relative to the mean of |sᵢ| (see above).
+inline constexpr double kResolveTolerance = 0x1p-19;
 
 // ============================================================================
 // Lab4.T4 — FXAA (Fast Approximate AA), a post-process on the final image
@@ -143,7 +154,9 @@ struct FxaaSettings {
     float edge_threshold_min = 0.0833f;
     // Strength of the sub-pixel blend (0 = off, 1 = softest).
     float subpix = 0.75f;
-    // Steps of the search along the edge, in pixels each (at most 12 used).
+    // Steps of the search along the edge, in pixels each (at most 12 used): the
+    // reference's walk; their sum is the search's reach (how you walk within
+    // it is yours, see T4).
     int search_steps = 8;
     std::array<int, 12> step{1, 1, 1, 1, 1, 2, 2, 2, 2, 4, 8, 8};
 };
@@ -168,17 +181,36 @@ inline FxaaSettings fxaa_preset_extreme() {  // like preset 39: 12 single-pixel 
     return s;
 }
 
-// The luma FXAA works on: 0.299 R + 0.587 G + 0.114 B of the stored (linear)
-// values. (Given, not a task.)
+// The luma the reference's FXAA works on: 0.299 R + 0.587 G + 0.114 B of the
+// stored (linear) values. (Given, not a task; T4's R1 allows other weights.)
 inline float fxaa_luma(const float* rgba) { return 0.299f * rgba[0] + 0.587f * rgba[1] + 0.114f * rgba[2]; }
 
 // Lab4.T4 — FXAA on an RGBA float image; returns a new image of the same size.
 // 「抗锯齿方法 › FXAA」: "先得到带锯齿的图片，然后找到锯齿边界，替换带锯齿的边界".
-// For every pixel M (reading `in` only; neighbours outside the image are the
-// nearest edge pixel, i.e. coordinates clamped):
-//  1. lumas of M and its neighbours N (y+1), S (y−1), E (x+1), W (x−1);
-//     range = max − min. range < max(edge_threshold_min, edge_threshold·max)
-//     → not an edge: output = input.
+// What the lesson needs, and the tests check (neighbours outside the image are
+// the nearest edge pixel, i.e. coordinates clamped; read `in` only):
+//  R1. A luma Y = w_r·R + w_g·G + w_b·B with positive weights summing to 1
+//      (fxaa_luma's Rec. 601 weights, or Rec. 709's 0.2126, 0.7152, 0.0722).
+//  R2. Not an edge — the luma range of M and its neighbours N (y+1), S (y−1),
+//      E (x+1), W (x−1) is below max(edge_threshold_min, edge_threshold · their
+//      largest luma) — means output = input, bit for bit (a copy).
+//  R3. An edge pixel becomes M + t·(P − M), all four channels, towards ONE of
+//      N, S, E, W (the pixel across the edge), with 0 ≤ t ≤ max(½, subpix).
+//  R4. The edge blend depends on where M sits along the edge: about ½ next to
+//      the end of a staircase step, falling to 0 in the middle of a span; only
+//      the side of the edge the step belongs to is blended (the pixel beyond
+//      the step's end, on the other side, gets no edge blend); an edge that
+//      runs straight through the whole search both ways is not aliased, so
+//      with subpix = 0 it is unchanged.
+//  R5. On the lab's scenes the error against exact coverage falls.
+// The bits are yours: the luma weights (within R1), the direction estimate,
+// the tie rules, the search's steps and end test (Σ step[0 .. search_steps)
+// is its reach; single pixels, these steps or FXAA 3.11's are all fine), the
+// sub-pixel curve and how the blend is written. The tests use properties and
+// the exact-coverage reference, never this reference's pixel values.
+// The reference, FXAA 3.11's quality path on whole pixels, does this per pixel:
+//  1. lumas (fxaa_luma) of M, N, S, E, W; range = max − min. range <
+//     max(edge_threshold_min, edge_threshold·max) → not an edge: output = input.
 //  2. Direction, with the corner lumas NE, NW, SE, SW (FXAA 3.11's weights):
 //       vert = |¼NW − ½N + ¼NE| + |½W − M + ½E| + |¼SW − ½S + ¼SE|
 //       horz = |¼NW − ½W + ¼SW| + |½N − M + ½S| + |¼NE − ½E + ¼SE|
@@ -198,15 +230,17 @@ inline float fxaa_luma(const float* rgba) { return 0.299f * rgba[0] + 0.587f * r
 //     t = clamp(|L − M| / range, 0, 1), off_sub = (t²(3 − 2t))² · subpix.
 //  7. Output = M + max(off_edge, off_sub) · (neighbour − M), all four channels
 //     (a bilinear fetch moved that far towards the chosen neighbour).
-// NaN and ±∞ (stated behaviour): a pixel whose 3×3 neighbourhood holds a
-// non-finite luma is copied unchanged; non-finite lumas end a search. So a
-// NaN pixel stays NaN, no finite pixel becomes non-finite, and nothing throws.
-// The image must have 4 channels (else an InputError naming "fxaa").
-// Tests: a constant image is unchanged; with subpix = 0 a straight vertical
-// step edge is unchanged (it is not aliased; the sub-pixel blend alone softens
-// it a little); a hand-made staircase pixel gets its hand-computed blend; on
-// the test scenes the error against the exact-coverage reference drops; NaN
-// pixels stay put and do not spread [extreme]; 1×1 and 1×N images [extreme].
+// NaN and ±∞ (stated behaviour, required): a pixel whose 3×3 neighbourhood
+// holds a non-finite luma is copied unchanged; non-finite lumas end a search.
+// So a NaN pixel stays NaN, no finite pixel becomes non-finite, and nothing
+// throws. The image must have 4 channels (else an InputError naming "fxaa").
+// Tests: a constant image is unchanged; with subpix = 0 straight vertical and
+// horizontal step edges are unchanged (they are not aliased; the sub-pixel
+// blend alone softens them a little); at a hand-made staircase corner the
+// blend has R3's and R4's shape (strong at the step's end, weaker along the
+// edge, none beyond the end); a long staircase (a line of slope 1/8) and the
+// test scenes move towards the exact coverage; NaN pixels stay put and do not
+// spread [extreme]; 1×1 and 1×N images [extreme].
 ImageF fxaa(const ImageF& in, const FxaaSettings& settings = FxaaSettings{});
 
 // ============================================================================

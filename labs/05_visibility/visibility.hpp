@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -125,17 +126,29 @@ struct DepthTarget {
 //   the sample position is (x + 0.5 + off.x/256, y + 0.5 + off.y/256) pixels
 //   (off = this sample's offset from the pixel centre, 1/256 px; (0, 0) for
 //   one sample per pixel);
-//   its depth, evaluated per ROW in double and along the row in float (so
-//   the row loop is cheap, and exact enough: within ~2 float ulps):
-//     R  = (p.d0 + p.b·(sy − p.y0)) + p.a·((tile.x0 + 0.5 + off.x/256) − p.x0)
-//          (double, in this order: R is the depth of the row's pixel i = 0;
-//          sy = y + 0.5 + off.y/256 is the row's sample y in pixels, the y of
-//          the sample position above),
-//     dz = float(R) + float(p.a)·float(i)   (float, i = x − tile.x0),
+//   its depth dz is the plane at that position,
+//     d = p.d0 + p.a·(sx − p.x0) + p.b·(sy − p.y0),   (sx, sy) = the sample position,
 //   clamped to [0, 1] (window depth is clamped, as in OpenGL; a sample inside
-//   the triangle is within [0, 1] up to snapping);
+//   the triangle is within [0, 1] up to snapping), as a float;
 //   if depth_less(dz, target[x, y]) (T1) the bit stays set and, when `write`,
 //   target[x, y] = dz; otherwise the bit is cleared.
+// What is exact (the lesson): the test is depth_less — LESS, equal fails, on
+// the very float dz you store — so the same plane drawn twice fails the second
+// time everywhere; the mask, the count and which pixels are touched are exact.
+// What is yours: how dz is evaluated. Per sample in double, or per row in
+// double and along the row in float (the reference: R = (p.d0 + p.b·(sy − p.y0))
+// + p.a·((tile.x0 + 0.5 + off.x/256) − p.x0) in double, then
+// dz = float(R) + float(p.a)·float(i), i = x − tile.x0: a cheap row loop) are
+// both right. The tests accept any dz within
+//   depth_tolerance(p) = 2⁻²¹ · (1 + 64·(|p.a| + |p.b|))
+// of the exact (clamped) plane value — 4 float ulps at depth 1, plus those of
+// 64 float steps of the slope along a tile's row or column; the reference's
+// row loop errs by under half of it. (A running float sum, dz += a per pixel,
+// is outside it: its error grows with every step, up to 63 roundings of the
+// depth; the product float(p.a)·float(i) rounds once.) Where the exact depth
+// is that close to the stored one, either answer of the test is right, if it
+// is consistent: a kept sample stores a dz below the old value, a rejected one
+// stores nothing.
 // Touches only pixels of mask.tile whose bits were set; leaves the other bits
 // (zero) alone. Returns the number of bits left set.
 // The renderer calls it once per triangle, tile and sample (up to 64×64
@@ -143,11 +156,17 @@ struct DepthTarget {
 // reference build of ./lab render swaps in the engine's SSE2 version,
 // engine/include/rasterlab/engine/fast/depth_test_sse2.hpp, which gives the
 // reference's bits; your build always runs your function.)
-// Tests: against a brute-force per-pixel reference (the formula above); the
-// nearest of overlapping triangles wins in any order; equal depth keeps the
-// first; write = false tests without storing; bits outside the tile are never
-// read; the returned count equals the bits left.
+// Tests: against a brute-force per-pixel reference (the plane in long double,
+// within depth_tolerance); the nearest of overlapping triangles wins in any
+// order; equal depth keeps the first (a flat and a tilted plane drawn twice);
+// write = false tests without storing; bits outside the tile are never read;
+// the returned count equals the bits left.
 int depth_test_tile(const DepthPlane& p, lab3::FixedVec2 off, CoverageMask& mask, DepthTarget target, bool write);
+
+// The stated tolerance of depth_test_tile's dz (see above).
+inline double depth_tolerance(const DepthPlane& p) {
+    return 0x1p-21 * (1.0 + 64.0 * (std::abs(p.a) + std::abs(p.b)));
+}
 
 // ============================================================================
 // Lab5.T4 — painter's algorithm (画家算法)

@@ -148,10 +148,21 @@ inline constexpr int kEwaMaxTaps = 256;           // texels visited per lookup, 
 //     texels, so it holds at most π·√257·√5 + 2·(2·√257 + 1) < 180 centres
 //     (area + two per row); the loop also stops at kEwaMaxTaps regardless.
 // `taps`, when not null, receives the number of texels weighted.
+// The lesson is in steps 1–5: the ellipse, its clamp, the level from the
+// minor axis, Heckbert's +I, the weights exp(−α·Q) over Q ≤ 1. The arithmetic
+// is yours: the eigen-decomposition (closed form, or S used as it is when
+// unclamped), the order the texels are visited (rows, or the ellipse's
+// bounding box), sums in float or double. The tests accept any result within
+// 1e-5 of the weighted average computed in double over exactly the texels
+// with Q ≤ 1 (values in [0, 1], at most ~45 taps there: a float sum errs by
+// under 2·45·2⁻²⁴ ≈ 5.4e-6), a texel whose Q is within 1e-9 of 1 counting as
+// in or out (rounding decides); a constant texture c must come back within
+// 2·kEwaMaxTaps·2⁻²⁴·|c| (one rounding per tap in each of the two sums).
 // Tests: zero derivatives → a 1-texel Gaussian (finite, between its texels)
-// [extreme]; a constant texture comes back exactly; the tap count never
-// exceeds kEwaMaxTaps over random and grazing (10⁴:1) footprints [extreme];
-// a 45° footprint is filtered along its own direction (unlike the ripmap).
+// [extreme]; a constant texture comes back (to the rounding above); the tap
+// count never exceeds kEwaMaxTaps over random and grazing (10⁴:1) footprints
+// [extreme]; a 45° footprint is filtered along its own direction (unlike the
+// ripmap); [hidden] level-0 footprints against a brute-force sum.
 Texel sample_ewa(const MipChain& chain, glm::dvec2 uv, const UvDerivatives& d, WrapMode wrap = {},
                  int* taps = nullptr);
 

@@ -166,22 +166,28 @@ TEST_CASE("lab4.aa.coverage.smaller_than_sample_spacing", "[lab04][points:2][ext
 
 TEST_CASE("lab4.aa.resolve.average", "[lab04][points:1]") {
     const std::vector<glm::vec4> four = {{0, 0, 0, 0}, {1, 1, 1, 1}, {0.5f, 0.25f, 0.75f, 1}, {0.25f, 0.5f, 0, 1}};
+    // Sums of multiples of 1/16 and a division by 4: exact in any arithmetic.
     const glm::vec4 r = resolve(four);
     CHECK(r.x == 0.4375f);
     CHECK(r.y == 0.4375f);
     CHECK(r.z == 0.4375f);
     CHECK(r.w == 0.75f);
-    // Equal samples give that colour back exactly, for any count.
+    // Equal samples give that colour back, for any count: exactly when summed in
+    // double (the reference), within the stated tolerance (T3: 2⁻¹⁹ of the
+    // colour, any summation order) otherwise.
+    const glm::vec4 colour(0.1f, 0.7f, 1.0f / 3.0f, 0.9f);
     for (int n : {1, 3, 4, 7, 16}) {
         INFO(n << " equal samples");
-        const std::vector<glm::vec4> same(static_cast<std::size_t>(n), glm::vec4(0.1f, 0.7f, 1.0f / 3.0f, 0.9f));
-        CHECK(resolve(same) == glm::vec4(0.1f, 0.7f, 1.0f / 3.0f, 0.9f));
+        const std::vector<glm::vec4> same(static_cast<std::size_t>(n), colour);
+        const glm::vec4 got = resolve(same);
+        CHECK(resolves_to(&got.x, colour));
     }
     const std::vector<glm::vec4> three = {{0, 0, 0, 0}, {0, 0, 0, 0}, {1, 1, 1, 1}};
-    CHECK(resolve(three).x == static_cast<float>(1.0 / 3.0));
-    // The contract's arithmetic exactly (sum in double in index order, one
-    // division, one rounding to float) on values whose sums round, for the
-    // counts a renderer uses and odd ones.
+    CHECK(resolve_within(resolve(three).x, 1.0 / 3.0, 1.0 / 3.0));
+    // The mean of random values whose sums round, for the counts a renderer uses
+    // and odd ones, against the exact mean (a double sum of at most 16 of these
+    // floats errs by < 2⁻⁴⁸, 2²⁹ times below the tolerance), within T3's
+    // tolerance: any summation order, in float or double, passes.
     std::uint32_t seed = 12345u;
     auto next = [&seed] {
         seed = seed * 1664525u + 1013904223u;
@@ -191,13 +197,17 @@ TEST_CASE("lab4.aa.resolve.average", "[lab04][points:1]") {
         for (int trial = 0; trial < 50; ++trial) {
             std::vector<glm::vec4> v(static_cast<std::size_t>(n));
             for (glm::vec4& c : v) c = {next(), next(), next(), next()};
-            double sum[4] = {0, 0, 0, 0};
+            double sum[4] = {0, 0, 0, 0}, abs_sum[4] = {0, 0, 0, 0};
             for (const glm::vec4& c : v)
-                for (int ch = 0; ch < 4; ++ch) sum[ch] += c[ch];
+                for (int ch = 0; ch < 4; ++ch) {
+                    sum[ch] += c[ch];
+                    abs_sum[ch] += std::abs(c[ch]);
+                }
             const glm::vec4 got = resolve(v);
             for (int ch = 0; ch < 4; ++ch) {
-                INFO(n << " samples, trial " << trial << ", channel " << ch);
-                REQUIRE(got[ch] == static_cast<float>(sum[ch] / n));
+                INFO(n << " samples, trial " << trial << ", channel " << ch << ": got " << got[ch] << ", exact mean "
+                       << sum[ch] / n);
+                REQUIRE(resolve_within(got[ch], sum[ch] / n, abs_sum[ch] / n));
             }
         }
     }
@@ -209,7 +219,9 @@ TEST_CASE("lab4.aa.resolve.no_black_edge", "[lab04][points:4]") {
     // pixel (without a colour per sample) leaves the seam pixels part
     // background — a dark line across the square. With a colour per sample
     // and one resolve at the end, every pixel whose samples are all inside the
-    // square is exactly the triangles' colour.
+    // square is the triangles' colour: exactly with the reference's double sum,
+    // within T3's tolerance (2⁻¹⁹ of the colour) with any other summation — the
+    // mistake below darkens a seam pixel by a quarter of the contrast or more.
     const int w = 32, h = 32;
     const Tri a{px(4.3, 4.3), px(27.7, 4.3), px(27.7, 27.7)}, b{px(4.3, 4.3), px(27.7, 27.7), px(4.3, 27.7)};
     const glm::vec4 colour{1.0f, 0.8f, 0.2f, 1.0f}, background{0, 0, 0, 1};
@@ -234,7 +246,7 @@ TEST_CASE("lab4.aa.resolve.no_black_edge", "[lab04][points:4]") {
                 if (!all) continue;
                 ++inside;
                 seam += in_a && in_b;
-                for (int c = 0; c < 4; ++c) wrong += img.at(x, y, c) != colour[c];
+                wrong += !resolves_to(img.pixel(x, y), colour);
             }
         CHECK(inside > 400);
         CHECK(seam > 20);  // pixels the diagonal cuts: where the mistake would show

@@ -1,7 +1,10 @@
-// Lab4.T4 FXAA on hand-made images (values worked out by hand from the
-// contract's steps), its stated NaN behaviour, and Lab4.T5c the TAA history.
+// Lab4.T4 FXAA on hand-made images, checked by what the contract requires (R1–R5:
+// untouched flat regions, the shape of the blend at a staircase, the error
+// against an exact coverage falling) rather than by one implementation's pixel
+// values; its stated NaN behaviour; and Lab4.T5c the TAA history.
 #include "support/catch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -29,40 +32,98 @@ ImageF corner_image() {
 }  // namespace
 
 TEST_CASE("lab4.aa.fxaa.flat_and_straight", "[lab04][points:1]") {
+    // R2: a constant image has no edge: copied, bit for bit.
     const ImageF flat = filled(13, 7, {0.3f, 0.6f, 0.1f, 1.0f});
     CHECK(fxaa(flat) == flat);
-    // A straight vertical step is not aliased: without the sub-pixel blend, unchanged.
-    ImageF step = filled(16, 10, {0, 0, 0, 1});
+    // R4: a straight step through the whole image is not aliased: without the
+    // sub-pixel blend its edge blend is 0, so the output is the input (a blend
+    // by t = 0 leaves M as it is in any arithmetic) — vertical and horizontal.
+    ImageF step = filled(16, 10, {0, 0, 0, 1}), rows = filled(10, 16, {0, 0, 0, 1});
     for (int y = 0; y < 10; ++y)
         for (int x = 8; x < 16; ++x)
-            for (int k = 0; k < 3; ++k) step.at(x, y, k) = 1.0f;
+            for (int k = 0; k < 3; ++k) {
+                step.at(x, y, k) = 1.0f;
+                rows.at(y, x, k) = 1.0f;
+            }
     FxaaSettings no_sub;
     no_sub.subpix = 0.0f;
     CHECK(fxaa(step, no_sub) == step);
+    CHECK(fxaa(rows, no_sub) == rows);
     CHECK_THROWS_AS(fxaa(ImageF(4, 4, 3)), InputError);
 }
 
 TEST_CASE("lab4.aa.fxaa.staircase", "[lab04][points:2]") {
-    // The contract's steps by hand (default settings: 8 steps, 1,1,1,1,1,2,2,2 → 11 px):
-    //  (4,5) white corner: horizontal edge (horz = vert = 3/4: a tie is horizontal),
-    //        side S, the search ends 1 px to the left (luma 0) and runs 11 px to the
-    //        right; the near end is on the other side of `local` from M: good,
-    //        off_edge = 1/2 − 1/12 = 5/12 > off_sub → 1 − 5/12 = 7/12.
-    //  (6,5) white, on the edge: ends 3 px left, 11 right: off_edge = 1/2 − 3/14 → 5/7.
-    //  (4,4) black below the corner: near end on M's side → no edge blend; only
-    //        the sub-pixel blend t = 1/4: (t²(3 − 2t))²·3/4 = 0.018310546875.
+    // The corner image (default settings) checked by the SHAPE of the blend
+    // (T4's R3, R4), not by one implementation's pixel values: the contract leaves
+    // the luma weights, the search's steps and the sub-pixel curve free. For
+    // scale, the reference's own values (its seven steps, by hand) are
+    //   (4,5) 7/12 = 0.583 (off_edge = 1/2 − 1/12: the search ends 1 px left, runs 11 right),
+    //   (5,5) 1 − (1/2 − 2/13) = 0.654, (6,5) 1 − (1/2 − 3/14) = 5/7 = 0.714,
+    //   (4,4) 0.0183 (no edge blend, the sub-pixel blend t = 1/4 only).
     const ImageF in = corner_image();
     const ImageF out = fxaa(in);
     for (int k = 0; k < 3; ++k) {
-        INFO("channel " << k);
-        CHECK(out.at(4, 5, k) == Approx(7.0 / 12.0).margin(1e-5));
-        CHECK(out.at(6, 5, k) == Approx(5.0 / 7.0).margin(1e-5));
-        CHECK(out.at(4, 4, k) == Approx(0.018310546875).margin(1e-5));
+        INFO("channel " << k << ": (4,5) " << out.at(4, 5, k) << ", (5,5) " << out.at(5, 5, k) << ", (6,5) "
+                        << out.at(6, 5, k) << ", (7,5) " << out.at(7, 5, k) << ", (4,4) " << out.at(4, 4, k));
+        // (4,5), the white pixel at the end of the step: blended towards its black
+        // neighbour by t in [1/4, 3/4] — about half (R4: an edge blend near ½;
+        // any search reaching ≥ 3 px the other way gives ½ − 1/(1 + d) ≥ ¼; R3
+        // caps t at max(½, subpix) = ¾).
+        CHECK(out.at(4, 5, k) >= 0.25f);
+        CHECK(out.at(4, 5, k) <= 0.75f);
+        // Along the edge, away from the step's end, the blend falls: monotone,
+        // still blended at 3 px (inside the default reach of 11 px both ways).
+        CHECK(out.at(5, 5, k) >= out.at(4, 5, k));
+        CHECK(out.at(6, 5, k) >= out.at(5, 5, k));
+        CHECK(out.at(7, 5, k) >= out.at(6, 5, k));
+        CHECK(out.at(6, 5, k) > out.at(4, 5, k) + 0.05f);
+        CHECK(out.at(6, 5, k) < 1.0f);
+        // (4,4), black, beyond the step's end: no edge blend (R4), only a weak
+        // sub-pixel one (the reference's 0.018; t² · ¾ = 0.047 with t = 1/4) —
+        // blending it like (4,5) would give about 0.4.
+        CHECK(out.at(4, 4, k) >= 0.0f);
+        CHECK(out.at(4, 4, k) < 0.15f);
     }
-    CHECK(out.at(4, 5, 3) == 1.0f);     // alpha blends too (1 with 1)
-    CHECK(out.at(1, 1, 0) == 0.0f);     // far from any edge: untouched
+    // Alpha blends too (1 with 1: 1 up to the rounding of the blend).
+    CHECK(out.at(4, 5, 3) == Approx(1.0f).margin(1e-6));
+    CHECK(out.at(1, 1, 0) == 0.0f);  // far from any edge: untouched (R2, bit for bit)
     CHECK(out.at(7, 7, 0) == 1.0f);
-    // On the scenes, FXAA moves the picture towards the exact coverage.
+    {
+        // The staircase FXAA is for: the half-plane below y = x/8 + 4.3 (steps 8 px
+        // long) sampled once per pixel, against its exact area coverage per pixel
+        // (integrated here, independently of Lab 4's code: the midpoint rule on
+        // 1024 strips of a piecewise-linear function, error < 1e-6). FXAA must
+        // bring the edge pixels towards it. Measured RMSE ratios FXAA / aliased: the
+        // reference 0.29; a variant the contract also allows (Rec. 709 luma, Sobel
+        // direction, one-pixel steps, a t² sub-pixel curve) 0.36. The bound 0.6
+        // leaves room for other choices and is far from the 1.0 of doing nothing.
+        const int w = 64, h = 16;
+        const double c = 4.3;
+        ImageF aliased = filled(w, h, {0, 0, 0, 1});
+        std::vector<double> exact(static_cast<std::size_t>(w) * h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const bool below = y + 0.5 < (x + 0.5) / 8.0 + c;
+                for (int k = 0; k < 3; ++k) aliased.at(x, y, k) = below ? 1.0f : 0.0f;
+                double a = 0;
+                for (int i = 0; i < 1024; ++i) a += std::clamp((x + (i + 0.5) / 1024) / 8.0 + c - y, 0.0, 1.0);
+                exact[static_cast<std::size_t>(y) * w + x] = a / 1024;
+            }
+        const ImageF smoothed = fxaa(aliased);
+        double before = 0, after = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const double e = exact[static_cast<std::size_t>(y) * w + x];
+                for (int k = 0; k < 3; ++k) {
+                    before += (aliased.at(x, y, k) - e) * (aliased.at(x, y, k) - e);
+                    after += (smoothed.at(x, y, k) - e) * (smoothed.at(x, y, k) - e);
+                }
+            }
+        const double ratio = std::sqrt(after / before);
+        INFO("RMSE against the exact coverage: FXAA / aliased = " << ratio);
+        CHECK(ratio < 0.6);
+    }
+    // On the scenes, FXAA moves the picture towards the exact coverage (R5).
     for (const AaScene& s : {starburst_scene(), objects_scene()}) {
         INFO(s.name);
         const Reference ref = opencv_scene_reference(s);

@@ -32,7 +32,14 @@ constexpr Bound kBounds[] = {
     {"ssaa16", {0.017, 0.017, 0.0017}},
     {"ssaa-rgss4", {0.050, 0.048, 0.0039}},
     {"msaa4", {0.050, 0.049, 0.0035}},
-    {"fxaa", {0.077, 0.117, 0.0052}},
+    // FXAA: the contract leaves its luma weights, direction estimate, search
+    // steps and sub-pixel curve free (T4), so its bounds are the reference's
+    // RMSE (0.0632, 0.0968, 0.0042) × 1.4, not × 1.2: a variant with Rec. 709
+    // luma, a Sobel direction and one-pixel steps measured 0.0604, 0.0849,
+    // 0.0047 (up to 12 % above the reference). On text the bound lies above
+    // `none`'s 0.111, so there the ranking check below (FXAA beats one sample
+    // per pixel) is the one that binds.
+    {"fxaa", {0.089, 0.136, 0.0059}},
     {"taa8", {0.038, 0.037, 0.0030}},
 };
 }  // namespace

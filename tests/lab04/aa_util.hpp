@@ -142,6 +142,20 @@ inline Reference opencv_scene_reference(const AaScene& s) {
     return opencv_reference(fe, s.background);
 }
 
+// The resolve's stated tolerance (Lab4.T3, kResolveTolerance): a resolved value
+// `got` is right when |got − mean| ≤ 2⁻¹⁹·mean_abs, mean_abs = (Σ|sᵢ|)/n. That
+// admits any float or double summation order (a float sum of 16 samples errs by
+// under 18·2⁻²⁴·mean_abs); every mistake the tests look for is off by far more.
+inline bool resolve_within(double got, double mean, double mean_abs) {
+    return std::abs(got - mean) <= kResolveTolerance * mean_abs;
+}
+// A pixel whose samples all hold one colour c resolves to c within the tolerance.
+inline bool resolves_to(const float* px, const glm::vec4& c, int channels = 4) {
+    for (int k = 0; k < channels; ++k)
+        if (!resolve_within(px[k], c[k], std::abs(c[k]))) return false;
+    return true;
+}
+
 inline ErrorStats scene_error(const Method& m, const AaScene& s, const Reference& ref) {
     const std::vector<lab3::DrawCall> draws = s.draws();
     return error_against(render_method(m, draws, s.width, s.height, s.background, s.cull), ref.image);

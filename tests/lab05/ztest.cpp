@@ -1,6 +1,6 @@
-// Lab5.T3: the per-tile depth test, against a brute-force reference written
-// from the contract's formula, and the z-buffer's defining properties: the
-// nearest surface wins per pixel, whatever the submission order.
+// Lab5.T3: the per-tile depth test, against the exact plane (long double)
+// within the contract's stated tolerance, and the z-buffer's defining
+// properties: the nearest surface wins per pixel, whatever the submission order.
 #include "support/catch.hpp"
 
 #include <numeric>
@@ -14,12 +14,13 @@ using namespace lab5test;
 
 namespace {
 
-// The contract, per pixel, with no loop tricks.
-float sample_depth(const DepthPlane& p, FixedVec2 off, const PixelRect& tile, int x, int y) {
-    const double sy = y + 0.5 + off.y / 256.0;
-    const double R = (p.d0 + p.b * (sy - p.y0)) + p.a * ((tile.x0 + 0.5 + off.x / 256.0) - p.x0);
-    const float dz = static_cast<float>(R) + static_cast<float>(p.a) * static_cast<float>(x - tile.x0);
-    return std::clamp(dz, 0.0f, 1.0f);
+// The plane at the sample position, per pixel, in long double (no loop tricks,
+// none of the contract's float steps): the exact depth up to ~1e-18.
+long double exact_depth(const DepthPlane& p, FixedVec2 off, int x, int y) {
+    const long double sx = x + 0.5L + off.x / 256.0L, sy = y + 0.5L + off.y / 256.0L;
+    const long double d = static_cast<long double>(p.d0) + static_cast<long double>(p.a) * (sx - static_cast<long double>(p.x0)) +
+                          static_cast<long double>(p.b) * (sy - static_cast<long double>(p.y0));
+    return std::clamp(d, 0.0L, 1.0L);
 }
 
 struct Case {
@@ -89,8 +90,18 @@ void report_owner_maps(const std::vector<STri>& tris, const std::vector<int>& st
 }  // namespace
 
 TEST_CASE("lab5.ztest.matches_per_pixel_reference", "[lab05][points:6]") {
+    // Every covered sample against the exact plane (long double), within the
+    // contract's stated tolerance depth_tolerance(p) = 2⁻²¹·(1 + 64(|a| + |b|)):
+    // any evaluation in double, or per row in double and along it in float, is
+    // right. Where the exact depth is clearly nearer than the stored one (by
+    // more than the tolerance) the bit must stay and the stored depth become dz;
+    // clearly farther, the bit must go and the stored depth stay, bit for bit;
+    // within the tolerance of a tie either answer is right if it is consistent
+    // (kept: the new depth is below the old one and near the exact depth;
+    // rejected: unchanged). Uncovered pixels and the count are exact.
     std::mt19937 rng(55);
     const int w = 150, h = 100;
+    long long decided = 0, ties = 0;
     for (const PixelRect tile : {PixelRect{0, 0, 64, 64}, PixelRect{64, 64, 128, 100}, PixelRect{128, 0, 150, 64}}) {
         for (int rep = 0; rep < 20; ++rep) {
             Case c = random_case(rng, w, h, tile);
@@ -98,38 +109,51 @@ TEST_CASE("lab5.ztest.matches_per_pixel_reference", "[lab05][points:6]") {
                           << ": plane a " << c.plane.a << ", b " << c.plane.b << ", x0 " << c.plane.x0 << ", y0 "
                           << c.plane.y0 << ", d0 " << c.plane.d0 << "; sample offset (" << c.off.x << ", " << c.off.y
                           << ")/256 px");
-            std::vector<float> expected_depth = c.depth;
-            CoverageMask expected = c.mask;
-            int expected_left = 0;
-            for (int y = tile.y0; y < tile.y1; ++y)
-                for (int x = tile.x0; x < tile.x1; ++x) {
-                    if (!c.mask.covered(x, y)) continue;
-                    const float d = sample_depth(c.plane, c.off, tile, x, y);
-                    float& s = expected_depth[static_cast<std::size_t>(y) * w + x];
-                    if (d < s) {
-                        s = d;
-                        ++expected_left;
-                    } else {
-                        expected.rows[static_cast<std::size_t>(y - tile.y0)] &= ~(std::uint64_t{1} << (x - tile.x0));
-                    }
-                }
+            const std::vector<float> before = c.depth;
+            const CoverageMask in = c.mask;
+            const double tol = depth_tolerance(c.plane);
             const int left = depth_test_tile(c.plane, c.off, c.mask, DepthTarget{c.depth.data(), w, h}, true);
             std::ostringstream first;
             first.precision(9);
             int wrong = 0;
-            for (int y = tile.y0; y < tile.y1; ++y)
-                for (int x = tile.x0; x < tile.x1; ++x) {
+            auto report = [&](int x, int y, const char* what, double exact) {
+                const std::size_t k = static_cast<std::size_t>(y) * w + x;
+                if (++wrong <= 3)
+                    first << "pixel (" << x << ", " << y << "): " << what << " (bit " << c.mask.covered(x, y) << ", depth "
+                          << before[k] << " -> " << c.depth[k] << ", exact sample depth " << exact << "); ";
+            };
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
                     const std::size_t k = static_cast<std::size_t>(y) * w + x;
-                    if ((c.mask.covered(x, y) != expected.covered(x, y) || c.depth[k] != expected_depth[k]) && ++wrong <= 3)
-                        first << "pixel (" << x << ", " << y << "): bit " << c.mask.covered(x, y) << " depth " << c.depth[k]
-                              << ", expected bit " << expected.covered(x, y) << " depth " << expected_depth[k] << "; ";
+                    const bool inside = x >= tile.x0 && x < tile.x1 && y >= tile.y0 && y < tile.y1;
+                    if (!inside || !in.covered(x, y)) {
+                        if (inside && c.mask.covered(x, y)) report(x, y, "a bit set that was not", 0);
+                        if (c.depth[k] != before[k]) report(x, y, "an uncovered depth changed", 0);
+                        continue;
+                    }
+                    const double e = static_cast<double>(exact_depth(c.plane, c.off, x, y));
+                    const bool kept = c.mask.covered(x, y);
+                    if (kept && !(c.depth[k] < before[k] && std::abs(c.depth[k] - e) <= tol))
+                        report(x, y, "kept, but the stored depth is not a nearer dz", e);
+                    if (!kept && c.depth[k] != before[k]) report(x, y, "rejected, but the stored depth changed", e);
+                    if (std::abs(e - before[k]) <= tol) {
+                        ++ties;
+                    } else {
+                        ++decided;
+                        if (kept != (e < before[k])) report(x, y, kept ? "kept though farther" : "rejected though nearer", e);
+                    }
                 }
+            bool new_bits = false;  // no bit may appear, in the tile or beyond it
+            for (std::size_t j = 0; j < c.mask.rows.size(); ++j) new_bits = new_bits || (c.mask.rows[j] & ~in.rows[j]) != 0;
             INFO(first.str());
-            CHECK(left == expected_left);
-            CHECK(c.mask.rows == expected.rows);
-            CHECK(c.depth == expected_depth);
+            CHECK(wrong == 0);
+            CHECK_FALSE(new_bits);
+            CHECK(left == c.mask.count());
         }
     }
+    INFO(decided << " decided samples, " << ties << " within the tolerance of a tie");
+    CHECK(decided > 50000);
+    CHECK(ties < decided / 1000);  // the tolerance leaves almost every sample decided
 }
 
 TEST_CASE("lab5.ztest.write_false_and_equal_depth", "[lab05][points:3]") {
@@ -149,6 +173,19 @@ TEST_CASE("lab5.ztest.write_false_and_equal_depth", "[lab05][points:3]") {
     m.rows.fill(~std::uint64_t{0});
     CHECK(depth_test_tile(flat, FixedVec2{0, 0}, m, DepthTarget{depth.data(), w, h}, true) == 0);
     CHECK(m.count() == 0);
+    // A tilted plane drawn twice: whatever rounding dz has, the second draw
+    // compares the same dz with itself and fails everywhere (LESS on the stored
+    // float, exact by design), with and without a sample offset.
+    for (const FixedVec2 off : {FixedVec2{0, 0}, FixedVec2{-93, 57}}) {
+        INFO("offset (" << off.x << ", " << off.y << ")");
+        std::vector<float> t(static_cast<std::size_t>(w) * h, kDepthClear);
+        const DepthPlane tilted{0.00523456789, -0.00387654321, 17.3, 40.1, 0.41};  // d in [0.22, 0.82]
+        m.rows.fill(~std::uint64_t{0});
+        CHECK(depth_test_tile(tilted, off, m, DepthTarget{t.data(), w, h}, true) == 64 * 64);
+        m.rows.fill(~std::uint64_t{0});
+        CHECK(depth_test_tile(tilted, off, m, DepthTarget{t.data(), w, h}, true) == 0);
+        CHECK(m.count() == 0);
+    }
     // Depth beyond [0, 1] is clamped: a plane at −3 stores 0, one at 7 stores 1 (and fails against 1).
     std::vector<float> d2(static_cast<std::size_t>(w) * h, kDepthClear);
     m.rows.fill(1);

@@ -203,14 +203,18 @@ TEST_CASE("lab7.ewa.basic", "[lab07][points:1]") {
         CHECK(z[c] >= 0.0f);
         CHECK(z[c] <= 1.0f);
     }
-    // A constant texture is returned exactly, for any footprint.
+    // A constant texture is returned, for any footprint: the weights are
+    // normalised. Exactly up to the rounding of the two sums, at most one
+    // rounding per tap each (T14: 2·kEwaMaxTaps·2⁻²⁴·c, ≈ 1.1e-5 for c = 0.375,
+    // so float sums pass; the reference's double sums are within 1e-7).
     const MipChain flat = build_mipmap(texture(20, 12, [](int, int) { return 0.375; }));
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> r(-0.2, 0.2);
+    const double flat_tol = 2.0 * kEwaMaxTaps * 0x1p-24 * 0.375;
     for (int k = 0; k < 200; ++k) {
         INFO("footprint " << k);
         const UvDerivatives d{{r(rng), r(rng)}, {r(rng) * 0.01, r(rng)}};
-        CHECK(sample_ewa(flat, {r(rng), r(rng)}, d).x == Approx(0.375f).margin(1e-6));
+        CHECK(sample_ewa(flat, {r(rng), r(rng)}, d).x == Approx(0.375f).margin(flat_tol));
     }
     // A footprint larger than the texture: the mean (the last level).
     CHECK(diff(sample_ewa(chain, {0.2, 0.3}, {{50, 0}, {0, 50}}), fetch(chain.levels.back(), 0, 0)) < 1e-7);

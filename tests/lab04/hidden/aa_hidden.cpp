@@ -32,7 +32,8 @@ TEST_CASE("lab4.aa.hidden.one_pixel_image", "[lab04][points:2][hidden][extreme]"
             int in = 0;
             for (int s = 0; s < p.count; ++s)
                 in += reference_sample_inside({px(0, 0), px(1, 0), px(0, 1)}, 0, 0, p.offset[static_cast<std::size_t>(s)]);
-            CHECK(v == static_cast<float>(in) / static_cast<float>(p.count));
+            // (within the resolve's stated tolerance, T3: any summation order)
+            CHECK(resolve_within(v, static_cast<double>(in) / p.count, static_cast<double>(in) / p.count));
         }
     }
     // ordered 2x2: samples (0.25,0.25) in, (0.75,0.25) on the edge x + y = 1 -> the
@@ -88,14 +89,15 @@ TEST_CASE("lab4.aa.hidden.random_meshes_every_sample_once", "[lab04][points:3][h
             CHECK(std::all_of(count.begin(), count.end(), [](int c) { return c == 1; }));
         }
     // And through the renderer: one colour for the whole mesh over another
-    // background leaves every pixel exactly that colour (no seam anywhere).
+    // background leaves every pixel that colour (no seam anywhere): exactly
+    // with the reference's resolve, within T3's tolerance with any other.
     FlatDraws d;
     d.add(tris, {0.3f, 0.6f, 0.9f, 1.0f}, w, h);
     for (const char* name : {"ssaa16", "msaa4", "ssaa-rgss4"}) {
         const ImageF img = render_method(find_method(name), d.draws, w, h, {1, 0, 0, 1}, CullMode::none);
         int wrong = 0;
         for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) wrong += img.at(x, y, 0) != 0.3f || img.at(x, y, 2) != 0.9f;
+            for (int x = 0; x < w; ++x) wrong += !resolves_to(img.pixel(x, y), {0.3f, 0.6f, 0.9f, 1.0f});
         INFO(name);
         CHECK(wrong == 0);
     }

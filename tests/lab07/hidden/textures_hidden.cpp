@@ -3,8 +3,11 @@
 // plane through the renderer's glue, and every filter on extreme inputs.
 #include "support/catch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -129,6 +132,10 @@ TEST_CASE("lab7.hidden.ewa_vs_bruteforce", "[lab07][hidden][points:2]") {
     // Footprints with minor semi-axis < 1 texel and anisotropy ≤ 8 stay on level 0
     // unclamped: EWA must equal Σ exp(−2Q)·T / Σ exp(−2Q) over all texels with
     // Q = xᵀ(JJᵀ + I)⁻¹x ≤ 1, computed here over the whole (repeated) texture.
+    // Tolerance (T14): 1e-5 — these ellipses hold at most ~45 texels (21 seen),
+    // and float sums of them err by under 2·45·2⁻²⁴ ≈ 5.4e-6. A texel with |Q − 1| ≤ 1e-9
+    // is on the edge up to rounding: either answer counts, so every subset of
+    // those (rarely more than one) is tried.
     const ImageF tex = random_texture(24, 24, 55);
     const MipChain chain = build_mipmap(tex);
     std::mt19937 rng(8);
@@ -143,18 +150,37 @@ TEST_CASE("lab7.hidden.ewa_vs_bruteforce", "[lab07][hidden][points:2]") {
         const double det = S00 * S11 - S01 * S01;
         glm::dvec4 sum(0.0);
         double ws = 0;
+        std::vector<std::pair<double, glm::dvec4>> edge;  // (weight, texel) of the texels on the edge
         const glm::dvec2 c = uv * 24.0;
         for (int j = -30; j < 54; ++j)
             for (int i = -30; i < 54; ++i) {
                 const double x = i + 0.5 - c.x, y = j + 0.5 - c.y;
                 const double Q = (S11 * x * x - 2 * S01 * x * y + S00 * y * y) / det;
-                if (Q > 1) continue;
-                const double w = std::exp(-2.0 * Q);
-                sum += w * glm::dvec4(fetch(tex, ((i % 24) + 24) % 24, ((j % 24) + 24) % 24));
+                if (Q > 1 + 1e-9) continue;
+                const double w = std::exp(-2.0 * std::min(Q, 1.0));
+                const glm::dvec4 t(fetch(tex, ((i % 24) + 24) % 24, ((j % 24) + 24) % 24));
+                if (Q >= 1 - 1e-9) {
+                    edge.emplace_back(w, t);
+                    continue;
+                }
+                sum += w * t;
                 ws += w;
             }
-        INFO("k " << k << " major " << s1 << " minor " << s2);
-        CHECK(diff(sample_ewa(chain, uv, d), sum / ws) < 1e-5);
+        INFO("k " << k << " major " << s1 << " minor " << s2 << ", texels on the edge " << edge.size());
+        REQUIRE(edge.size() <= 8);
+        const Texel got = sample_ewa(chain, uv, d);
+        double best = 1e9;
+        for (unsigned subset = 0; subset < (1u << edge.size()); ++subset) {
+            glm::dvec4 s = sum;
+            double w = ws;
+            for (std::size_t e = 0; e < edge.size(); ++e)
+                if (subset >> e & 1u) {
+                    s += edge[e].first * edge[e].second;
+                    w += edge[e].first;
+                }
+            best = std::min(best, diff(got, s / w));
+        }
+        CHECK(best < 1e-5);
     }
 }
 
