@@ -162,5 +162,11 @@ function(rasterlab_add_lab NUM TOPIC)
   file(GLOB figs CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/labs/${dir}/figures*.cpp")
   set_property(GLOBAL APPEND PROPERTY RASTERLAB_FIGURE_SOURCES ${figs})
   set_property(GLOBAL APPEND PROPERTY RASTERLAB_LAB_NUMBERS ${NUM})
+  # For the grader's split test programs (grader/CMakeLists.txt): what the lab's stubs
+  # library needs to stand in for lab${NUM}.
+  set_property(GLOBAL PROPERTY RASTERLAB_LAB${NUM}_STUDENT ${student})
+  set_property(GLOBAL PROPERTY RASTERLAB_LAB${NUM}_DEPENDS ${LAB_DEPENDS})
+  set_property(GLOBAL PROPERTY RASTERLAB_LAB${NUM}_LINK ${LAB_LINK})
+  set_property(GLOBAL PROPERTY RASTERLAB_LAB${NUM}_GIVEN ${given})
   set_property(GLOBAL PROPERTY RASTERLAB_LAB${NUM}_DIR "${dir}")
 endfunction()

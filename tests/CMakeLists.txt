@@ -87,6 +87,16 @@ if(RASTERLAB_COMMON_TESTS)
   endif()
 endif()
 
+# The calls between a split lab's test program and its lab server (grader/remote): the
+# wire format and the calls, in one process and a forked server.
+# (A student release has no grader/tests.)
+if(RASTERLAB_COMMON_TESTS AND EXISTS "${CMAKE_SOURCE_DIR}/grader/tests/test_remote.cpp")
+  rasterlab_add_test_exe(test_remote grader ${CMAKE_SOURCE_DIR}/grader/tests/test_remote.cpp
+    ${CMAKE_SOURCE_DIR}/grader/remote/frames.cpp ${CMAKE_SOURCE_DIR}/grader/remote/client.cpp
+    ${CMAKE_SOURCE_DIR}/grader/remote/server.cpp)
+  target_include_directories(test_remote PRIVATE "${CMAKE_SOURCE_DIR}/grader")
+endif()
+
 # The autograder's own tests (grader/tests): it grades the hostile fixture submissions
 # (written from the reference when the test runs, grader/tests/fixtures.py) in its
 # private build trees (build/grade/); the hint matcher and the image reports; the two
@@ -102,6 +112,10 @@ if(RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_SOLUTIONS AND NOT RASTERLAB_SANITIZ
   set_tests_properties(grader.sandbox PROPERTIES LABELS grader TIMEOUT 120)
   add_test(NAME grader.hints COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_hints.py)
   set_tests_properties(grader.hints PROPERTIES LABELS grader TIMEOUT 120)
+  # grader/remote/calls/labNN.inc are what generate.py writes from the lab headers now.
+  add_test(NAME grader.remote_calls_in_sync
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/grader/remote/generate.py --check)
+  set_tests_properties(grader.remote_calls_in_sync PROPERTIES LABELS grader TIMEOUT 120)
   add_test(NAME grader.review COMMAND ${Python3_EXECUTABLE} ${grader_dir}/test_review.py)
   set_tests_properties(grader.review PROPERTIES LABELS grader TIMEOUT 120)
   if(TARGET test_common)
@@ -122,6 +136,11 @@ if(RASTERLAB_COMMON_TESTS AND RASTERLAB_HAVE_SOLUTIONS AND RASTERLAB_STUDENT_LAB
   target_link_libraries(test_engine PRIVATE lab07)
 endif()
 
+# What each test program links for a lab: the lab, or (the grader's split programs) its
+# stubs, with the student's code in labNN_server (cmake/Remote.cmake).
+include(${CMAKE_SOURCE_DIR}/cmake/Remote.cmake)
+rasterlab_remote_faces()
+
 get_property(lab_numbers GLOBAL PROPERTY RASTERLAB_LAB_NUMBERS)
 foreach(num IN LISTS lab_numbers)
   file(GLOB public_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/lab${num}/*.cpp")
@@ -131,7 +150,8 @@ foreach(num IN LISTS lab_numbers)
   endif()
   if(public_tests OR hidden_tests)
     rasterlab_add_test_exe(test_lab${num} lab${num} ${public_tests} ${hidden_tests})
-    target_link_libraries(test_lab${num} PRIVATE lab${num})
+    get_property(face GLOBAL PROPERTY RASTERLAB_LAB${num}_FACE)
+    target_link_libraries(test_lab${num} PRIVATE ${face})
     if(RASTERLAB_UNITY_TESTS)  # one translation unit per lab (top CMakeLists.txt)
       set_target_properties(test_lab${num} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
     endif()

@@ -35,6 +35,7 @@ class LabEntry:
     uses: tuple
     title: str = ""
     parts: tuple = field(default=())
+    split: bool = False
 
     @property
     def nn(self) -> str:
@@ -73,7 +74,10 @@ def load(path: Path = FILE) -> list[LabEntry]:
                     not isinstance(p.get("files"), list) or not all(isinstance(x, str) for x in p["files"]):
                 raise RegistryError(f"{where} (lab {num}): each part needs a name and a list of files")
             parts.append(Part(p["name"], tuple(p["files"])))
-        labs.append(LabEntry(num, topic, tuple(uses), str(t.get("title", "")), tuple(parts)))
+        split = t.get("split", False)
+        if not isinstance(split, bool):
+            raise RegistryError(f"{where} (lab {num}): 'split' must be true or false")
+        labs.append(LabEntry(num, topic, tuple(uses), str(t.get("title", "")), tuple(parts), split))
     if not labs:
         raise RegistryError(f"{path}: no [[lab]] tables")
     return labs

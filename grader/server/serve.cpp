@@ -38,16 +38,18 @@ struct Request {
     long wall_ms = 10000;
     bool kill_all = false;
     std::string scratch, report_base;  // the test's scratch folder (made if missing)
+    int remote_fd_number = -1;         // where the child finds the lab server's socket (if any)
 };
 
 bool send_line(int fd, const std::string& s) {
     return ::send(fd, s.data(), s.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(s.size());
 }
 
-// One RUN message and its descriptor; false on end of stream or a malformed message.
-bool receive(int control, Request& req, int& xml_fd, bool& eof) {
+// One RUN message and its descriptors (the XML file's; the lab server's socket, when the
+// message has the 14th field); false on end of stream or a malformed message.
+bool receive(int control, Request& req, int& xml_fd, int& remote_fd, bool& eof) {
     std::vector<char> buf(16384);
-    alignas(cmsghdr) char cbuf[CMSG_SPACE(sizeof(int))];
+    alignas(cmsghdr) char cbuf[CMSG_SPACE(2 * sizeof(int))];
     iovec iov{buf.data(), buf.size()};
     msghdr msg{};
     msg.msg_iov = &iov;
@@ -55,6 +57,7 @@ bool receive(int control, Request& req, int& xml_fd, bool& eof) {
     msg.msg_control = cbuf;
     msg.msg_controllen = sizeof cbuf;
     xml_fd = -1;
+    remote_fd = -1;
     eof = false;
     ssize_t n;
     do {
@@ -65,8 +68,11 @@ bool receive(int control, Request& req, int& xml_fd, bool& eof) {
         return false;
     }
     for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c))
-        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_RIGHTS && c->cmsg_len == CMSG_LEN(sizeof(int)))
-            std::memcpy(&xml_fd, CMSG_DATA(c), sizeof(int));
+        if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_RIGHTS) {
+            if (c->cmsg_len >= CMSG_LEN(sizeof(int))) std::memcpy(&xml_fd, CMSG_DATA(c), sizeof(int));
+            if (c->cmsg_len >= CMSG_LEN(2 * sizeof(int)))
+                std::memcpy(&remote_fd, CMSG_DATA(c) + sizeof(int), sizeof(int));
+        }
     std::vector<std::string> f;
     std::string cur;
     for (ssize_t i = 0; i < n; ++i) {
@@ -77,7 +83,8 @@ bool receive(int control, Request& req, int& xml_fd, bool& eof) {
             cur += buf[static_cast<std::size_t>(i)];
         }
     }
-    if (f.size() != 13 || f[0] != "RUN" || xml_fd < 0) return false;
+    if ((f.size() != 13 && f.size() != 14) || f[0] != "RUN" || xml_fd < 0) return false;
+    if ((f.size() == 14) != (remote_fd >= 0)) return false;
     try {
         req.seq = std::stol(f[1]);
         req.fd_number = std::stoi(f[2]);
@@ -91,10 +98,23 @@ bool receive(int control, Request& req, int& xml_fd, bool& eof) {
         req.kill_all = f[10] == "1";
         req.scratch = f[11];
         req.report_base = f[12];
+        if (f.size() == 14) req.remote_fd_number = std::stoi(f[13]);
     } catch (const std::exception&) {
         return false;
     }
+    if (req.remote_fd_number >= 0 &&
+        (req.remote_fd_number <= 2 || req.remote_fd_number >= 256 || req.remote_fd_number == control ||
+         req.remote_fd_number == req.fd_number))
+        return false;
     return req.fd_number > 2 && req.fd_number < 256 && req.fd_number != control;
+}
+
+// Puts `fd` at descriptor `number`, inherited (not close-on-exec).
+bool place_fd(int fd, int number) {
+    if (fd == number) return ::fcntl(fd, F_SETFD, 0) == 0;
+    if (::dup2(fd, number) < 0) return false;
+    ::close(fd);
+    return true;
 }
 
 void limit(int what, rlim_t soft, rlim_t hard) {
@@ -103,7 +123,8 @@ void limit(int what, rlim_t soft, rlim_t hard) {
 }
 
 // In the forked child: limits, identity of the test's files, then one Catch2 run. Never returns.
-[[noreturn]] void run_child(const Request& req, int xml_fd, int control, const char* argv0, RunCatch run) {
+[[noreturn]] void run_child(const Request& req, int xml_fd, int remote_fd, int control, const char* argv0,
+                            RunCatch run) {
     ::setpgid(0, 0);
     ::close(control);
     sigset_t none;
@@ -130,12 +151,25 @@ void limit(int what, rlim_t soft, rlim_t hard) {
         const std::string report = req.report_base + "/" + std::to_string(req.seq);
         if (::mkdir(report.c_str(), 0700) == 0) ::setenv("RASTERLAB_IMAGE_REPORT_DIR", report.c_str(), 1);
     }
-    if (xml_fd != req.fd_number) {
-        if (::dup2(xml_fd, req.fd_number) < 0) ::_exit(126);
-        ::close(xml_fd);
-    } else {
-        ::fcntl(xml_fd, F_SETFD, 0);
+    ::unsetenv("RASTERLAB_REMOTE_FD");
+    if (remote_fd >= 0) {
+        // (moved out of the way first when it sits where the XML file goes)
+        if (remote_fd == req.fd_number) {
+            const int moved = ::fcntl(remote_fd, F_DUPFD_CLOEXEC, 3);
+            if (moved < 0) ::_exit(126);
+            ::close(remote_fd);
+            remote_fd = moved;
+        }
+        if (xml_fd == req.remote_fd_number) {
+            const int moved = ::fcntl(xml_fd, F_DUPFD_CLOEXEC, 3);
+            if (moved < 0) ::_exit(126);
+            ::close(xml_fd);
+            xml_fd = moved;
+        }
+        if (!place_fd(remote_fd, req.remote_fd_number)) ::_exit(126);
+        ::setenv("RASTERLAB_REMOTE_FD", std::to_string(req.remote_fd_number).c_str(), 1);
     }
+    if (!place_fd(xml_fd, req.fd_number)) ::_exit(126);
     const std::string out = "/dev/fd/" + std::to_string(req.fd_number);
     // (Catch2 v3 renamed v2's "--use-colour no".)
 #if RASTERLAB_CATCH2_MAJOR >= 3
@@ -207,10 +241,11 @@ int serve(int control, const char* argv0, RunCatch run) {
     if (!send_line(control, "READY " + std::to_string(::getpid()) + "\n")) return 3;
     for (;;) {
         Request req;
-        int xml_fd = -1;
+        int xml_fd = -1, remote_fd = -1;
         bool eof = false;
-        if (!receive(control, req, xml_fd, eof)) {
+        if (!receive(control, req, xml_fd, remote_fd, eof)) {
             if (xml_fd >= 0) ::close(xml_fd);
+            if (remote_fd >= 0) ::close(remote_fd);
             return eof ? 0 : 4;
         }
         std::cout.flush();
@@ -218,12 +253,14 @@ int serve(int control, const char* argv0, RunCatch run) {
         const pid_t pid = ::fork();
         if (pid < 0) {
             ::close(xml_fd);
+            if (remote_fd >= 0) ::close(remote_fd);
             send_line(control, "DONE " + std::to_string(req.seq) + " error " + std::to_string(errno) + " 0 0 0\n");
             continue;
         }
-        if (pid == 0) run_child(req, xml_fd, control, argv0, run);
+        if (pid == 0) run_child(req, xml_fd, remote_fd, control, argv0, run);
         ::setpgid(pid, pid);  // (also done by the child: whichever runs first)
         ::close(xml_fd);
+        if (remote_fd >= 0) ::close(remote_fd);
         const Ended e = wait_child(pid, req.wall_ms);
         ::kill(-pid, SIGKILL);                   // whatever it started in its group
         if (req.kill_all) ::kill(-1, SIGKILL);   // pid namespace: every process we may signal but us
