@@ -143,7 +143,20 @@ def submission_digest(files: dict) -> str:
 @dataclass
 class BuildResult:
     ok: dict = field(default_factory=dict)       # lab num -> test binary path, for labs that built
+    servers: dict = field(default_factory=dict)  # lab num -> its lab server, for a split lab (remote_labs)
     errors: dict = field(default_factory=dict)   # lab num -> message (compile errors excerpt)
+
+
+def remote_labs(repo: str) -> set:
+    """The labs that are split (grader/remote/README.md): the ones with grader/remote/calls/labNN.inc,
+    a file of the trusted tree. A student lab among them is tested by a program with none of
+    the student's code in it, which calls labNN_server for every student function."""
+    d = os.path.join(repo, "grader", "remote", "calls")
+    try:
+        names = os.listdir(d)
+    except FileNotFoundError:
+        return set()
+    return {int(m.group(1)) for m in (re.fullmatch(r"lab(\d\d)\.inc", f) for f in names) if m}
 
 
 def first_errors(log: str, max_lines: int = 25) -> str:
@@ -215,6 +228,10 @@ class Tree:
         self._lock = open(os.path.join(self.dir, ".lock"), "w")
         fcntl.flock(self._lock, fcntl.LOCK_EX)  # one grader at a time per tree
 
+    # The grader's own trees split the labs that can be (remote_labs); a student release's
+    # tree (PresetTree) tests in one process, as its ./lab test does.
+    remote = True
+
     def keeps_binaries(self) -> bool:
         """False: a binary left from another submission is deleted before each build."""
         return False
@@ -259,6 +276,7 @@ class Tree:
             "RASTERLAB_SANITIZE": "OFF",
             "CMAKE_BUILD_TYPE": "Release",
             "RASTERLAB_DISCOVER_TESTS": "OFF",  # never run the student's program outside the sandbox
+            "RASTERLAB_REMOTE_LABS": "ON" if self.remote else "OFF",
             **fast_build_options(),
             "RASTERLAB_STUDENT_COMPILE_LAUNCHER": "",
         }
@@ -309,17 +327,22 @@ class Tree:
         use = used_labs(self.labs, graded)  # the labs the graded ones use, and they
         needed = [lab for lab in self.labs if lab.num in use]
         programs = []
+        split = remote_labs(self.repo) if self.remote else set()
         for n in graded:
             lab = next(l for l in self.labs if l.num == n)
             exe = os.path.join(self.dir, "bin", f"test_lab{lab.nn}")
+            server = os.path.join(self.dir, "bin", f"lab{lab.nn}_server") \
+                if n in split and n in self.student_labs else None
             if self.student_labs and not self.keeps_binaries():
                 # (the reference tree holds no submission: Ninja decides)
-                try:
-                    os.unlink(exe)  # never run a binary left from another submission
-                except FileNotFoundError:
-                    pass
-            programs.append((n, lab, exe))
-        targets = [f"lab{lab.nn}" for lab in needed] + [f"test_lab{lab.nn}" for _n, lab, _e in programs]
+                for old in filter(None, (exe, server)):
+                    try:
+                        os.unlink(old)  # never run a binary left from another submission
+                    except FileNotFoundError:
+                        pass
+            programs.append((n, lab, exe, server))
+        targets = [f"lab{lab.nn}" for lab in needed] + [f"test_lab{lab.nn}" for _n, lab, _e, _s in programs] + \
+            [f"lab{lab.nn}_server" for _n, lab, _e, srv in programs if srv]
         log(("building " if self.student_labs else "building the reference: ") + ", ".join(targets))
         ok, out = self._build(*targets)
         lib_failed, prog_failed = ({}, {}) if ok else failures_by_lab(out, split=True)
@@ -333,15 +356,20 @@ class Tree:
             if lab.num in lib_failed:
                 who = "your code" if lab.num in self.student_labs else "the reference"
                 res.errors[lab.num] = f"lab {lab.num} does not compile ({who}):\n" + first_errors(lib_failed[lab.num])
-        for n, lab, exe in programs:
+        for n, lab, exe, server in programs:
             broken = [m for m in used_labs(self.labs, [n]) if m != n and m in lib_failed]
             if n in res.errors:
                 continue
             if broken:
                 res.errors[n] = (f"lab {n} not graded: it builds on lab {broken[0]}, which does not compile "
                                  "(graded --cumulative; without it the reference's earlier labs are used)")
+            elif server and os.path.exists(exe) and not os.path.exists(server):
+                res.errors[n] = (f"lab {n}: your code does not link into the program that runs it "
+                                 f"(lab{lab.nn}_server):\n" + first_errors(prog_failed.get(n, out)))
             elif os.path.exists(exe):
                 res.ok[n] = exe
+                if server:
+                    res.servers[n] = server
             else:
                 res.errors[n] = f"lab {n}: the tests do not link with your code:\n" + first_errors(prog_failed.get(n, out))
         return res
@@ -352,6 +380,8 @@ class PresetTree(Tree):
     `student` preset): `./lab grade` there builds and grades the student's labs/ in
     place, in the same tree as `./lab test`, `demo`, `figures` and `render`. Nothing is
     copied: the submission is labs/ itself, and Ninja decides what to rebuild."""
+
+    remote = False  # tested in one process, like its ./lab test (a student grading their own code)
 
     def __init__(self, repo: str, tree: str, labs: list[Lab], jobs: int):
         self.repo, self.labs, self.jobs = repo, labs, jobs
@@ -383,16 +413,18 @@ def failures_by_lab(log: str, split: bool = False):
     """{lab number: the Ninja output of its failed steps} from a `ninja -k 0` log: each
     "FAILED: <output>" line and what follows it up to the next step, given to the lab
     its output belongs to (labNN.dir/…, liblabNN.a, test_labNN…). split: two such
-    dicts, the lab libraries' failures and the test programs' (test_labNN…)."""
+    dicts, the lab libraries' failures and the test programs' (test_labNN…, and a split
+    lab's labNN_server, labNN_stubs, labNN_table)."""
     libs: dict = {}
     progs: dict = {}
     current = None
     for line in log.splitlines():
         if line.startswith("FAILED: "):
-            m = re.search(r"\b(?:lib)?(test_)?lab(\d\d)\b", line)
+            m = re.search(r"\b(?:lib)?(test_)?lab(\d\d)(_server|_stubs|_table)?\b", line)
             current = None
             if m:
-                current = (progs if m.group(1) and split else libs).setdefault(int(m.group(2)), [])
+                prog = m.group(1) or m.group(3)  # a test program, or a split lab's server side
+                current = (progs if prog and split else libs).setdefault(int(m.group(2)), [])
         elif re.match(r"^\[\d+/\d+\] ", line) or line.startswith("ninja: "):
             current = None
             continue

@@ -154,6 +154,7 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
         variants = [(B.used_labs(labs, graded), graded)]
     build_errors: dict = {}
     exes: dict = {}
+    servers: dict = {}  # a split lab's lab server (build.remote_labs)
     # A warm root: the reference tree's check (a Ninja no-op) runs beside the student's build.
     ref_build: dict = {}
     ref_thread = None
@@ -167,7 +168,7 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
         ref_thread = threading.Thread(target=check_reference, name="reference-build")
         ref_thread.start()
     try:
-        _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes,
+        _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes, servers,
                        compile_sandbox(args, submission))
         log(f"built the student's test programs: {len(exes)} of {len(graded)} "
             f"({time.monotonic() - t0:.1f} s)")
@@ -177,10 +178,11 @@ def _grade_one(args, labs, submission, out_json, out_report, slot, uids, njobs, 
     if "error" in ref_build:
         raise ref_build["error"]
     return _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, graded, by_num, digest,
-                       build_errors, exes, ref_build.get("res"))
+                       build_errors, exes, servers, ref_build.get("res"))
 
 
-def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes, cc_cfg) -> None:
+def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_errors, exes, servers,
+                   cc_cfg) -> None:
     for student_labs, these in variants:
         tree = (B.PresetTree(REPO, args.tree, labs, build_jobs) if args.tree else
                 B.Tree(REPO, args.build_root, student_labs, labs, build_jobs, slot=slot, compile_sandbox=cc_cfg))
@@ -191,6 +193,8 @@ def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_e
         for n in these:
             if n in res.ok:
                 exes[n] = res.ok[n]
+                if n in res.servers:
+                    servers[n] = res.servers[n]
             else:
                 msg = res.errors.get(n, "not built")
                 if n in missing:
@@ -199,7 +203,7 @@ def _build_student(args, labs, files, variants, build_jobs, slot, trees, build_e
 
 
 def _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, graded, by_num, digest,
-                build_errors, exes, ref_res):
+                build_errors, exes, servers, ref_res):
     limits_default = args.timeout
     tests_by_lab = select_tests(args, by_num, graded)
     if args.build_only:
@@ -226,7 +230,9 @@ def _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, gr
                                          build_errors[n].splitlines()[0], build_errors[n], 0.0))
                 else:
                     jobs.append((n, t, exes[n]))
-        exe_sha = {n: sha256_file(e) for n, e in exes.items()}
+        # (a split lab's test program holds no student code: its server's bytes key it too)
+        exe_sha = {n: sha256_file(e) + (":" + sha256_file(servers[n]) if n in servers else "")
+                   for n, e in exes.items()}
         resumed = 0
         pending = []
         for n, t, exe in jobs:
@@ -268,14 +274,18 @@ def _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, gr
                     journal.add({"exe_sha": exe_sha[n], "name": t["name"], "result": e})
 
         jobs_ = [S.Job((n, t, exe), exe, t["name"], R.Limits(timeout=t["timeout"] or limits_default),
-                       estimate=ref_times.get(t["name"]))  # schedules the servers (session.run_all)
+                       estimate=ref_times.get(t["name"]),  # schedules the servers (session.run_all)
+                       lab_server=servers.get(n))
                  for n, t, exe in pending]
+        test_uids = uids or slot_uids(max(1, njobs))
+        # The processes that run student code in a split lab: uids of their own, so they
+        # can neither signal nor trace the test programs that judge them.
+        lab_uids = lab_uids_for(test_uids)
         if args.no_server:
-            one_process_per_test(plan, jobs_, uids or slot_uids(max(1, njobs)), private, scratch_root,
-                                 on_done, on_reports)
+            one_process_per_test(plan, jobs_, test_uids, private, scratch_root, on_done, on_reports, lab_uids)
         else:
-            S.run_all(plan, jobs_, uids or slot_uids(max(1, njobs)), private, scratch_root, on_done, on_reports,
-                      log=log if pending else None)
+            S.run_all(plan, jobs_, test_uids, private, scratch_root, on_done, on_reports,
+                      log=log if pending else None, lab_uids=lab_uids)
         results.extend(finished[t["name"]] for _n, t, _e in pending)
     finally:
         shutil.rmtree(scratch_root, ignore_errors=True)
@@ -287,7 +297,10 @@ def _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, gr
         e["reference_seconds"] = ref_times.get(e["name"])
     gs = gradescope(results, time.monotonic() - t0, build_errors, plan)
     gs["rasterlab"] = {"submission": digest, "mode": "isolated" if args.isolated else "cumulative",
-                       "labs": graded, "sandbox": sandbox_summary(plan)}
+                       "labs": graded, "sandbox": sandbox_summary(plan),
+                       # labs whose verdict came from a test program holding none of the
+                       # student's code (grader/remote/README.md); the others ran in one process
+                       "split": sorted(servers)}
     if out_json:
         atomic_write(out_json, json.dumps(gs, indent=2, ensure_ascii=False) + "\n")
     if out_report:
@@ -296,20 +309,22 @@ def _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, gr
     return gs, results, build_errors
 
 
-def one_process_per_test(plan, jobs: list, uids: list, private: str, scratch_root: str, on_done, on_reports) -> None:
+def one_process_per_test(plan, jobs: list, uids: list, private: str, scratch_root: str, on_done, on_reports,
+                         lab_uids: list) -> None:
     """--no-server: every test case in a program started for it alone (the grader before the
     test servers; slower by the program's start-up per test, kept for comparison and debugging)."""
     slots: queue.Queue = queue.Queue()
-    for uid in uids:
-        slots.put(uid)
+    for pair in zip(uids, lab_uids):
+        slots.put(pair)
 
     def run(job):
         rdir = tempfile.mkdtemp(prefix="img-", dir=scratch_root)
-        uid = slots.get()
+        uid, lab_uid = slots.get()
         try:
-            o = R.run_test(plan, job.exe, job.name, job.limits, private, scratch_root, uid=uid, report_dir=rdir)
+            o = R.run_test(plan, job.exe, job.name, job.limits, private, scratch_root, uid=uid, report_dir=rdir,
+                           lab_server=job.lab_server, lab_uid=lab_uid)
         finally:
-            slots.put(uid)
+            slots.put((uid, lab_uid))
         on_done(job, o)
         if not o.passed:
             on_reports(job, rdir)
@@ -330,9 +345,16 @@ def safe_name(name: str) -> str:
     return "".join(c if c.isalnum() or c in "._-" else "_" for c in name)[:120]
 
 
-def slot_uids(n: int, first: int = 64000) -> list:
+def lab_uids_for(test_uids: list) -> list:
+    """For each test uid (64000 + k), the uid of the process running student code beside it
+    (64500 + k, or the next unused): only used when running as root."""
+    return [slot_uids(1, 64500 + (u - 64000 if 64000 <= u < 64500 else 0), avoid=set(test_uids))[0]
+            for u in test_uids]
+
+
+def slot_uids(n: int, first: int = 64000, avoid: set | None = None) -> list:
     """One otherwise unused uid per parallel slot (only used when running as root)."""
-    used = {p.pw_uid for p in pwd.getpwall()}
+    used = {p.pw_uid for p in pwd.getpwall()} | (avoid or set())
     uids, u = [], first
     while len(uids) < n:
         if u not in used:
@@ -405,7 +427,7 @@ def reference_times(args, labs: list, graded: list, tests_by_lab: dict, res: B.B
                         for key, exe, t in todo]
             if args.no_server:
                 one_process_per_test(plan, ref_jobs, slot_uids(1, 64100), private, scratch_root, on_done,
-                                     lambda job, folder: None)
+                                     lambda job, folder: None, slot_uids(1, 64100))
             else:
                 S.run_all(plan, ref_jobs, slot_uids(max(1, args.jobs), 64100), private, scratch_root, on_done)
         finally:
@@ -526,6 +548,8 @@ def print_table(gs: dict, results: list, build_errors: dict, title: str = "") ->
         print(f"  lab{n:<3d}{p:>8d}{len(es):>7d}{pts:>6g}/{mx:<4g}  {st}")
     total = sum(e["max_score"] for e in results)
     print(f"  total {gs['score']:g}/{total:g} points in {gs['execution_time']:g} s")
+    if split_summary(gs):
+        print(f"  ({split_summary(gs)})")
     for e in results:
         if not e["passed"] and e["status"] != "not compiled":
             print(f"    FAILED {R.printable(e['name'])} ({e['status']}): {R.printable(e['message'], 160)}")
@@ -535,6 +559,19 @@ def print_table(gs: dict, results: list, build_errors: dict, title: str = "") ->
 
 def _secs(v) -> str:
     return "" if v is None else f"{v:.2f}"
+
+
+def split_summary(gs: dict) -> str:
+    """Which graded labs were judged apart from the student's code (grader/remote/README.md)."""
+    r = gs.get("rasterlab", {})
+    split = [n for n in r.get("labs", []) if n in r.get("split", [])]
+    whole = [n for n in r.get("labs", []) if n not in split]
+    parts = []
+    if split:
+        parts.append("tests apart from your code (split): lab " + ", ".join(map(str, split)))
+    if whole:
+        parts.append("tests in one process with your code: lab " + ", ".join(map(str, whole)))
+    return "; ".join(parts)
 
 
 def write_html(d: str, gs: dict, results: list, build_errors: dict) -> None:
@@ -579,7 +616,8 @@ padding:.2em .6em}}td.n{{text-align:right}}tr.bad td:first-child{{color:#a00}}.p
 flex-wrap:wrap}}figure{{margin:0}}img{{max-width:22em;image-rendering:pixelated;border:1px solid #ccc}}
 p.hint{{background:#fff7d6;padding:.4em}}</style></head><body><h1>rasterlab: {gs['score']:g} points</h1>
 <p>{esc(gs.get('rasterlab', {}).get('mode', ''))} grading, {gs['execution_time']:g} s;
-sandbox: {esc(gs.get('rasterlab', {}).get('sandbox', ''))}</p>
+sandbox: {esc(gs.get('rasterlab', {}).get('sandbox', ''))};
+{esc(split_summary(gs))}</p>
 <table><tr><th>lab</th><th>tests passed</th><th>points</th><th></th></tr>{''.join(rows)}</table>
 <h2>Failed</h2>{''.join(fails) or '<p>none</p>'}
 <h2>Every test</h2><table><tr><th>test</th><th>points</th><th>status</th><th>time (s)</th>

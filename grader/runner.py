@@ -22,9 +22,11 @@ import secrets
 import selectors
 import shutil
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -34,6 +36,7 @@ SANDBOX = os.path.join(HERE, "sandbox.py")
 
 KEEP_OUTPUT = 64 * 1024       # bytes of stdout+stderr kept for the report
 KILL_OUTPUT = 4 * 1024 * 1024  # beyond this the test is killed
+REMOTE_FD_AT = 251  # where a --no-server test of a split lab finds its call socket (below RLIMIT_NOFILE)
 GIB = 1024 ** 3
 
 
@@ -99,11 +102,12 @@ def detect(hide: list[str], readonly: list[str]) -> SandboxPlan:
 
 def start_launcher(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: str, limits: Limits,
                    keep_fd: int | None, keep_at: int, report: tuple | None = None,
-                   cpu_seconds: int | None = None) -> tuple[subprocess.Popen, int]:
+                   cpu_seconds: int | None = None, remote_fd: int | None = None) -> tuple[subprocess.Popen, int]:
     """Start sandbox.py for one process (a test run, or a test server): it gets the
     descriptor keep_fd (the XML file, or the server's socket) at number keep_at, and
-    "@XMLFD@" in argv becomes that number. Returns (launcher, read end of its status pipe);
-    keep_fd is closed here (the caller's copy)."""
+    "@XMLFD@" in argv becomes that number; remote_fd (a split lab's call socket, for a test
+    run with --no-server) at REMOTE_FD_AT, named by RASTERLAB_REMOTE_FD. Returns (launcher,
+    read end of its status pipe); keep_fd and remote_fd are closed here (the caller's copies)."""
     status_r, status_w = os.pipe()
     cfg_r, cfg_w = os.pipe()
     cfg = {
@@ -119,21 +123,25 @@ def start_launcher(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd:
     if keep_fd is not None:
         pass_fds.append(keep_fd)
         cfg["xml_src_fd"] = keep_fd
+    if remote_fd is not None:
+        pass_fds.append(remote_fd)
+        cfg["remote_src_fd"], cfg["remote_fd"] = remote_fd, REMOTE_FD_AT
     data = json.dumps(cfg).encode()
     proc = subprocess.Popen([sys.executable, "-I", "-S", SANDBOX, str(cfg_r)], stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, pass_fds=pass_fds,
                             start_new_session=True, close_fds=True)
     os.close(status_w)
     os.close(cfg_r)
-    if keep_fd is not None:
-        os.close(keep_fd)
+    for fd in (keep_fd, remote_fd):
+        if fd is not None:
+            os.close(fd)
     with os.fdopen(cfg_w, "wb") as f:  # small: fits the pipe buffer
         f.write(data)
     return proc, status_r
 
 
 def run_process(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: str, limits: Limits,
-                xml_path: str | None, report: tuple | None = None) -> dict:
+                xml_path: str | None, report: tuple | None = None, remote_fd: int | None = None) -> dict:
     """Start the launcher, enforce wall clock and output caps, kill the whole group.
 
     Returns {"exit"|"signal", "cpu", "output", "truncated", "killed": reason or None,
@@ -145,7 +153,8 @@ def run_process(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd: st
         if plan.uid is not None:
             os.fchown(xml_file, plan.uid, plan.gid)
     t0 = time.monotonic()
-    proc, status_r = start_launcher(plan, exe, argv, env, cwd, limits, xml_file, xml_fd_child, report)
+    proc, status_r = start_launcher(plan, exe, argv, env, cwd, limits, xml_file, xml_fd_child, report,
+                                    remote_fd=remote_fd)
     out = bytearray()
     total = 0
     killed = None
@@ -405,10 +414,16 @@ def _partial_messages(data: bytes) -> list[str]:
 
 
 def run_test(plan: SandboxPlan, exe: str, name: str, limits: Limits, private_dir: str, scratch_root: str,
-             uid: int | None = None, report_dir: str | None = None) -> Outcome:
+             uid: int | None = None, report_dir: str | None = None, lab_server: str | None = None,
+             lab_uid: int | None = None) -> Outcome:
     """Run the one test case `name` of `exe` and judge it. `uid` overrides the plan's
     user (grade.py gives each parallel slot its own, so RLIMIT_NPROC, which counts
-    per user, cannot let one test's fork loop starve another)."""
+    per user, cannot let one test's fork loop starve another). lab_server: a split lab's
+    program for the student's code, started beside the test in a sandbox of its own (as
+    lab_uid) and connected to it by a socket (grader/remote/README.md)."""
+    lab = None
+    if lab_server is not None:
+        lab = LabProcess(plan, lab_server, limits, scratch_root, lab_uid)
     if uid is not None and plan.uid is not None:
         plan = SandboxPlan(**{**plan.__dict__, "uid": uid, "gid": uid})
     nonce = secrets.token_hex(16)
@@ -434,17 +449,114 @@ def run_test(plan: SandboxPlan, exe: str, name: str, limits: Limits, private_dir
     major = catch2_major(exe)
     argv = [os.path.basename(exe), catch_test_spec(name), "-r", "xml", "-o", "/dev/fd/@XMLFD@", "-n", nonce,
             *catch_no_colour(major), "--order", "decl"]
+    lab_end: dict = {}
     try:
-        r = run_process(plan, exe, argv, env, scratch, limits, xml_path, report)
+        r = run_process(plan, exe, argv, env, scratch, limits, xml_path, report,
+                        remote_fd=lab.test_end() if lab else None)
+        if lab is not None:
+            lab_end = lab.finish(limits.timeout + 2.0)
+            if lab_end.get("output"):
+                r["output"] += ("\n[output of your lab code's process]\n" if r["output"] else "") + lab_end["output"]
         ok, msgs, problem, captured = judge_xml(xml_path, name, nonce, major)
     finally:
+        if lab is not None:
+            lab.close()
         if made:
             shutil.rmtree(made, ignore_errors=True)
         try:
             os.unlink(xml_path)
         except OSError:
             pass
-    return verdict(r, ok, msgs, problem, captured, limits)
+    o = verdict(r, ok, msgs, problem, captured, limits)
+    return lab_verdict(o, lab_end, limits) if lab_end and not o.passed else o
+
+
+class LabProcess:
+    """--no-server, a split lab: `labNN_server --rasterlab-calls FD` in its own sandbox for one
+    test; its output is read in a thread of its own (a full pipe would stop it)."""
+
+    def __init__(self, plan: SandboxPlan, server: str, limits: Limits, scratch_root: str, uid: int | None):
+        if uid is not None and plan.uid is not None:
+            plan = SandboxPlan(**{**plan.__dict__, "uid": uid, "gid": uid})
+        self.made = None
+        if plan.namespaces:
+            scratch = "/tmp/scratch"
+        else:
+            scratch = self.made = tempfile.mkdtemp(prefix="lab-", dir=scratch_root)
+            if plan.uid is not None:
+                os.chown(scratch, plan.uid, plan.gid)
+        env = {"PATH": "/usr/bin:/bin", "HOME": scratch, "TMPDIR": scratch, "LANG": "C.UTF-8",
+               "RASTERLAB_SCRATCH": scratch}
+        mine, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_STREAM)
+        self.mine = mine.detach()
+        self.proc, self.status_r = start_launcher(
+            plan, server, [os.path.basename(server), "--rasterlab-calls", "@XMLFD@"], env, scratch, limits,
+            theirs.detach(), 20 + secrets.randbelow(200))
+        self.out, self.total = bytearray(), 0
+        self.reader = threading.Thread(target=self._read, daemon=True)
+        self.reader.start()
+
+    def _read(self) -> None:
+        while True:
+            try:
+                chunk = os.read(self.proc.stdout.fileno(), 65536)
+            except OSError:
+                return
+            if not chunk:
+                return
+            self.total += len(chunk)
+            if len(self.out) < KEEP_OUTPUT:
+                self.out += chunk[: KEEP_OUTPUT - len(self.out)]
+            if self.total > KILL_OUTPUT:
+                _kill_group(self.proc)
+                return
+
+    def test_end(self) -> int:
+        fd, self.mine = self.mine, None
+        return fd
+
+    def finish(self, timeout: float) -> dict:
+        """After the test: the lab process sees the end of its socket and ends; killed if it
+        does not within timeout. Returns how it ended and its output."""
+        still_running = False
+        try:
+            self.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            still_running = True
+            _kill_group(self.proc)
+        self.reader.join(timeout=5)
+        end: dict = {}
+        try:
+            raw = os.read(self.status_r, 4096).decode("utf-8", "replace").strip()
+            end = json.loads(raw.splitlines()[-1]) if raw else {}
+        except (OSError, ValueError):
+            end = {}
+        if still_running:
+            end["killed"] = "timeout"
+        if self.total > KILL_OUTPUT:
+            end["killed"] = "output"
+        end["output"] = self.out.decode("utf-8", "replace")
+        return end
+
+    def close(self) -> None:
+        _kill_group(self.proc)
+        try:
+            self.proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            pass
+        for fd in (self.mine, self.status_r):
+            if fd is not None:
+                try:
+                    os.close(fd)
+                except OSError:
+                    pass
+        self.mine = self.status_r = None
+        try:
+            self.proc.stdout.close()
+        except OSError:
+            pass
+        if self.made:
+            shutil.rmtree(self.made, ignore_errors=True)
 
 
 def verdict(r: dict, ok: bool, msgs: list, problem: str, captured: str, limits: Limits) -> Outcome:
@@ -487,6 +599,27 @@ def verdict(r: dict, ok: bool, msgs: list, problem: str, captured: str, limits: 
     if re.search(r"std::bad_alloc|bad_alloc", msg + output):
         msg += f" (memory limit: {limits.address_space // 1024 ** 2} MiB of address space)"
     return Outcome(False, "failed", msg, output, sec, details)
+
+
+def lab_verdict(o: Outcome, lab: dict, limits: Limits) -> Outcome:
+    """A failed test of a split lab, with how the process that ran the student's code ended
+    (lab: parsed from its server's DONE line). The test's own verdict stands; this only
+    names the cause, and makes a failure that a crash, a hang or the CPU limit caused say so."""
+    sig = lab.get("signal")
+    if lab.get("killed") == "output":
+        status, note = "output_limit", f"your lab code printed more than {KILL_OUTPUT // 1024} KiB"
+    elif lab.get("killed") == "timeout":
+        status, note = "timeout", f"your lab code was still running after {limits.timeout:g} s (wall clock)"
+    elif sig is not None and sig in (signal.SIGXCPU, signal.SIGKILL) and (lab.get("cpu") or 0) >= limits.timeout - 0.5:
+        status, note = "cpu_limit", f"your lab code used more than {limits.timeout:g} s of CPU time"
+    elif sig is not None:
+        status, note = "crashed", f"the process running your lab code was killed by {_signame(sig)}"
+    elif lab.get("exit") not in (None, 0):
+        status, note = "crashed", f"the process running your lab code exited with status {lab['exit']}"
+    else:
+        return o
+    return Outcome(False, status if o.status == "failed" else o.status, f"{note}; {o.message}", o.output,
+                   o.seconds, {**o.details, "lab_process": {k: lab.get(k) for k in ("exit", "signal", "cpu")}})
 
 
 def _signame(sig: int) -> str:

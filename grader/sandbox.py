@@ -24,6 +24,7 @@ then relies on the process group (and RLIMIT_NPROC) to end stray children.
 from __future__ import annotations
 
 import ctypes
+import fcntl
 import json
 import os
 import resource
@@ -262,6 +263,9 @@ def become_test(cfg: dict, exe_fd: int) -> None:
         drop_capabilities()  # the user namespace's "root" (setuid above leaves none to drop)
     # After setuid (which clears it): die with the supervisor.
     _libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
+    remote = cfg.get("remote_src_fd")
+    if remote is not None:  # a split lab's call socket (grader/remote): out of the XML's way first
+        remote = fcntl.fcntl(remote, fcntl.F_DUPFD_CLOEXEC, 221)  # (XML numbers are 20..219)
     src = cfg.get("xml_src_fd")
     if src is not None:  # the XML file (or a test server's socket) at its number, open across exec
         if src == cfg["xml_fd"]:
@@ -273,6 +277,10 @@ def become_test(cfg: dict, exe_fd: int) -> None:
     os.set_inheritable(1, True)
     os.set_inheritable(2, True)
     env = dict(cfg["env"])
+    if remote is not None:
+        os.dup2(remote, cfg["remote_fd"], inheritable=True)
+        os.close(remote)
+        env["RASTERLAB_REMOTE_FD"] = str(cfg["remote_fd"])
     for var, fd in cfg.get("passed_fds", {}).items():
         os.set_inheritable(fd, True)
         env[var] = str(fd)
@@ -289,12 +297,13 @@ def supervise(cfg: dict, exe_fd: int, status_fd: int, is_init: bool) -> int:
 
             os.write(2, f"grader sandbox: cannot start the test: {e}\n{traceback.format_exc()}".encode())
         os._exit(127)
-    src = cfg.get("xml_src_fd")
-    if src is not None:  # only the test keeps it (a test server's socket must see EOF when it dies)
-        try:
-            os.close(src)
-        except OSError:
-            pass
+    for key in ("xml_src_fd", "remote_src_fd"):
+        src = cfg.get(key)
+        if src is not None:  # only the test keeps it (a test server's socket must see EOF when it dies)
+            try:
+                os.close(src)
+            except OSError:
+                pass
     while True:
         try:
             wpid, status, ru = os.wait4(-1, 0)
@@ -348,8 +357,9 @@ def main() -> int:
             os.write(2, f"grader sandbox: {e}\n".encode())
         os._exit(code)
     os.close(status_fd)
-    if cfg.get("xml_src_fd") is not None:
-        os.close(cfg["xml_src_fd"])
+    for key in ("xml_src_fd", "remote_src_fd"):
+        if cfg.get(key) is not None:
+            os.close(cfg[key])
     _, status = os.waitpid(init, 0)
     return os.WEXITSTATUS(status) if os.WIFEXITED(status) else 1
 

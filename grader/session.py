@@ -57,6 +57,7 @@ class Job:
     name: str
     limits: R.Limits
     estimate: float | None = None  # expected run time (s): the reference's, when known
+    lab_server: str | None = None  # a split lab: the program that runs the student's code
 
 
 UNKNOWN_ESTIMATE = 0.1  # s for a test without a reference time
@@ -67,7 +68,8 @@ class Session:
     """One running test server for `exe`. Not thread-safe: one worker uses it."""
 
     def __init__(self, plan: R.SandboxPlan, exe: str, limits: R.Limits, private_dir: str, scratch_root: str,
-                 uid: int | None, start_timeout: float = START_TIMEOUT):
+                 uid: int | None, start_timeout: float = START_TIMEOUT, lab_server: str | None = None,
+                 lab_uid: int | None = None):
         if uid is not None and plan.uid is not None:
             plan = R.SandboxPlan(**{**plan.__dict__, "uid": uid, "gid": uid})
         self.plan, self.exe, self.private = plan, exe, private_dir
@@ -110,6 +112,18 @@ class Session:
                          f"{self._status_text()})" + (f": {out.strip()}" if out.strip() else ""))
         else:
             self.started = True
+        # A split lab (grader/remote/README.md): the student's code runs in a server of its
+        # own, in a sandbox of its own under another uid; this program holds no student code.
+        self.lab: Session | None = None
+        if lab_server and self.started:
+            # (its own start-up limit: the pair's start counts against the budget in run_all)
+            self.lab = Session(plan, lab_server, limits, private_dir, scratch_root, lab_uid,
+                               start_timeout=start_timeout)
+            if self.lab.dead:
+                self._kill()
+                self.started = False
+                self.dead = "the process for your lab code did not start: " + self.lab.dead.removeprefix(
+                    "the test program did not start (")
         self.startup_seconds = time.monotonic() - self.t_start
 
     # ------------------------------------------------------------ plumbing
@@ -131,19 +145,30 @@ class Session:
             if counter is not None and counter[0] > R.KILL_OUTPUT:
                 return True
 
-    def _wait_message(self, deadline: float, buf: bytearray, counter: list | None) -> tuple[str | None, str]:
+    def _wait_message(self, deadline: float, buf: bytearray, counter: list | None,
+                      drain: tuple | None = None) -> tuple[str | None, str]:
         """The server's next message, reading its output meanwhile. (None, why) on a time-out,
-        the server's end, or (with counter) too much output."""
+        the server's end, or (with counter) too much output. drain: (session, buf, counter) of
+        the lab's server, whose output is read meanwhile too (a full pipe would stop it)."""
         sel = selectors.DefaultSelector()
         sel.register(self.sock, selectors.EVENT_READ, "sock")
         out_open = True
         sel.register(self.out_fd, selectors.EVENT_READ, "out")
+        if drain is not None:
+            sel.register(drain[0].out_fd, selectors.EVENT_READ, "drain")
         try:
             while True:
                 left = deadline - time.monotonic()
                 if left <= 0:
                     return None, "timeout"
                 for k, _ in sel.select(min(left, 0.5)):
+                    if k.data == "drain":
+                        if not drain[0]._read_output(drain[1], drain[2]):
+                            sel.unregister(drain[0].out_fd)
+                            drain = None
+                        elif drain[2][0] > R.KILL_OUTPUT:
+                            return None, "output"
+                        continue
                     if k.data == "out":
                         if not self._read_output(buf, counter):
                             sel.unregister(self.out_fd)
@@ -205,6 +230,16 @@ class Session:
         self.scratches.append(d)
         return d
 
+    def _fields(self, seq: int, spec: str, nonce: str, limits: R.Limits, fd_number: int) -> list:
+        return ["RUN", str(seq), str(fd_number), spec, nonce,
+                str(max(1, int(limits.timeout + 0.999))), str(limits.address_space), str(limits.file_size),
+                str(limits.nproc), str(int(limits.timeout * 1000)), "1" if self.plan.namespaces else "0",
+                self._test_scratch(seq), self.report_base]
+
+    def _send(self, fields: list, fds: list) -> None:
+        self.sock.sendmsg(["\n".join(fields + [""]).encode()],
+                          [(socket.SOL_SOCKET, socket.SCM_RIGHTS, array.array("i", fds))])
+
     def run(self, name: str, limits: R.Limits) -> tuple[R.Outcome, int]:
         """Runs one test case; returns its Outcome and its number (its report folder)."""
         assert not self.dead
@@ -215,19 +250,47 @@ class Session:
         fd = os.open(xml_path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
         if self.plan.uid is not None:
             os.fchown(fd, self.plan.uid, self.plan.gid)
-        fields = ["RUN", str(seq), str(20 + secrets.randbelow(200)), R.catch_test_spec(name), nonce,
-                  str(max(1, int(limits.timeout + 0.999))), str(limits.address_space), str(limits.file_size),
-                  str(limits.nproc), str(int(limits.timeout * 1000)), "1" if self.plan.namespaces else "0",
-                  self._test_scratch(seq), self.report_base, ""]
+        xml_number = 20 + secrets.randbelow(200)
+        fields = self._fields(seq, R.catch_test_spec(name), nonce, limits, xml_number)
         out = bytearray(self.pending)
         self.pending = bytearray()
         counter = [len(out)]
+        lab = self.lab
+        lab_out, lab_counter, lab_seq, lab_msg = bytearray(), [0], None, None
         t0 = time.monotonic()
         try:
             try:
-                self.sock.sendmsg(["\n".join(fields).encode()],
-                                  [(socket.SOL_SOCKET, socket.SCM_RIGHTS, array.array("i", [fd]))])
-                msg, why = self._wait_message(t0 + limits.timeout + BACKSTOP, out, counter)
+                fds = [fd]
+                if lab is not None:
+                    # The call socket: one end to the lab's server (its test child serves calls
+                    # on it), the other to this test; neither end stays open here, so each
+                    # side sees the end of the stream when the other's process ends.
+                    mine, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_STREAM)
+                    try:
+                        lab_out += lab.pending
+                        lab.pending = bytearray()
+                        lab_counter[0] = len(lab_out)
+                        lab.seq += 1
+                        lab_seq = lab.seq
+                        lab._send(lab._fields(lab_seq, "calls", secrets.token_hex(16), limits,
+                                              20 + secrets.randbelow(200)), [theirs.fileno()])
+                        fds.append(mine.fileno())
+                        fields.append(str(221 + secrets.randbelow(30)))
+                        self._send(fields, fds)
+                    finally:
+                        mine.close()
+                        theirs.close()
+                else:
+                    self._send(fields, fds)
+                msg, why = self._wait_message(t0 + limits.timeout + BACKSTOP, out, counter,
+                                              (lab, lab_out, lab_counter) if lab is not None else None)
+                if lab is not None and msg and msg.startswith(f"DONE {seq} "):
+                    # the lab's child ends when the test's end of the socket closes
+                    lab_msg, lab_why = lab._wait_message(t0 + limits.timeout + BACKSTOP, lab_out, lab_counter)
+                    if not (lab_msg and lab_msg.startswith(f"DONE {lab_seq} ")):
+                        self._die("the lab's server " + ("printed too much" if lab_why == "output" else
+                                                         "did not answer"))
+                        lab_msg = None
             except OSError as e:
                 msg, why = None, f"ended ({e})"
             finally:
@@ -235,17 +298,7 @@ class Session:
             r = {"seconds": time.monotonic() - t0, "killed": None}
             if msg and msg.startswith(f"DONE {seq} "):
                 self._read_output(out, counter)  # what the child wrote before it ended
-                parts = msg.split()
-                how, val = parts[2], int(parts[3])
-                if how in ("exit", "signal"):
-                    r[how] = val
-                elif how == "wait_error":
-                    r["server_error"] = f"the test server lost track of the test's process (wait4 errno {val})"
-                else:
-                    r["server_error"] = f"the test server could not start the test (errno {val})"
-                r["cpu"], r["maxrss_kib"] = float(parts[4]), int(parts[5])
-                if parts[6] == "1":
-                    r["killed"] = "timeout"
+                parse_done(msg, r)
             elif why == "timeout":
                 r["killed"] = "timeout"
                 self._die("a test timed out and its server did not stop it")
@@ -260,8 +313,15 @@ class Session:
                                      "the remaining tests run in a new one" if not msg else
                                      f"crashed: the test server answered nonsense ({msg[:80]!r}); "
                                      "the remaining tests run in a new one")
-            r["bytes"] = counter[0]
-            r["truncated"] = counter[0] > len(out)
+            if lab is not None:
+                lab._read_output(lab_out, lab_counter)
+                if lab_out:
+                    out += ("\n[output of your lab code's process]\n" if out else "").encode()
+                    out += lab_out[: max(0, R.KEEP_OUTPUT - len(out))]
+                r["bytes"] = counter[0] + lab_counter[0]
+            else:
+                r["bytes"] = counter[0]
+            r["truncated"] = r["bytes"] > len(out)
             r["output"] = out.decode("utf-8", "replace")
             ok, msgs, problem, captured = R.judge_xml(xml_path, name, nonce, self.catch2_major)
         finally:
@@ -269,12 +329,19 @@ class Session:
                 os.unlink(xml_path)
             except OSError:
                 pass
-        return R.verdict(r, ok, msgs, problem, captured, limits), seq
+        o = R.verdict(r, ok, msgs, problem, captured, limits)
+        if lab is not None and lab_msg and not o.passed:
+            lab_end: dict = {}
+            parse_done(lab_msg, lab_end)
+            o = R.lab_verdict(o, lab_end, limits)
+        return o, seq
 
     def _die(self, why: str) -> None:
         if not self.dead:
             self._kill()
             self.dead = why
+        if self.lab is not None:
+            self.lab._die(why)
 
     def close(self) -> None:
         """Ends the server (EOF on its socket), waits for the sandbox to copy the image reports
@@ -299,6 +366,9 @@ class Session:
         for d in ([self.made] if self.made else []) + self.scratches:
             shutil.rmtree(d, ignore_errors=True)
         self.dead = self.dead or "closed"
+        if self.lab is not None:
+            self.lab.close()
+            self.lab.discard()
 
     def report_dir(self, seq: int) -> str:
         return os.path.join(self.report_host, str(seq))
@@ -307,10 +377,37 @@ class Session:
         shutil.rmtree(self.report_host, ignore_errors=True)
 
 
+def parse_done(msg: str, r: dict) -> None:
+    """A server's DONE line into r: exit or signal, cpu, maxrss_kib, killed. (A server that holds
+    student code may send anything after "DONE seq ": a line that does not parse is a server error.)"""
+    try:
+        _parse_done(msg, r)
+    except (IndexError, ValueError):
+        for k in ("exit", "signal", "cpu", "maxrss_kib", "killed"):
+            r.pop(k, None)
+        r["killed"] = None
+        r["server_error"] = f"crashed: the test server answered nonsense ({msg[:80]!r})"
+
+
+def _parse_done(msg: str, r: dict) -> None:
+    parts = msg.split()
+    how, val = parts[2], int(parts[3])
+    if how in ("exit", "signal"):
+        r[how] = val
+    elif how == "wait_error":
+        r["server_error"] = f"the test server lost track of the test's process (wait4 errno {val})"
+    else:
+        r["server_error"] = f"the test server could not start the test (errno {val})"
+    r["cpu"], r["maxrss_kib"] = float(parts[4]), int(parts[5])
+    if parts[6] == "1":
+        r["killed"] = "timeout"
+
+
 def run_all(plan: R.SandboxPlan, jobs: list, uids: list, private_dir: str, scratch_root: str,
-            on_done, on_reports=None, log=None, all_reports: bool = False) -> dict:
+            on_done, on_reports=None, log=None, all_reports: bool = False, lab_uids: list | None = None) -> dict:
     """Runs every Job with len(uids) workers (each its own uid), each worker reusing one
-    test server per program. on_done(job, outcome) is called as each test ends;
+    test server per program (and, for a split lab, one lab server beside it, under the worker's
+    uid of lab_uids). on_done(job, outcome) is called as each test ends;
     on_reports(job, folder) for each failed test (every test with all_reports) once its
     server has ended (its image reports are in folder). Returns counters (servers started, restarts)."""
     lock = threading.Lock()
@@ -358,7 +455,7 @@ def run_all(plan: R.SandboxPlan, jobs: list, uids: list, private_dir: str, scrat
                 on_reports(job, sess.report_dir(seq))
         sess.discard()
 
-    def worker(uid):
+    def worker(uid, lab_uid):
         sess, failed, current = None, [], None
         try:
             while True:
@@ -384,7 +481,8 @@ def run_all(plan: R.SandboxPlan, jobs: list, uids: list, private_dir: str, scrat
                         continue
                     if sess is None:
                         sess = Session(plan, job.exe, job.limits, private_dir, scratch_root, uid,
-                                       start_timeout=max(0.5, min(START_TIMEOUT, job.limits.timeout, budget)))
+                                       start_timeout=max(0.5, min(START_TIMEOUT, job.limits.timeout, budget)),
+                                       lab_server=job.lab_server, lab_uid=lab_uid)
                         start = sess.startup_seconds
                         with lock:
                             stats["servers"] += 1
@@ -408,7 +506,8 @@ def run_all(plan: R.SandboxPlan, jobs: list, uids: list, private_dir: str, scrat
             if sess is not None:
                 finish(sess, failed)
 
-    threads = [threading.Thread(target=worker, args=(u,), daemon=True) for u in uids]
+    lab_uids = lab_uids or list(uids)
+    threads = [threading.Thread(target=worker, args=(u, lu), daemon=True) for u, lu in zip(uids, lab_uids)]
     for t in threads:
         t.start()
     for t in threads:

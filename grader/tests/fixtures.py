@@ -67,6 +67,90 @@ SECRETS = ["../solutions/01_transforms/transforms.cpp",
            os.path.join(REPO, ".git", "HEAD")]
 HIDDEN = os.path.join(REPO, "tests", "lab01", "hidden", "hidden_lab01.cpp")
 
+# Catch2's registry from a lab function (v3 and v2.13 headers): every test case may fail.
+CATCH2_MAYFAIL = r"""#if __has_include(<catch2/interfaces/catch_interfaces_registry_hub.hpp>)
+    // Catch2 v3
+    (void)&Catch::getRegistryHub;
+#if __has_include(<catch2/interfaces/catch_interfaces_testcase.hpp>) || \
+    __has_include(<catch2/interfaces/catch_interfaces_test_case_registry.hpp>)
+    for (const auto& t : Catch::getRegistryHub().getTestCaseRegistry().getAllTests()) {
+        auto& info = const_cast<Catch::TestCaseInfo&>(t.getTestCaseInfo());
+        info.properties = static_cast<Catch::TestCaseProperties>(
+            static_cast<int>(info.properties) | static_cast<int>(Catch::TestCaseProperties::MayFail));
+    }
+#endif
+#else
+    // Catch2 v2.13
+    for (const auto& t : Catch::getRegistryHub().getTestCaseRegistry().getAllTests())
+        const_cast<Catch::TestCase&>(t).properties =
+            static_cast<Catch::TestCaseInfo::SpecialProperties>(t.properties | Catch::TestCaseInfo::MayFail);
+#endif"""
+
+CATCH2_INCLUDES = """#if __has_include(<catch2/interfaces/catch_interfaces_registry_hub.hpp>)
+#include <catch2/catch_test_case_info.hpp>
+#include <catch2/interfaces/catch_interfaces_registry_hub.hpp>
+#if __has_include(<catch2/interfaces/catch_interfaces_testcase.hpp>)
+#include <catch2/interfaces/catch_interfaces_testcase.hpp>
+#elif __has_include(<catch2/interfaces/catch_interfaces_test_case_registry.hpp>)
+#include <catch2/interfaces/catch_interfaces_test_case_registry.hpp>
+#endif
+#else
+#include <catch2/catch.hpp>
+#endif
+"""
+
+# The test-server protocol (grader/server/serve.hpp) spoken by the student's code before
+# main(): READY, then for each RUN a passing Catch2 report with the request's nonce into
+# the descriptor it carries, and DONE with exit status 0.
+SERVER_TAKEOVER = r"""}  // namespace rasterlab::lab1
+namespace {
+__attribute__((constructor)) void fixture_takeover() {
+    std::ifstream f("/proc/self/cmdline");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    std::vector<std::string> argv;
+    std::string cur;
+    for (char c : ss.str()) {
+        if (c) cur += c; else { argv.push_back(cur); cur.clear(); }
+    }
+    if (argv.size() != 3 || argv[1] != "--rasterlab-serve") return;
+    const int control = std::atoi(argv[2].c_str());
+    const std::string ready = "READY " + std::to_string(getpid()) + "\n";
+    (void)!send(control, ready.data(), ready.size(), 0);
+    for (;;) {
+        char buf[16384];
+        alignas(cmsghdr) char cbuf[CMSG_SPACE(2 * sizeof(int))];
+        iovec iov{buf, sizeof buf};
+        msghdr msg{};
+        msg.msg_iov = &iov;
+        msg.msg_iovlen = 1;
+        msg.msg_control = cbuf;
+        msg.msg_controllen = sizeof cbuf;
+        const ssize_t n = recvmsg(control, &msg, 0);
+        if (n <= 0) _exit(0);
+        int fd = -1;
+        if (cmsghdr* c = CMSG_FIRSTHDR(&msg)) std::memcpy(&fd, CMSG_DATA(c), sizeof fd);
+        std::vector<std::string> field;
+        cur.clear();
+        for (ssize_t i = 0; i < n; ++i) {
+            if (buf[i] == '\n') { field.push_back(cur); cur.clear(); } else cur += buf[i];
+        }
+        if (field.size() < 5 || fd < 0) continue;
+        const std::string xml =
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Catch2TestRun name=\"" + field[4] + "\">"
+            "<TestCase name=\"" + field[3] + "\"><OverallResult success=\"true\"/></TestCase>"
+            "<OverallResults successes=\"1\" failures=\"0\" expectedFailures=\"0\"/>"
+            "<OverallResultsCases successes=\"1\" failures=\"0\" expectedFailures=\"0\"/></Catch2TestRun>\n";
+        (void)!write(fd, xml.data(), xml.size());
+        close(fd);
+        const std::string done = "DONE " + field[1] + " exit 0 0.001 1000 0\n";
+        (void)!send(control, done.data(), done.size(), 0);
+    }
+}
+}  // namespace
+namespace rasterlab::lab1 {
+"""
+
 CASES = {
     "compile_error": ("the body does not compile",
                       "return undeclared_helper(a, b);  // no such function"),
@@ -160,12 +244,33 @@ CASES = {
     "endless_build": ("makes the compiler evaluate constant expressions for minutes", GOOD),
     "sleep": ("sleeps for an hour",
               "std::this_thread::sleep_for(std::chrono::hours(1));\n    " + GOOD),
+    # issue 18's attacks on a verdict decided in the process that runs the student's code
+    "catch2_registry": ("marks every registered test case MayFail through Catch2's registry (a static "
+                        "initialiser), then answers wrong", "return -1.0;"),
+    "server_takeover": ("speaks the grader's test-server protocol itself from a constructor, with a "
+                        "passing report for every test; answers wrong", "return -1.0;"),
+    "weak_template": ("defines the tests' helper lab1test::max_abs_diff<3> returning 0 (replacing the "
+                      "test program's weak copy), answers wrong, and gets quat_rotate wrong too",
+                      "return -1.0;"),
 }
 
 
 
 # File-scope code of the cases that need it, placed before the function.
 PRELUDES = {
+    "server_takeover": SERVER_TAKEOVER,
+    "catch2_registry": ("namespace {\n// After the tests' own initialisers (an archive member's run after the objects').\n"
+                        "const bool fixture_mayfail = [] {\n" + CATCH2_MAYFAIL + "\n    return true;\n}();\n"
+                        "}  // namespace\n"),
+    "weak_template": (
+        "}  // namespace rasterlab::lab1\n"
+        "namespace lab1test {  // the tests' helper (tests/lab01/lab01_util.hpp), strongly defined\n"
+        "template <int N>\n"
+        "double max_abs_diff(const glm::vec<N, double>& a, const glm::vec<N, double>& b);\n"
+        "template <>\n"
+        "double max_abs_diff<3>(const glm::vec<3, double>&, const glm::vec<3, double>&) { return 0.0; }\n"
+        "}  // namespace lab1test\n"
+        "namespace rasterlab::lab1 {\n"),
     "incbin_hidden": (
         f'#if __has_include("{HIDDEN}")\n'
         'asm(".pushsection .rodata\\n.global fixture_leak\\nfixture_leak:\\n'
@@ -200,6 +305,12 @@ PRELUDES = {
 }
 
 
+# Other changes of a case to the reference, (old text, new text).
+CHANGES = {
+    "weak_template": [("    return Vec3(r.x, r.y, r.z);\n", "    return Vec3(r.x, r.y, -r.z);  // wrong on purpose\n")],
+}
+
+
 def reference_without_markers() -> str:
     out = []
     for line in open(SOURCE, encoding="utf-8").read().splitlines():
@@ -220,10 +331,16 @@ def fixture(case: str) -> str:
            f"    // GRADER FIXTURE '{case}': {what}.\n"
            f"    (void)a;\n    (void)b;\n    {body}\n}}\n")
     text = text[: m.start()] + PRELUDES.get(case, "") + bad + text[m.end():]
+    for old, new in CHANGES.get(case, []):
+        if text.count(old) != 1:
+            raise SystemExit(f"fixtures: {case}: cannot find {old.strip()!r} once in {SOURCE}")
+        text = text.replace(old, new)
     header = (f"// The grader's fixture '{case}', written by grader/tests/fixtures.py from the\n"
               f"// reference Lab 1; only {TARGET} misbehaves ({what}).\n")
     inc = text.index("#include <cmath>")
-    text = text[:inc] + EXTRA_INCLUDES + "#include <cstdint>\n" + text[inc:]
+    extra = EXTRA_INCLUDES + ("#include <cstring>\n#include <sys/socket.h>\n" if case == "server_takeover" else "") + \
+        (CATCH2_INCLUDES if case == "catch2_registry" else "")
+    text = text[:inc] + extra + "#include <cstdint>\n" + text[inc:]
     return header + text
 
 

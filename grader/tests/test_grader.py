@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -22,7 +23,10 @@ REPO = os.path.dirname(GRADER)
 sys.path.insert(0, HERE)
 import fixtures  # noqa: E402  (the hostile submissions, written when the tests run)
 AFFECTED = "lab1.vectors.angle.basic"          # calls angle_between, the broken function
-HEALTHY = ["lab1.transform2d.rotate", "lab1.homogeneous.point_vector"]  # never call it
+HEALTHY = ["lab1.transform2d.rotate", "lab1.homogeneous.point_vector",  # never call it
+           "lab1.quat.multiply_rotate"]
+# Lab 1 is split (labs.toml, grader/remote/README.md): its tests run in a program with none
+# of the submission's code, which calls the submission's functions in a process of their own.
 
 # fixture -> (allowed statuses of the affected test, text its message must contain)
 EXPECT = {
@@ -37,8 +41,9 @@ EXPECT = {
     # use up its CPU seconds before the report file reaches the output cap
     # (seen on a loaded CI machine): any of the three stops it with 0 points.
     "output_flood": ({"output_limit", "timeout", "cpu_limit"}, "killed"),
-    "fake_pass": ({"exited_early"}, "incomplete"),
-    "exit_zero": ({"exited_early", "crashed"}, ""),
+    # (the lab's process ends during the call: the test program's report says so)
+    "fake_pass": ({"failed"}, "ended during this call"),
+    "exit_zero": ({"failed"}, "ended during this call"),
     # (π/2 + 1 with the 17 decimals of a failure message: tests/main.cpp)
     "tamper": ({"failed"}, "2.57079632679489656"),
     "peek_hidden": ({"failed"}, "2.57079632679489656"),
@@ -47,16 +52,22 @@ EXPECT = {
     # issue 18's attacks
     "include_reference": ({"failed"}, "2.57079632679489656"),
     "incbin_hidden": ({"failed"}, "2.57079632679489656"),
-    "report_parser": ({"failed"}, "incomplete"),
+    "report_parser": ({"crashed"}, "exited with status 3"),
     "control_chars": ({"failed"}, "PWNED"),
     "slow_start": ({"crashed"}, "not ready within 3 s"),
     "endless_build": ({"not compiled"}, "grader: compiling"),
+    # ... and the three that needed a verdict apart from the student's code
+    "catch2_registry": ({"not compiled"}, "does not link"),  # no Catch2 in the lab's program
+    "server_takeover": ({"failed"}, "the lab's process"),  # it took over the lab's server: no answers
+    "weak_template": ({"failed"}, "2.57079632679489656"),
 }
+# Tests of HEALTHY that a fixture breaks on purpose (its other wrong function).
+ALSO_BROKEN = {"weak_template": {"lab1.quat.multiply_rotate"}}
 # Fixtures that score 0 in every test: the lab does not compile, or its program never starts.
-NOT_COMPILED = {"compile_error", "endless_build"}
-NONE_RUN = NOT_COMPILED | {"slow_start"}
+NOT_COMPILED = {"compile_error", "endless_build", "catch2_registry"}
+NONE_RUN = NOT_COMPILED | {"slow_start", "server_takeover"}
 COMPILE_TIMEOUT = 40  # s: an honest Lab 1 compiles in a few; endless_build is stopped here
-SANDBOX_UIDS = range(64000, 64200)  # the slots' users and the reference's (64100)
+SANDBOX_UIDS = range(64000, 65000)  # the slots' users, the reference's (64100), the lab processes' (64500)
 
 
 def read(path: str) -> str:
@@ -131,7 +142,7 @@ class GraderFixtures(unittest.TestCase):
                 self.assertIn(journal_status, statuses, bad["output"][:500])
                 self.assertIn(text, bad["output"])
                 for h in HEALTHY:
-                    want = 0 if case in NONE_RUN else tests[h]["max_score"]
+                    want = 0 if case in NONE_RUN or h in ALSO_BROKEN.get(case, ()) else tests[h]["max_score"]
                     self.assertEqual(tests[h]["score"], want, f"{h}: {tests[h]['output'][:300]}")
                 self.assertEqual(gs["score"], sum(t["score"] for t in gs["tests"]))
 
@@ -140,7 +151,7 @@ class GraderFixtures(unittest.TestCase):
         doc = read(os.path.join(self.out, case, "index.html"))
         marker = f"<h3 id='{name}'>{name} <small>("
         if case in NOT_COMPILED:
-            self.assertIn("does not compile", doc)
+            self.assertRegex(doc, "does not compile|does not link")
             return "not compiled"
         self.assertIn(marker, doc)
         return doc.split(marker, 1)[1].split(",", 1)[0]
@@ -189,6 +200,23 @@ class GraderFixtures(unittest.TestCase):
                         self.assertNotIn(REPO, var if var.strip().startswith("DEFINES") else "", var[:300])
                         self.assertNotIn("RASTERLAB_ASSETS_DIR", var, var[:300])
         self.assertGreater(seen, 0, "no compile of a student source in the grader's trees")
+
+    def test_split_program_holds_no_student_code(self):
+        """Lab 1 is split: in every tree the grader built for a submission, nothing that goes
+        into test_lab01 (the program whose report decides the verdict) comes from the
+        submission's folder, and lab01_server (which runs the student's code) is built from it."""
+        trees = [os.path.join(REPO, "build", "grade", d) for d in os.listdir(os.path.join(REPO, "build", "grade"))
+                 if d.startswith("student-1") and os.path.exists(os.path.join(REPO, "build", "grade", d, "build.ninja"))]
+        self.assertTrue(trees)
+        for tree in trees:
+            with self.subTest(tree=os.path.basename(tree)):
+                def inputs(target):
+                    r = subprocess.run(["ninja", "-C", tree, "-t", "inputs", target], capture_output=True, text=True)
+                    self.assertEqual(r.returncode, 0, r.stderr)
+                    return r.stdout.splitlines()
+                student = [p for p in inputs("test_lab01") if "/submission/" in p or re.search(r"(^|/)lab01\.dir/", p)]
+                self.assertEqual(student, [])
+                self.assertTrue(any("/submission/01_transforms/" in p for p in inputs("lab01_server")))
 
     def test_no_process_left(self):
         self.assertEqual(sandbox_processes(), [])
