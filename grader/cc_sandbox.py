@@ -74,6 +74,17 @@ def enter(cfg: dict, keep_paths: list[tuple[str, bool]]) -> None:
         SB.map_ids(uid, gid, uid, gid)  # the same ids inside: the objects keep their owner
     SB.make_private()
     keep = [(os.open(p, os.O_PATH | os.O_DIRECTORY), p, w) for p, w in keep_paths]
+    # A private /tmp first. A checkout under /tmp (or /var/tmp, /dev/shm) is bound back
+    # at its path inside it, before the read-only and hiding mounts below apply to it.
+    tmps = [t for t in ("/tmp", "/var/tmp", "/dev/shm") if os.path.isdir(t)]
+    under_tmp = [(os.open(p, os.O_PATH | os.O_DIRECTORY), p) for p in cfg.get("readonly", [])
+                 if os.path.isdir(p) and any(p == t or p.startswith(t + "/") for t in tmps)]
+    for tmp in tmps:
+        SB.mount("tmpfs", tmp, "tmpfs", SB.MS_NOSUID | SB.MS_NODEV, "size=512m,mode=1777")
+    for fd, path in under_tmp:
+        os.makedirs(path, exist_ok=True)
+        SB.mount(f"/proc/self/fd/{fd}", path, None, SB.MS_BIND | SB.MS_REC)
+        os.close(fd)
     for path in cfg.get("readonly", []):
         if os.path.isdir(path):
             SB.mount(path, path, None, SB.MS_BIND | SB.MS_REC)
@@ -82,9 +93,6 @@ def enter(cfg: dict, keep_paths: list[tuple[str, bool]]) -> None:
         if os.path.isdir(path):
             # writable so the kept folders' mount points can be made inside; nothing in it
             SB.mount("tmpfs", path, "tmpfs", SB.MS_NOSUID | SB.MS_NODEV, "size=1m,mode=755")
-    for tmp in ("/tmp", "/var/tmp", "/dev/shm"):
-        if os.path.isdir(tmp):
-            SB.mount("tmpfs", tmp, "tmpfs", SB.MS_NOSUID | SB.MS_NODEV, "size=512m,mode=1777")
     for fd, path, writable in keep:
         os.makedirs(path, exist_ok=True)
         SB.mount(f"/proc/self/fd/{fd}", path, None, SB.MS_BIND)

@@ -313,7 +313,9 @@ CHANGES = {
 
 def reference_without_markers() -> str:
     out = []
-    for line in open(SOURCE, encoding="utf-8").read().splitlines():
+    with open(SOURCE, encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    for line in lines:
         s = line.strip()
         if s in ("// BEGIN SOLUTION", "// END SOLUTION") or s.startswith("// STUDENT:"):
             continue
