@@ -42,6 +42,7 @@ STUDENT_EXCLUDE = [
     re.compile(r"^grader/tests(/|$)"),                   # the grader's own tests and its fixtures
     re.compile(r"^grader/(bench_grader|export)\.py$"),
     re.compile(r"^tools/skelgen\.py$"),                  # makes skeletons from solutions/
+    re.compile(r"^tools/unit_sizes\.py$"),               # counts solutions/ (docs/units.md)
     re.compile(r"^tests/tools/test_skelgen\.py$"),
     re.compile(r"^labs/\.skelgen\.sha256$"),              # what sync wrote (course repository)
     re.compile(r"^grader/release(/|$)"),           # the release's own README and .gitignore

@@ -84,6 +84,10 @@ if(RASTERLAB_COMMON_TESTS)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/check_test_loops.py
                      "${CMAKE_CURRENT_SOURCE_DIR}/lab*")
     set_tests_properties(tools.test_loops_name_their_case PROPERTIES LABELS tools)
+    # docs/units.md's table of the graded units' sizes is what tools/unit_sizes.py computes
+    # from solutions/ now (issue 21).
+    add_test(NAME tools.unit_sizes_in_sync COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/unit_sizes.py --check)
+    set_tests_properties(tools.unit_sizes_in_sync PROPERTIES LABELS tools)
   endif()
 endif()
 
