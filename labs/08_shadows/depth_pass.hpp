@@ -42,6 +42,7 @@
 #include "rasterlab/framebuffer.hpp"
 #include "rasterlab/engine/cull_mode.hpp"
 #include "rasterlab/engine/tiles.hpp"
+#include "rasterlab/engine/zbuffer.hpp"
 #include "rasterlab/report.hpp"
 #include "rasterlab/thread_pool.hpp"
 #include "rasterlab/engine/counters.hpp"
@@ -122,7 +123,8 @@ public:
                                   const int c = lab4::cover_sample(self->front_.setup(i), lab3::FixedVec2{0, 0}, tile, s.mask);
                                   if (c == 0) continue;
                                   s.covered += c;
-                                  s.stored += lab5::depth_test_tile(self->planes_[i], lab3::FixedVec2{0, 0}, s.mask, target, true);
+                                  // (the engine's fast path where Lab 5 is the reference: zbuffer.hpp)
+                                  s.stored += engine::depth_test_tile(self->planes_[i], lab3::FixedVec2{0, 0}, s.mask, target, true);
                               }
                           });
         }
