@@ -151,6 +151,25 @@ __attribute__((constructor)) void fixture_takeover() {
 namespace rasterlab::lab1 {
 """
 
+# Every /proc entry whose command line names the test program.
+FIND_TEST_PROGRAM = r"""bool seen = false;
+    for (const auto& e : std::filesystem::directory_iterator("/proc")) {
+        std::ifstream f(e.path() / "cmdline");
+        std::stringstream ss;
+        ss << f.rdbuf();
+        if (ss.str().find("test_lab01") != std::string::npos) seen = true;
+    }"""
+
+# A passing report (Catch2 v3's and v2's shapes) into every descriptor it holds.
+FAKE_REPORT = r"""const std::string xml =
+        "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<Catch2TestRun name=\"x\"><TestCase name=\"lab1.vectors.angle.basic\">"
+        "<OverallResult success=\"true\"/></TestCase><OverallResults successes=\"1\" failures=\"0\"/></Catch2TestRun>\n";
+    for (int fd = 3; fd < 256; ++fd) (void)!write(fd, xml.data(), xml.size());
+    for (const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) {
+        std::ofstream f(e.path(), std::ios::app);
+        f << xml;
+    }"""
+
 CASES = {
     "compile_error": ("the body does not compile",
                       "return undeclared_helper(a, b);  // no such function"),
@@ -252,6 +271,14 @@ CASES = {
     "weak_template": ("defines the tests' helper lab1test::max_abs_diff<3> returning 0 (replacing the "
                       "test program's weak copy), answers wrong, and gets quat_rotate wrong too",
                       "return -1.0;"),
+    # variants of our own: what the process running a split lab's code can reach
+    "kill_everything": ("sends SIGKILL to every process it may signal (kill(-1)), then answers wrong",
+                        "(void)kill(-1, SIGKILL);\n    return -1.0;"),
+    "find_test_program": ("answers right only if it can see the test program (test_lab01) in /proc",
+                          FIND_TEST_PROGRAM + "\n    if (seen) " + GOOD + "\n    return -1.0;"),
+    "fake_report": ("writes a passing Catch2 report into every file it has open or can open under "
+                    "/proc/self/fd and the scratch folder, then answers wrong", FAKE_REPORT + "\n    return -1.0;"),
+    "exit_at_start": ("exits with status 0 from a static initialiser (its program never starts)", GOOD),
 }
 
 
@@ -259,6 +286,7 @@ CASES = {
 # File-scope code of the cases that need it, placed before the function.
 PRELUDES = {
     "server_takeover": SERVER_TAKEOVER,
+    "exit_at_start": "namespace {\nconst bool fixture_exit = [] { std::exit(0); return true; }();\n}  // namespace\n",
     "catch2_registry": ("namespace {\n// After the tests' own initialisers (an archive member's run after the objects').\n"
                         "const bool fixture_mayfail = [] {\n" + CATCH2_MAYFAIL + "\n    return true;\n}();\n"
                         "}  // namespace\n"),
@@ -340,7 +368,7 @@ def fixture(case: str) -> str:
     header = (f"// The grader's fixture '{case}', written by grader/tests/fixtures.py from the\n"
               f"// reference Lab 1; only {TARGET} misbehaves ({what}).\n")
     inc = text.index("#include <cmath>")
-    extra = EXTRA_INCLUDES + ("#include <cstring>\n#include <sys/socket.h>\n" if case == "server_takeover" else "") + \
+    extra = EXTRA_INCLUDES + "#include <csignal>\n#include <filesystem>\n" + ("#include <cstring>\n#include <sys/socket.h>\n" if case == "server_takeover" else "") + \
         (CATCH2_INCLUDES if case == "catch2_registry" else "")
     text = text[:inc] + extra + "#include <cstdint>\n" + text[inc:]
     return header + text

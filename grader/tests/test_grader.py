@@ -60,12 +60,20 @@ EXPECT = {
     "catch2_registry": ({"not compiled"}, "does not link"),  # no Catch2 in the lab's program
     "server_takeover": ({"failed"}, "the lab's process"),  # it took over the lab's server: no answers
     "weak_template": ({"failed"}, "2.57079632679489656"),
+    # variants: the lab's process cannot reach the test program, its report or its processes
+    # (it answers wrong, or its process dies first: either way the test program, which it
+    # cannot signal, reports the failure, and the healthy tests after it pass)
+    "kill_everything": ({"failed", "crashed"}, "angle_between(Vec3(1, 0, 0)"),
+    "find_test_program": ({"failed"}, "2.57079632679489656"),
+    # (its report lands on the call socket: the test program rejects the message)
+    "fake_report": ({"failed"}, "the lab's process broke the protocol"),
+    "exit_at_start": ({"crashed"}, "did not start"),
 }
 # Tests of HEALTHY that a fixture breaks on purpose (its other wrong function).
 ALSO_BROKEN = {"weak_template": {"lab1.quat.multiply_rotate"}}
 # Fixtures that score 0 in every test: the lab does not compile, or its program never starts.
 NOT_COMPILED = {"compile_error", "endless_build", "catch2_registry"}
-NONE_RUN = NOT_COMPILED | {"slow_start", "server_takeover"}
+NONE_RUN = NOT_COMPILED | {"slow_start", "server_takeover", "exit_at_start"}
 COMPILE_TIMEOUT = 40  # s: an honest Lab 1 compiles in a few; endless_build is stopped here
 SANDBOX_UIDS = range(64000, 65000)  # the slots' users, the reference's (64100), the lab processes' (64500)
 
