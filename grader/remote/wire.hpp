@@ -168,6 +168,13 @@ struct Wire<std::array<T, N>> {
     }
 };
 
+// The fewest bytes one T takes on the wire (a bound on what a count may claim).
+template <class T>
+constexpr std::size_t min_bytes() {
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) return sizeof(T);  // (a bool: 1 byte)
+    else return 1;
+}
+
 template <class T, class A>
 struct Wire<std::vector<T, A>> {
     static void put(Writer& w, const std::vector<T, A>& v) {
@@ -175,7 +182,7 @@ struct Wire<std::vector<T, A>> {
         for (const auto& e : v) remote::put(w, e);
     }
     static void get(Reader& r, std::vector<T, A>& v) {
-        v.assign(r.count(), T{});
+        v.assign(r.count(min_bytes<T>()), T{});
         for (auto& e : v) remote::get(r, e);
     }
 };
