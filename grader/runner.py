@@ -36,7 +36,6 @@ SANDBOX = os.path.join(HERE, "sandbox.py")
 
 KEEP_OUTPUT = 64 * 1024       # bytes of stdout+stderr kept for the report
 KILL_OUTPUT = 4 * 1024 * 1024  # beyond this the test is killed
-REMOTE_FD_AT = 251  # where a --no-server test of a split lab finds its call socket (below RLIMIT_NOFILE)
 GIB = 1024 ** 3
 
 
@@ -106,7 +105,7 @@ def start_launcher(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd:
     """Start sandbox.py for one process (a test run, or a test server): it gets the
     descriptor keep_fd (the XML file, or the server's socket) at number keep_at, and
     "@XMLFD@" in argv becomes that number; remote_fd (a split lab's call socket, for a test
-    run with --no-server) at REMOTE_FD_AT, named by RASTERLAB_REMOTE_FD. Returns (launcher,
+    run with --no-server) is passed as it is, named by RASTERLAB_REMOTE_FD. Returns (launcher,
     read end of its status pipe); keep_fd and remote_fd are closed here (the caller's copies)."""
     status_r, status_w = os.pipe()
     cfg_r, cfg_w = os.pipe()
@@ -125,7 +124,7 @@ def start_launcher(plan: SandboxPlan, exe: str, argv: list[str], env: dict, cwd:
         cfg["xml_src_fd"] = keep_fd
     if remote_fd is not None:
         pass_fds.append(remote_fd)
-        cfg["remote_src_fd"], cfg["remote_fd"] = remote_fd, REMOTE_FD_AT
+        cfg["remote_src_fd"] = remote_fd
     data = json.dumps(cfg).encode()
     proc = subprocess.Popen([sys.executable, "-I", "-S", SANDBOX, str(cfg_r)], stdin=subprocess.DEVNULL,
                             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, pass_fds=pass_fds,

@@ -150,6 +150,7 @@ REPORT_FILE_BYTES = 16 << 20
 CODEC_MODULE = "librasterlab_image_codec.so"  # common/codec/codec.hpp, kModuleName
 # The variables that name the descriptors of the files passed to the test (common/src/fd_env.hpp).
 CODEC_FD_VAR, ASSETS_FD_VAR = "RASTERLAB_IMAGE_CODEC_FD", "RASTERLAB_ASSETS_FD"
+REMOTE_FD_VAR = "RASTERLAB_REMOTE_FD"  # a split lab's call socket (grader/remote/remote.hpp, kFdVariable)
 # This repository's common/assets (rasterlab::assets_dir(), common/src/assets.cpp).
 ASSETS_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "common", "assets")
 REPORT_DIRS_MAX = 256
@@ -263,9 +264,10 @@ def become_test(cfg: dict, exe_fd: int) -> None:
         drop_capabilities()  # the user namespace's "root" (setuid above leaves none to drop)
     # After setuid (which clears it): die with the supervisor.
     _libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL, 0, 0, 0)
-    remote = cfg.get("remote_src_fd")
-    if remote is not None:  # a split lab's call socket (grader/remote): out of the XML's way first
-        remote = fcntl.fcntl(remote, fcntl.F_DUPFD_CLOEXEC, 221)  # (XML numbers are 20..219)
+    passed = dict(cfg.get("passed_fds", {}))
+    for var, fd in passed.items():  # out of the way of the XML's number first
+        if fd == cfg.get("xml_fd"):
+            passed[var] = fcntl.fcntl(fd, fcntl.F_DUPFD_CLOEXEC, 3)
     src = cfg.get("xml_src_fd")
     if src is not None:  # the XML file (or a test server's socket) at its number, open across exec
         if src == cfg["xml_fd"]:
@@ -277,11 +279,7 @@ def become_test(cfg: dict, exe_fd: int) -> None:
     os.set_inheritable(1, True)
     os.set_inheritable(2, True)
     env = dict(cfg["env"])
-    if remote is not None:
-        os.dup2(remote, cfg["remote_fd"], inheritable=True)
-        os.close(remote)
-        env["RASTERLAB_REMOTE_FD"] = str(cfg["remote_fd"])
-    for var, fd in cfg.get("passed_fds", {}).items():
+    for var, fd in passed.items():
         os.set_inheritable(fd, True)
         env[var] = str(fd)
     os.execve(exe_fd, cfg["argv"], env)
@@ -331,8 +329,11 @@ def main() -> int:
     exe_fd = os.open(cfg["exe"], os.O_RDONLY | os.O_CLOEXEC)
     # Files the test's uid may not reach (a tree under a 0700 folder), opened here like the
     # program itself and passed by number: the image codec module beside the program
-    # (common/codec/codec.hpp) and the course's assets (rasterlab::assets_dir()).
+    # (common/codec/codec.hpp) and the course's assets (rasterlab::assets_dir()); and, for a
+    # split lab's test run with --no-server, the call socket the grader handed over.
     cfg["passed_fds"] = {}
+    if cfg.get("remote_src_fd") is not None:
+        cfg["passed_fds"][REMOTE_FD_VAR] = cfg["remote_src_fd"]
     for var, path, flags in ((CODEC_FD_VAR, os.path.join(os.path.dirname(cfg["exe"]), CODEC_MODULE), 0),
                              (ASSETS_FD_VAR, ASSETS_DIR, os.O_DIRECTORY)):
         try:
