@@ -145,8 +145,9 @@ def scan_lab(clang, entry, files: list) -> Lab:
     lab = Lab(entry.number, entry.dir)
     for name in files:
         path = os.path.join(REPO, "labs", entry.dir, name)
-        text = open(path, encoding="utf-8").read()
-        for line in text.splitlines():
+        with open(path, encoding="utf-8") as f:
+            lines = f.read().splitlines()
+        for line in lines:
             m = re.match(r'\s*#\s*include\s*("[^"]+"|<[^>]+>)', line)
             if m and m.group(1) not in lab.includes:
                 lab.includes.append(m.group(1))
@@ -164,8 +165,8 @@ def scan_lab(clang, entry, files: list) -> Lab:
                 if kind == "NAMESPACE":
                     visit(ch)
                 elif kind == "FUNCTION_DECL" and ch.is_definition() and ch.linkage.name == "EXTERNAL":
-                    declared = [d for d in (ch.canonical,) if d.location.file and d.location.file.name.endswith(".hpp")]
-                    if not declared:
+                    first = ch.canonical.location.file  # where it is first declared
+                    if not (first and first.name.endswith(".hpp")):
                         continue  # a helper of the student's file, declared by no header
                     add_function(ch)
                 elif kind in ("FUNCTION_TEMPLATE", "CXX_METHOD", "CONSTRUCTOR") and ch.is_definition():

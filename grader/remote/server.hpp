@@ -22,19 +22,18 @@ void add_function(const char* id, Handler h);
 // process exit code (0 at the end of the stream).
 int serve_calls(int fd);
 
-// What the server holds an argument of parameter type P in while the function runs.
+// What the server holds an argument of parameter type P in while the function runs:
+// the value itself, or a vector for a span.
+template <class V>
+struct HeldValue {
+    using type = V;
+};
+template <class T, std::size_t E>
+struct HeldValue<std::span<T, E>> {
+    using type = std::vector<std::remove_const_t<T>>;
+};
 template <class P>
-struct Held {
-    using type = std::remove_cvref_t<P>;
-};
-template <class T, std::size_t E>
-struct Held<std::span<T, E>> {
-    using type = std::vector<std::remove_const_t<T>>;
-};
-template <class T, std::size_t E>
-struct Held<const std::span<T, E>&> {
-    using type = std::vector<std::remove_const_t<T>>;
-};
+struct Held : HeldValue<std::remove_cvref_t<P>> {};
 
 template <class P, class H>
 void write_back(Writer& out, const H& held) {
