@@ -608,9 +608,10 @@ def lab_verdict(o: Outcome, lab: dict, limits: Limits) -> Outcome:
     if lab.get("killed") == "output":
         status, note = "output_limit", f"your lab code printed more than {KILL_OUTPUT // 1024} KiB"
     elif lab.get("killed") == "timeout":
-        status, note = "timeout", f"your lab code was still running after {limits.timeout:g} s (wall clock)"
+        # (worded as verdict()'s: whichever of the two processes' limits ends first, the same text)
+        status, note = "timeout", f"timed out: your lab code was still running after {limits.timeout:g} s (wall clock)"
     elif sig is not None and sig in (signal.SIGXCPU, signal.SIGKILL) and (lab.get("cpu") or 0) >= limits.timeout - 0.5:
-        status, note = "cpu_limit", f"your lab code used more than {limits.timeout:g} s of CPU time"
+        status, note = "cpu_limit", f"killed: your lab code used more than {limits.timeout:g} s of CPU time"
     elif sig is not None:
         status, note = "crashed", f"the process running your lab code was killed by {_signame(sig)}"
     elif lab.get("exit") not in (None, 0):
