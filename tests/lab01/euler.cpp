@@ -23,7 +23,7 @@ const EulerAngles kSamples[] = {
 };
 }  // namespace
 
-TEST_CASE("lab1.euler.to_matrix", "[lab01][points:2]") {
+TEST_CASE("lab1.euler.to_matrix", "[lab01][task:T11][points:2]") {
     for (const EulerAngles& e : kSamples) {
         INFO("roll " << e.roll << ", pitch " << e.pitch << ", yaw " << e.yaw);
         CHECK(max_abs_diff(euler_to_matrix(e), glm_euler(e.roll, e.pitch, e.yaw)) <= 1e-15);
@@ -34,7 +34,7 @@ TEST_CASE("lab1.euler.to_matrix", "[lab01][points:2]") {
     CHECK(max_abs_diff(euler_to_matrix({0, 0, 0.7}), Mat3(glm::rotate(Mat4(1), 0.7, Vec3(0, 0, 1)))) <= 1e-15);
 }
 
-TEST_CASE("lab1.euler.roundtrip", "[lab01][points:3]") {
+TEST_CASE("lab1.euler.roundtrip", "[lab01][task:T11][points:3]") {
     for (const EulerAngles& e : kSamples) {
         INFO("roll " << e.roll << ", pitch " << e.pitch << ", yaw " << e.yaw);
         const EulerDecomposition d = matrix_to_euler(glm_euler(e.roll, e.pitch, e.yaw));
@@ -50,7 +50,7 @@ TEST_CASE("lab1.euler.roundtrip", "[lab01][points:3]") {
     CHECK(max_abs_diff(glm_euler(d.angles.roll, d.angles.pitch, d.angles.yaw), m) <= 1e-14);
 }
 
-TEST_CASE("lab1.euler.gimbal_lock", "[lab01][points:3][extreme]") {
+TEST_CASE("lab1.euler.gimbal_lock", "[lab01][task:T11][points:3][extreme]") {
     // At pitch = +90° only yaw − roll matters: (roll, yaw) = (0.3, 0.5) and
     // (0.4, 0.6) are the SAME matrix — one degree of freedom is gone.
     const Mat3 m1 = euler_to_matrix({0.3, pi / 2, 0.5});

@@ -8,7 +8,7 @@
 
 using namespace rasterlab::lab1;
 
-TEST_CASE("lab1.homogeneous.point_vector", "[lab01][points:3]") {
+TEST_CASE("lab1.homogeneous.point_vector", "[lab01][task:T6][points:3]") {
     const Vec3 p = homogeneous_point(Vec2(3, 4));
     const Vec3 q = homogeneous_point(Vec2(-1, 2));
     const Vec3 v = homogeneous_vector(Vec2(0.5, -2));
@@ -30,7 +30,7 @@ TEST_CASE("lab1.homogeneous.point_vector", "[lab01][points:3]") {
     CHECK(from_homogeneous(P + Q) == Vec3(2, 1, 1));
 }
 
-TEST_CASE("lab1.errata.point_plus_point_midpoint", "[lab01][points:0]") {
+TEST_CASE("lab1.errata.point_plus_point_midpoint", "[lab01][task:T6][points:0]") {
     // The notes (w坐标的意义): "point + point = 这两点的中点". As coordinates the sum
     // of two points is (x1 + x2, y1 + y2, 2): not the midpoint, and not even a
     // point with w = 1. It STANDS FOR the midpoint only after the division by
@@ -55,7 +55,7 @@ TEST_CASE("lab1.errata.point_plus_point_midpoint", "[lab01][points:0]") {
     CHECK(from_homogeneous(P + Q + R) == Vec3(2, 2, 2));
 }
 
-TEST_CASE("lab1.homogeneous.from_homogeneous", "[lab01][points:2][extreme]") {
+TEST_CASE("lab1.homogeneous.from_homogeneous", "[lab01][task:T6][points:2][extreme]") {
     CHECK(from_homogeneous(Vec3(2, 4, 2)) == Vec2(1, 2));
     CHECK(from_homogeneous(Vec3(-3, 6, -3)) == Vec2(1, -2));  // negative w is fine
     CHECK(from_homogeneous(Vec3(1, 1, 0.5)) == Vec2(2, 2));

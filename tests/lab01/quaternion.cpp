@@ -29,7 +29,7 @@ double component_diff(const Quat& a, const Quat& b) {
 }
 }  // namespace
 
-TEST_CASE("lab1.quat.axis_angle", "[lab01][points:2]") {
+TEST_CASE("lab1.quat.axis_angle", "[lab01][task:T12][points:2]") {
     const Vec3 axis(1, 2, 3);
     CHECK(component_diff(quat_from_axis_angle(axis, 1.1), aa(1.1, axis)) <= 1e-15);
     CHECK(component_diff(quat_from_axis_angle(0.01 * axis, -2.0), aa(-2.0, axis)) <= 1e-15);
@@ -56,7 +56,7 @@ TEST_CASE("lab1.quat.axis_angle", "[lab01][points:2]") {
     CHECK_THROWS_AS(quat_to_axis_angle(Quat(0, 0, 0, 0)), rasterlab::InputError);
 }
 
-TEST_CASE("lab1.quat.to_matrix", "[lab01][points:2]") {
+TEST_CASE("lab1.quat.to_matrix", "[lab01][task:T13][points:2]") {
     const Quat qs[] = {aa(0.3, Vec3(1, 0, 0)), aa(2.0, Vec3(1, 2, 3)), aa(-1.0, Vec3(-1, 0.2, 0.5)),
                        aa(pi, Vec3(0, 1, 1)), Quat(1, 0, 0, 0)};
     for (const Quat& q : qs) {
@@ -69,7 +69,7 @@ TEST_CASE("lab1.quat.to_matrix", "[lab01][points:2]") {
     CHECK_THROWS_AS(quat_to_matrix(Quat(0, 0, 0, 0)), rasterlab::InputError);
 }
 
-TEST_CASE("lab1.quat.from_matrix", "[lab01][points:2]") {
+TEST_CASE("lab1.quat.from_matrix", "[lab01][task:T13][points:2]") {
     const Quat qs[] = {aa(0.3, Vec3(1, 0, 0)), aa(2.0, Vec3(1, 2, 3)), aa(-1.0, Vec3(-1, 0.2, 0.5)),
                        aa(2.9, Vec3(0, 1, 1)), aa(1.7, Vec3(0.1, 0.1, -1)), Quat(1, 0, 0, 0)};
     for (const Quat& q : qs) {
@@ -82,7 +82,7 @@ TEST_CASE("lab1.quat.from_matrix", "[lab01][points:2]") {
     }
 }
 
-TEST_CASE("lab1.quat.from_matrix_at_pi", "[lab01][points:2][extreme]") {
+TEST_CASE("lab1.quat.from_matrix_at_pi", "[lab01][task:T13][points:2][extreme]") {
     // A half turn: R = 2nnᵀ − I, trace −1. The naive w = √(1 + trace)/2 is 0 and
     // x = (R_21 − R_12)/(4w) is 0/0. The answer is q = ±(0, n).
     const Vec3 axes[] = {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(1, 2, 3), Vec3(1, -1, 0),
@@ -100,7 +100,7 @@ TEST_CASE("lab1.quat.from_matrix_at_pi", "[lab01][points:2][extreme]") {
     }
 }
 
-TEST_CASE("lab1.quat.multiply_rotate", "[lab01][points:2]") {
+TEST_CASE("lab1.quat.multiply_rotate", "[lab01][task:T14][points:2]") {
     const Quat a = aa(0.8, Vec3(1, 2, 3)), b = aa(-2.1, Vec3(0, 1, -1));
     CHECK(component_diff(quat_multiply(a, b), a * b) <= 1e-15);
     CHECK(component_diff(quat_multiply(b, a), b * a) <= 1e-15);
@@ -122,7 +122,7 @@ TEST_CASE("lab1.quat.multiply_rotate", "[lab01][points:2]") {
     CHECK(max_abs_diff(quat_rotate(aa(pi / 2, Vec3(0, 0, 1)), Vec3(1, 0, 0)), Vec3(0, 1, 0)) <= 1e-15);
 }
 
-TEST_CASE("lab1.quat.slerp", "[lab01][points:2]") {
+TEST_CASE("lab1.quat.slerp", "[lab01][task:T15][points:2]") {
     const Quat a = aa(0.2, Vec3(1, 0, 0)), b = aa(2.0, Vec3(0, 1, 1));
     const double total = rotation_angle_between(a, b);
     for (double t : {0.0, 0.25, 0.5, 0.9, 1.0}) {
@@ -156,7 +156,7 @@ TEST_CASE("lab1.quat.slerp", "[lab01][points:2]") {
     CHECK(quat_distance(mid, aa(pi, Vec3(0, 0, 1))) <= 1e-14);
 }
 
-TEST_CASE("lab1.quat.slerp_antipodal", "[lab01][points:1][extreme]") {
+TEST_CASE("lab1.quat.slerp_antipodal", "[lab01][task:T15][points:1][extreme]") {
     // q and −q are the same rotation: the shortest path has length 0.
     const Quat q = aa(1.3, Vec3(2, -1, 0.5));
     for (double t : {0.0, 0.3, 0.5, 1.0}) {
@@ -170,7 +170,7 @@ TEST_CASE("lab1.quat.slerp_antipodal", "[lab01][points:1][extreme]") {
     }
 }
 
-TEST_CASE("lab1.quat.slerp_small_angle", "[lab01][points:1][extreme]") {
+TEST_CASE("lab1.quat.slerp_small_angle", "[lab01][task:T15][points:1][extreme]") {
     // b = a followed by a tiny turn δ about m: the slerp at t is a then t·δ.
     const Quat a = aa(0.7, Vec3(1, 1, 0));
     const Vec3 m(0.2, -0.4, 1.0);
@@ -187,7 +187,7 @@ TEST_CASE("lab1.quat.slerp_small_angle", "[lab01][points:1][extreme]") {
     CHECK(quat_distance(slerp(a, a, 0.5), a) <= 1e-15);  // Ω = 0 exactly
 }
 
-TEST_CASE("lab1.rotation.reorthonormalize", "[lab01][points:2]") {
+TEST_CASE("lab1.rotation.reorthonormalize", "[lab01][task:T16][points:2]") {
     const Mat3 r = glm::mat3_cast(aa(0.8, Vec3(1, 2, 3)));
     CHECK(max_abs_diff(reorthonormalize(r), r) <= 1e-15);  // a rotation stays itself
 
@@ -210,7 +210,7 @@ TEST_CASE("lab1.rotation.reorthonormalize", "[lab01][points:2]") {
     CHECK_THROWS_AS(reorthonormalize(Mat3(Vec3(0.0), Vec3(0, 1, 0), Vec3(0, 0, 1))), rasterlab::InputError);
 }
 
-TEST_CASE("lab1.rotation.million_steps", "[lab01][points:2][extreme]") {
+TEST_CASE("lab1.rotation.million_steps", "[lab01][task:T16][points:2][extreme]") {
     // 10⁶ steps of 1e-3 rad about one axis, re-orthonormalised every 1000 steps:
     // the result must still be a rotation (max|RᵀR − I| ≤ 1e-14) and the right
     // one: 1000 rad about the axis, to 1e-9.

@@ -21,7 +21,7 @@ Vec2 apply(const Mat3& m, const Vec2& p) { return Vec2(m * Vec3(p, 1.0)); }
 bool affine_last_row(const Mat3& m) { return m[0][2] == 0 && m[1][2] == 0 && m[2][2] == 1; }
 }  // namespace
 
-TEST_CASE("lab1.transform2d.scale_shear_reflect", "[lab01][points:4]") {
+TEST_CASE("lab1.transform2d.scale_shear_reflect", "[lab01][task:T7][points:4]") {
     const Mat3 s = scale2d(2, 3);
     CHECK(apply(s, Vec2(1, 1)) == Vec2(2, 3));
     CHECK(apply(s, Vec2(-0.5, 2)) == Vec2(-1, 6));
@@ -99,7 +99,7 @@ void report_rotation() {
 
 }  // namespace
 
-TEST_CASE("lab1.transform2d.rotate", "[lab01][points:2]") {
+TEST_CASE("lab1.transform2d.rotate", "[lab01][task:T7][points:2]") {
     CHECK(max_abs_diff(apply(rotate2d(pi / 2), Vec2(1, 0)), Vec2(0, 1)) <= kRotateTolerance);
     CHECK(max_abs_diff(apply(rotate2d(pi / 2), Vec2(0, 1)), Vec2(-1, 0)) <= kRotateTolerance);
     CHECK(max_abs_diff(apply(rotate2d(pi / 6), Vec2(2, 0)), Vec2(std::sqrt(3.0), 1)) <= kRotateTolerance);
@@ -113,7 +113,7 @@ TEST_CASE("lab1.transform2d.rotate", "[lab01][points:2]") {
     }
 }
 
-TEST_CASE("lab1.errata.rotate2d_counter_clockwise", "[lab01][points:2]") {
+TEST_CASE("lab1.errata.rotate2d_counter_clockwise", "[lab01][task:T7][points:2]") {
     // The notes print [[cos, sin], [−sin, cos]] as the counter-clockwise rotation.
     // Built here row by row (GLM takes columns, hence the transpose):
     const double th = pi / 6;  // 30°
@@ -130,7 +130,7 @@ TEST_CASE("lab1.errata.rotate2d_counter_clockwise", "[lab01][points:2]") {
     CHECK(max_abs_diff(notes, rotate2d(-th)) <= 1e-15);
 }
 
-TEST_CASE("lab1.transform2d.order_matters", "[lab01][points:3]") {
+TEST_CASE("lab1.transform2d.order_matters", "[lab01][task:T7][points:3]") {
     // 变换顺序: no commutative law. T = translate by (3, 0), R = rotate by 90°.
     const Mat3 T = translate2d(Vec2(3, 0));
     const Mat3 R = rotate2d(pi / 2);
@@ -146,7 +146,7 @@ TEST_CASE("lab1.transform2d.order_matters", "[lab01][points:3]") {
     CHECK(max_abs_diff(TR[2], Vec3(3, 0, 1)) <= 1e-15);
 }
 
-TEST_CASE("lab1.errata.rotate_about_point_order", "[lab01][points:0]") {
+TEST_CASE("lab1.errata.rotate_about_point_order", "[lab01][task:T8][points:0]") {
     // The notes (变换的分解): "绕任一点P旋转: T(−c), R(α), T(c)" names the point P,
     // then uses c; and the list is the order of APPLICATION. As one matrix the
     // order reverses: rotation about c is T(c)·R(α)·T(−c), read right to left.
@@ -163,7 +163,7 @@ TEST_CASE("lab1.errata.rotate_about_point_order", "[lab01][points:0]") {
     CHECK(glm::length(apply(listed_order, c) - c) > 1.0);      // ... and moves c
 }
 
-TEST_CASE("lab1.transform2d.rotate_about_point", "[lab01][points:3]") {
+TEST_CASE("lab1.transform2d.rotate_about_point", "[lab01][task:T8][points:3]") {
     const Vec2 c(2, 1);
     const Mat3 m = rotate2d_about(c, pi / 2);
     CHECK(max_abs_diff(apply(m, c), c) <= 1e-15);                  // the centre is fixed

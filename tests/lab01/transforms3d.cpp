@@ -19,7 +19,7 @@ Mat4 glm_rotate(double alpha, const Vec3& axis) { return glm::rotate(Mat4(1.0), 
 Vec3 apply(const Mat4& m, const Vec3& v) { return Vec3(m * Vec4(v, 0.0)); }
 }  // namespace
 
-TEST_CASE("lab1.transform3d.rotate_xyz", "[lab01][points:3]") {
+TEST_CASE("lab1.transform3d.rotate_xyz", "[lab01][task:T9][points:3]") {
     for (double a : {0.0, 0.3, -1.2, 2.0, pi, 5.5}) {
         INFO("alpha = " << a);
         CHECK(max_abs_diff(rotate_x(a), glm_rotate(a, Vec3(1, 0, 0))) <= 1e-15);
@@ -36,7 +36,7 @@ TEST_CASE("lab1.transform3d.rotate_xyz", "[lab01][points:3]") {
     CHECK(rotate_y(0.5)[0][2] == Approx(-std::sin(0.5)).epsilon(1e-15));
 }
 
-TEST_CASE("lab1.errata.rotate_y_differs_from_x_and_z", "[lab01][points:0]") {
+TEST_CASE("lab1.errata.rotate_y_differs_from_x_and_z", "[lab01][task:T9][points:0]") {
     // The notes: "所以对于绕y轴旋绕与绕x轴与y轴是相反的" — R_y compared with itself.
     // Meant: R_y's signs are the reverse of R_x's AND R_z's. In the maths
     // (row i, column j = GLM's m[j][i]) R_x has −sin at (1, 2) and +sin at
@@ -63,7 +63,7 @@ TEST_CASE("lab1.errata.rotate_y_differs_from_x_and_z", "[lab01][points:0]") {
     CHECK(max_abs_diff(apply(rotate_z(pi / 2), Vec3(1, 0, 0)), Vec3(0, 1, 0)) <= 1e-15);
 }
 
-TEST_CASE("lab1.transform3d.rodrigues.matches_glm", "[lab01][points:4]") {
+TEST_CASE("lab1.transform3d.rodrigues.matches_glm", "[lab01][task:T10][points:4]") {
     const Vec3 axes[] = {Vec3(1, 2, 3), Vec3(-1, 0.5, 2), Vec3(0, 0, 1), Vec3(0.3, -0.9, 0.1)};
     for (const Vec3& axis : axes) {
         for (double a : {0.3, 1.0, -2.5, 3.0, 6.0}) {
@@ -78,7 +78,7 @@ TEST_CASE("lab1.transform3d.rodrigues.matches_glm", "[lab01][points:4]") {
     }
 }
 
-TEST_CASE("lab1.transform3d.rodrigues.extreme_angles", "[lab01][points:3][extreme]") {
+TEST_CASE("lab1.transform3d.rodrigues.extreme_angles", "[lab01][task:T10][points:3][extreme]") {
     const Vec3 axis(1, 2, 2);  // length 3
     const Vec3 n = axis / 3.0;
     const Mat3 nnT = glm::outerProduct(n, n);

@@ -13,7 +13,7 @@ using lab1test::max_abs_diff;
 using lab1test::pi;
 using lab1test::show;
 
-TEST_CASE("lab1.vectors.angle.basic", "[lab01][points:2]") {
+TEST_CASE("lab1.vectors.angle.basic", "[lab01][task:T1][points:2]") {
     CHECK(std::abs(angle_between(Vec3(1, 0, 0), Vec3(0, 1, 0)) - pi / 2) <= 1e-15);
     CHECK(std::abs(angle_between(Vec3(2, 0, 0), Vec3(0, 0, -3)) - pi / 2) <= 1e-15);
     // 60°: (1,0,0)·(1,√3,0) = 1, lengths 1 and 2 ⇒ cos θ = 1/2.
@@ -25,7 +25,7 @@ TEST_CASE("lab1.vectors.angle.basic", "[lab01][points:2]") {
     CHECK(angle_between(a, b) == Approx(angle_between(b, a)).epsilon(1e-15));
 }
 
-TEST_CASE("lab1.vectors.angle.nearly_parallel", "[lab01][points:3][extreme]") {
+TEST_CASE("lab1.vectors.angle.nearly_parallel", "[lab01][task:T1][points:3][extreme]") {
     // a = (1,1,0), b = (1+t, 1−t, 0) with t = 2^-27 ≈ 7.5e-9: every input is exact,
     // a×b = (0,0,−2t), a·b = 2, so the true angle is atan(t) (≈ t).
     const double t = std::ldexp(1.0, -27);
@@ -50,7 +50,7 @@ TEST_CASE("lab1.vectors.angle.nearly_parallel", "[lab01][points:3][extreme]") {
     CHECK(std::abs(angle_between_acos(a, c) - truth_pi) >= 1e-10);
 }
 
-TEST_CASE("lab1.vectors.angle.zero_vector", "[lab01][points:2][extreme]") {
+TEST_CASE("lab1.vectors.angle.zero_vector", "[lab01][task:T1][points:2][extreme]") {
     // Documented policy: the angle with a zero vector is 0, never NaN.
     const Vec3 z(0.0), a(1, 2, 3);
     CHECK(angle_between(z, a) == 0.0);
@@ -60,7 +60,7 @@ TEST_CASE("lab1.vectors.angle.zero_vector", "[lab01][points:2][extreme]") {
     CHECK(angle_between_acos(z, z) == 0.0);
 }
 
-TEST_CASE("lab1.vectors.angle_acos.basic", "[lab01][points:2]") {
+TEST_CASE("lab1.vectors.angle_acos.basic", "[lab01][task:T1][points:2]") {
     CHECK(std::abs(angle_between_acos(Vec3(1, 0, 0), Vec3(1, std::sqrt(3.0), 0)) - pi / 3) <= 1e-15);
     CHECK(std::abs(angle_between_acos(Vec3(0, 1, 1), Vec3(0, -2, 0)) - 3 * pi / 4) <= 1e-15);
     // Parallel vectors whose cosine rounds above 1 must be clamped, not NaN.
@@ -78,7 +78,7 @@ TEST_CASE("lab1.vectors.angle_acos.basic", "[lab01][points:2]") {
     }
 }
 
-TEST_CASE("lab1.vectors.projection", "[lab01][points:2]") {
+TEST_CASE("lab1.vectors.projection", "[lab01][task:T2][points:2]") {
     CHECK(max_abs_diff(project_onto(Vec3(3, 4, 0), Vec3(2, 0, 0)), Vec3(3, 0, 0)) == 0.0);
     // (1,2,3) onto (1,1,1): (6/3)·(1,1,1) = (2,2,2).
     CHECK(max_abs_diff(project_onto(Vec3(1, 2, 3), Vec3(1, 1, 1)), Vec3(2, 2, 2)) <= 1e-15);
@@ -90,7 +90,7 @@ TEST_CASE("lab1.vectors.projection", "[lab01][points:2]") {
     CHECK(project_onto(Vec3(1, 2, 3), Vec3(0.0)) == Vec3(0.0));
 }
 
-TEST_CASE("lab1.vectors.decompose", "[lab01][points:2]") {
+TEST_CASE("lab1.vectors.decompose", "[lab01][task:T2][points:2]") {
     const Decomposition d = decompose(Vec3(1, 2, 3), Vec3(0, 0, 5));
     CHECK(max_abs_diff(d.parallel, Vec3(0, 0, 3)) <= 1e-15);
     CHECK(max_abs_diff(d.perpendicular, Vec3(1, 2, 0)) <= 1e-15);
@@ -106,7 +106,7 @@ TEST_CASE("lab1.vectors.decompose", "[lab01][points:2]") {
     CHECK(z.perpendicular == b);
 }
 
-TEST_CASE("lab1.vectors.facing", "[lab01][points:2]") {
+TEST_CASE("lab1.vectors.facing", "[lab01][task:T3][points:2]") {
     // facing(b, forward): the vector asked about first, the reference second
     // (the notes' b and a; the header's Part A).
     const Vec3 forward(0, 0, -1);  // the camera's gaze in this course
@@ -118,7 +118,7 @@ TEST_CASE("lab1.vectors.facing", "[lab01][points:2]") {
     CHECK(facing(Vec3(1e6, -1e6, 3), Vec3(1e-9, 0, 0)) == Facing::forward);
 }
 
-TEST_CASE("lab1.vectors.side_of", "[lab01][points:2]") {
+TEST_CASE("lab1.vectors.side_of", "[lab01][task:T4][points:2]") {
     // cross2d is the z of the 3D cross product of (a, 0) and (b, 0).
     const Vec2 a(3, -2), b(5, 7);
     CHECK(cross2d(a, b) == glm::cross(Vec3(a, 0), Vec3(b, 0)).z);
@@ -134,7 +134,7 @@ TEST_CASE("lab1.vectors.side_of", "[lab01][points:2]") {
     CHECK(side_of(Vec2(0, 0), x) == Side::collinear);
 }
 
-TEST_CASE("lab1.errata.cross_left_right", "[lab01][points:2]") {
+TEST_CASE("lab1.errata.cross_left_right", "[lab01][task:T4][points:2]") {
     // The notes' summary: "a×b toward +z ⇒ a is left of b". With a = x̂, b = ŷ,
     // a×b = +ẑ, yet ŷ is a 90° counter-clockwise turn from x̂: b is left of a.
     const Vec2 a(1, 0), b(0, 1);
@@ -144,7 +144,7 @@ TEST_CASE("lab1.errata.cross_left_right", "[lab01][points:2]") {
     CHECK(side_of(a, b) == Side::right);  // the notes' rule would say left
 }
 
-TEST_CASE("lab1.vectors.inside_triangle.both_windings", "[lab01][points:3]") {
+TEST_CASE("lab1.vectors.inside_triangle.both_windings", "[lab01][task:T5][points:3]") {
     const Vec2 A(0, 0), B(4, 0), C(0, 4);
     const Vec2 inside[] = {Vec2(1, 1), Vec2(0.5, 3), Vec2(3, 0.5), Vec2(1.3, 1.3)};
     const Vec2 outside[] = {Vec2(3, 3), Vec2(-1, 1), Vec2(1, -0.01), Vec2(5, -1), Vec2(-1, -1),
@@ -169,7 +169,7 @@ TEST_CASE("lab1.vectors.inside_triangle.both_windings", "[lab01][points:3]") {
     }
 }
 
-TEST_CASE("lab1.vectors.inside_triangle.on_edge", "[lab01][points:3][extreme]") {
+TEST_CASE("lab1.vectors.inside_triangle.on_edge", "[lab01][task:T5][points:3][extreme]") {
     // Dyadic coordinates: every cross product is exact, so "on the edge" is exact.
     const Vec2 A(0.5, 0.25), B(4.5, 0.25), C(0.5, 4.25);
     const Vec2 edges[] = {Vec2(2, 0.25), Vec2(0.5, 2), Vec2(2.5, 2.25) /* on BC */, A, B, C};

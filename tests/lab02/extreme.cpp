@@ -45,7 +45,7 @@ float ndc_z_float(const glm::mat4& m, float z) {
 
 }  // namespace
 
-TEST_CASE("lab2.extreme.near_far_ratio", "[lab02][points:3][extreme]") {
+TEST_CASE("lab2.extreme.near_far_ratio", "[lab02][task:T7][points:3][extreme]") {
     // near 1e-4, far 1e7: f/n = 1e11.
     const float n = -1e-4f, f = -1e7f;
     check_camera(float(pi / 3), 16.0f / 9.0f, n, f);
@@ -66,12 +66,12 @@ TEST_CASE("lab2.extreme.near_far_ratio", "[lab02][points:3][extreme]") {
     CHECK(std::abs(double(a) + 1.0) <= std::ldexp(1.0, -23));
 }
 
-TEST_CASE("lab2.extreme.fovy", "[lab02][points:2][extreme]") {
+TEST_CASE("lab2.extreme.fovy", "[lab02][task:T7][points:2][extreme]") {
     check_camera(1e-3f, 1.0f, -0.1f, -100.0f);                     // a telescope
     check_camera(float(179.0 * pi / 180.0), 1.0f, -0.1f, -100.0f);  // almost a half-space: t = 114.6·|n|
 }
 
-TEST_CASE("lab2.extreme.aspect", "[lab02][points:2][extreme]") {
+TEST_CASE("lab2.extreme.aspect", "[lab02][task:T7][points:2][extreme]") {
     check_camera(float(pi / 4), 1e-3f, -0.1f, -100.0f);
     check_camera(float(pi / 4), 1e3f, -0.1f, -100.0f);
 }

@@ -44,7 +44,7 @@ glm::dvec3 apply_vector(const glm::mat4& m, const glm::dvec3& v) { return glm::d
 
 // ---------------------------------------------------------------- Lab2.T1
 
-TEST_CASE("lab2.model.trs.vs_glm", "[lab02][points:5]") {
+TEST_CASE("lab2.model.trs.vs_glm", "[lab02][task:T1][points:5]") {
     struct Case {
         glm::vec3 t;
         glm::quat q;
@@ -63,7 +63,7 @@ TEST_CASE("lab2.model.trs.vs_glm", "[lab02][points:5]") {
     }
 }
 
-TEST_CASE("lab2.model.trs.order", "[lab02][points:2]") {
+TEST_CASE("lab2.model.trs.order", "[lab02][task:T1][points:2]") {
     // Scale by (2, 1, 1), then turn 90° about z, then move by (1, 2, 3):
     // (1,0,0) → (2,0,0) → (0,2,0) → (1,4,3);  (0,1,0) → (0,1,0) → (−1,0,0) → (0,2,3).
     const glm::mat4 m = model_matrix({1, 2, 3}, axis_angle(pi / 2, {0, 0, 1}), {2, 1, 1});
@@ -74,7 +74,7 @@ TEST_CASE("lab2.model.trs.order", "[lab02][points:2]") {
     CHECK(max_abs_diff(apply_vector(m, {0, 0, 1}), {0, 0, 1}) <= 1e-6);
 }
 
-TEST_CASE("lab2.model.node.matrix_or_trs", "[lab02][points:3]") {
+TEST_CASE("lab2.model.node.matrix_or_trs", "[lab02][task:T1][points:3]") {
     rasterlab::Node node;
     node.translation = {5, 6, 7};
     node.rotation = axis_angle(1.0, {1, 1, 0});
@@ -96,7 +96,7 @@ TEST_CASE("lab2.model.node.matrix_or_trs", "[lab02][points:3]") {
 
 // ---------------------------------------------------------------- Lab2.T2
 
-TEST_CASE("lab2.view.camera_frame", "[lab02][points:6]") {
+TEST_CASE("lab2.view.camera_frame", "[lab02][task:T2][points:6]") {
     // Up is deliberately not perpendicular to gaze.
     const glm::vec3 eye(3, 2, 5), gaze(-1, -0.5f, -2), up(0, 1, 0);
     const glm::mat4 v = view_matrix(eye, gaze, up);
@@ -121,7 +121,7 @@ TEST_CASE("lab2.view.camera_frame", "[lab02][points:6]") {
     CHECK(v[3][3] == Approx(1.0f).margin(1e-7));
 }
 
-TEST_CASE("lab2.view.hand_values", "[lab02][points:3]") {
+TEST_CASE("lab2.view.hand_values", "[lab02][task:T2][points:3]") {
     // At the origin, looking down −Z with +Y up already: the identity, whatever
     // the lengths of gaze and up, and whatever up's component along gaze.
     const glm::vec3 o(0, 0, 0);
@@ -142,7 +142,7 @@ TEST_CASE("lab2.view.hand_values", "[lab02][points:3]") {
     CHECK(close(view_matrix({2, 0, 0}, {1, 0, 0}, {0, 1, 0}), expected));
 }
 
-TEST_CASE("lab2.view.vs_glm_lookat", "[lab02][points:4]") {
+TEST_CASE("lab2.view.vs_glm_lookat", "[lab02][task:T2][points:4]") {
     // Identity: view_matrix(e, g, t) == glm::lookAtRH(e, e + g, t).
     struct Cam {
         glm::vec3 eye, gaze, up;
@@ -160,7 +160,7 @@ TEST_CASE("lab2.view.vs_glm_lookat", "[lab02][points:4]") {
     }
 }
 
-TEST_CASE("lab2.view.errors.parallel_and_zero", "[lab02][points:3][extreme]") {
+TEST_CASE("lab2.view.errors.parallel_and_zero", "[lab02][task:T2][points:3][extreme]") {
     using rasterlab::InputError;
     const glm::vec3 e(1, 2, 3);
     // Parallel, antiparallel, parallel with other lengths, and 1e-8 rad apart.
@@ -179,7 +179,7 @@ TEST_CASE("lab2.view.errors.parallel_and_zero", "[lab02][points:3][extreme]") {
     REQUIRE_THROWS_AS(view_matrix(e, {0, 0, -1}, {0, nan, 0}), InputError);
 }
 
-TEST_CASE("lab2.view.nearly_parallel_still_works", "[lab02][points:2][extreme]") {
+TEST_CASE("lab2.view.nearly_parallel_still_works", "[lab02][task:T2][points:2][extreme]") {
     // 1e-3 rad between gaze and up is well above kParallelSine: a valid camera.
     // Gram–Schmidt in float loses about ε/θ ≈ 1e-4 here, hence the tolerance.
     const double a = 1e-3;

@@ -30,7 +30,7 @@ glm::dmat4 rows(const double (&a)[4][4]) {
 
 // ---------------------------------------------------------------- Lab2.T3 orthographic
 
-TEST_CASE("lab2.ortho.hand_values", "[lab02][points:3]") {
+TEST_CASE("lab2.ortho.hand_values", "[lab02][task:T3][points:3]") {
     // [−2, 6] × [−1, 3] × [−5, −1]: scale (2/8, 2/4, 2/4), centre (2, 1, −3).
     const double e[4][4] = {{0.25, 0, 0, -0.5}, {0, 0.5, 0, -0.5}, {0, 0, 0.5, 1.5}, {0, 0, 0, 1}};
     CHECK(close(m_ortho(-2, 6, -1, 3, -1, -5), rows(e), 1e-7));
@@ -38,7 +38,7 @@ TEST_CASE("lab2.ortho.hand_values", "[lab02][points:3]") {
     CHECK(close(m_ortho(-1, 1, -1, 1, 1, -1), glm::dmat4(1.0), 1e-7));
 }
 
-TEST_CASE("lab2.ortho.corners", "[lab02][points:3]") {
+TEST_CASE("lab2.ortho.corners", "[lab02][task:T3][points:3]") {
     const double boxes[][6] = {{-2, 6, -1, 3, -1, -5}, {0, 1920, 0, 1080, 0, -100}, {-0.5, 0.5, -4, -3, 10, 2}};
     for (const auto& bx : boxes) {
         INFO("m_ortho(l " << bx[0] << ", r " << bx[1] << ", b " << bx[2] << ", t " << bx[3] << ", n " << bx[4] << ", f "
@@ -52,7 +52,7 @@ TEST_CASE("lab2.ortho.corners", "[lab02][points:3]") {
     }
 }
 
-TEST_CASE("lab2.ortho.vs_glm", "[lab02][points:2]") {
+TEST_CASE("lab2.ortho.vs_glm", "[lab02][task:T3][points:2]") {
     const double boxes[][6] = {{-2, 6, -1, 3, -1, -5}, {-3.5, 1.25, 2, 7, -0.1, -100}};
     for (const auto& b : boxes) {
         INFO("m_ortho(l " << b[0] << ", r " << b[1] << ", b " << b[2] << ", t " << b[3] << ", n " << b[4] << ", f " << b[5]
@@ -63,7 +63,7 @@ TEST_CASE("lab2.ortho.vs_glm", "[lab02][points:2]") {
     }
 }
 
-TEST_CASE("lab2.ortho.errors", "[lab02][points:2][extreme]") {
+TEST_CASE("lab2.ortho.errors", "[lab02][task:T3][points:2][extreme]") {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     REQUIRE_THROWS_AS(m_ortho(1, 1, -1, 1, -1, -2), InputError);   // l = r
     REQUIRE_THROWS_AS(m_ortho(2, 1, -1, 1, -1, -2), InputError);   // l > r
@@ -75,7 +75,7 @@ TEST_CASE("lab2.ortho.errors", "[lab02][points:2][extreme]") {
 
 // ---------------------------------------------------------------- Lab2.T4 the squish
 
-TEST_CASE("lab2.squish.rules", "[lab02][points:4]") {
+TEST_CASE("lab2.squish.rules", "[lab02][task:T4][points:4]") {
     const float n = -1, f = -3;
     const glm::mat4 m = m_persp_to_ortho(n, f);
     // The matrix of the notes, rows as printed.
@@ -95,7 +95,7 @@ TEST_CASE("lab2.squish.rules", "[lab02][points:4]") {
     CHECK(max_abs_diff(project(m, {0, 0, f}), {0, 0, f}) <= 1e-6);
 }
 
-TEST_CASE("lab2.squish.general_point", "[lab02][points:2]") {
+TEST_CASE("lab2.squish.general_point", "[lab02][task:T4][points:2]") {
     // n = −1, f = −3, p = (1, 2, −2): homogeneous image (n·x, n·y, (n+f)z − nf, z)
     // = (−1, −2, 5, −2); the point (0.5, 1, −2.5) = (nx/z, ny/z, n + f − nf/z).
     const glm::mat4 m = m_persp_to_ortho(-1, -3);
@@ -110,7 +110,7 @@ TEST_CASE("lab2.squish.general_point", "[lab02][points:2]") {
     CHECK(max_abs_diff(project(m2, p), {-0.5 * 3 / -2.0, -0.5 * -1 / -2.0, -8.5 - 4 / -2.0}) <= 1e-6);
 }
 
-TEST_CASE("lab2.squish.errors", "[lab02][points:1][extreme]") {
+TEST_CASE("lab2.squish.errors", "[lab02][task:T4][points:1][extreme]") {
     REQUIRE_THROWS_AS(m_persp_to_ortho(0, -1), InputError);  // n = 0: the eye itself
     REQUIRE_THROWS_WITH(m_persp_to_ortho(1, -1), Catch::Matchers::ContainsSubstring("negative"));
     REQUIRE_THROWS_AS(m_persp_to_ortho(-2, -1), InputError);  // f > n
@@ -119,14 +119,14 @@ TEST_CASE("lab2.squish.errors", "[lab02][points:1][extreme]") {
 
 // ---------------------------------------------------------------- Lab2.T5 perspective
 
-TEST_CASE("lab2.persp.hand_values", "[lab02][points:2]") {
+TEST_CASE("lab2.persp.hand_values", "[lab02][task:T5][points:2]") {
     // [−1,1]² at n = −1, f = −3: M_ortho = translate z by +2 (scales are 1), and
     // M_ortho · M_persp→ortho has rows (−1,0,0,0), (0,−1,0,0), (0,0,−2,−3), (0,0,1,0).
     const double e[4][4] = {{-1, 0, 0, 0}, {0, -1, 0, 0}, {0, 0, -2, -3}, {0, 0, 1, 0}};
     CHECK(close(m_persp(-1.0f, 1.0f, -1.0f, 1.0f, -1.0f, -3.0f), rows(e), 1e-7));
 }
 
-TEST_CASE("lab2.persp.corners", "[lab02][points:4]") {
+TEST_CASE("lab2.persp.corners", "[lab02][task:T5][points:4]") {
     const double frusta[][6] = {
         {-1, 1, -1, 1, -1, -3}, {-0.2, 0.2, -0.1, 0.1, -0.1, -100}, {0, 2, -1, 3, -2, -6}, {-3, -1, 1, 2, -0.5, -5}};
     for (const auto& q : frusta) {
@@ -142,7 +142,7 @@ TEST_CASE("lab2.persp.corners", "[lab02][points:4]") {
     }
 }
 
-TEST_CASE("lab2.persp.vs_glm_frustum", "[lab02][points:3]") {
+TEST_CASE("lab2.persp.vs_glm_frustum", "[lab02][task:T5][points:3]") {
     const double frusta[][6] = {{-1, 1, -1, 1, -1, -3}, {0, 2, -1, 3, -2, -6}, {-0.3, 0.1, -0.2, 0.25, -0.1, -50}};
     for (const auto& q : frusta) {
         INFO("m_persp(l " << q[0] << ", r " << q[1] << ", b " << q[2] << ", t " << q[3] << ", n " << q[4] << ", f " << q[5]
@@ -155,7 +155,7 @@ TEST_CASE("lab2.persp.vs_glm_frustum", "[lab02][points:3]") {
 
 // ---------------------------------------------------------------- Lab2.T6 fovY and aspect
 
-TEST_CASE("lab2.fovy.frustum", "[lab02][points:3]") {
+TEST_CASE("lab2.fovy.frustum", "[lab02][task:T6][points:3]") {
     // 90°, aspect 2, n = −0.5: t = 0.5·tan 45° = 0.5, r = 1.
     const Frustum a = frustum_from_fovy(float(pi / 2), 2.0f, -0.5f);
     CHECK(a.t == Approx(0.5).epsilon(1e-6));
@@ -170,7 +170,7 @@ TEST_CASE("lab2.fovy.frustum", "[lab02][points:3]") {
     CHECK(b.b == -b.t);
 }
 
-TEST_CASE("lab2.fovy.persp_vs_glm_perspective", "[lab02][points:3]") {
+TEST_CASE("lab2.fovy.persp_vs_glm_perspective", "[lab02][task:T6][points:3]") {
     const double cams[][4] = {{pi / 4, 1920.0 / 1080.0, -0.1, -100}, {pi / 2, 1, -1, -10}, {1.2, 0.75, -0.5, -20}};
     for (const auto& c : cams) {
         INFO("m_persp(fovy " << c[0] << ", aspect " << c[1] << ", n " << c[2] << ", f " << c[3]
@@ -189,7 +189,7 @@ TEST_CASE("lab2.fovy.persp_vs_glm_perspective", "[lab02][points:3]") {
     }
 }
 
-TEST_CASE("lab2.fovy.errors", "[lab02][points:1][extreme]") {
+TEST_CASE("lab2.fovy.errors", "[lab02][task:T6][points:1][extreme]") {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     REQUIRE_THROWS_AS(frustum_from_fovy(0, 1, -1), InputError);
     REQUIRE_THROWS_AS(frustum_from_fovy(float(pi), 1, -1), InputError);
@@ -200,7 +200,7 @@ TEST_CASE("lab2.fovy.errors", "[lab02][points:1][extreme]") {
 
 // ---------------------------------------------------------------- Lab2.T7 the clip matrix
 
-TEST_CASE("lab2.clip.sign_convention", "[lab02][points:4]") {
+TEST_CASE("lab2.clip.sign_convention", "[lab02][task:T7][points:4]") {
     const float fovy = float(pi / 4), aspect = 1920.0f / 1080.0f, n = -0.1f, f = -100;
     const glm::mat4 c = m_clip(fovy, aspect, n, f);
     const glm::dmat4 gl = glm::perspectiveRH_NO(double(fovy), double(aspect), -double(n), -double(f));
@@ -220,7 +220,7 @@ TEST_CASE("lab2.clip.sign_convention", "[lab02][points:4]") {
     CHECK(project(c, {0, 0, f}).z == Approx(-1.0).margin(1e-5));
 }
 
-TEST_CASE("lab2.clip.inside_test", "[lab02][points:2]") {
+TEST_CASE("lab2.clip.inside_test", "[lab02][task:T7][points:2]") {
     // −w ≤ x, y, z ≤ w with w > 0 ⇔ inside the frustum. Points 1 % inside and
     // 1 % outside each of the six planes (relative to the frustum's size there).
     const double fovy = pi / 3, aspect = 1.5, n = -1, f = -10;

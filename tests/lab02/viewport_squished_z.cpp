@@ -14,7 +14,7 @@ using rasterlab::InputError;
 
 // ---------------------------------------------------------------- Lab2.T8 viewport
 
-TEST_CASE("lab2.viewport.hand_values", "[lab02][points:4]") {
+TEST_CASE("lab2.viewport.hand_values", "[lab02][task:T8][points:4]") {
     const int w = 640, h = 480;
     const glm::mat4 m = m_viewport(w, h);
     // The notes' matrix, exactly (halves of integers are exact in float).
@@ -37,7 +37,7 @@ TEST_CASE("lab2.viewport.hand_values", "[lab02][points:4]") {
     }
 }
 
-TEST_CASE("lab2.viewport.z_passes_through", "[lab02][points:1]") {
+TEST_CASE("lab2.viewport.z_passes_through", "[lab02][task:T8][points:1]") {
     const glm::mat4 m = m_viewport(1920, 1080);
     for (double z : {-1.0, -0.25, 0.0, 0.7, 1.0}) {
         INFO("NDC z = " << z);
@@ -49,7 +49,7 @@ TEST_CASE("lab2.viewport.z_passes_through", "[lab02][points:1]") {
 
 // ---------------------------------------------------------------- the open question
 
-TEST_CASE("lab2.squished_z.toward_far_plane", "[lab02][points:4]") {
+TEST_CASE("lab2.squished_z.toward_far_plane", "[lab02][task:T4][points:4]") {
     // 进行挤压后在近平面和远平面之间的点会怎么移动？ z' = n + f − nf/z, and
     // z' − z = −(z − n)(z − f)/z < 0 for f < z < n < 0: toward the FAR plane.
     // Dyadic n, f: n·f/n and n·f/f are exact, so the planes are fixed EXACTLY.

@@ -10,7 +10,7 @@
 
 using namespace lab3test;
 
-TEST_CASE("lab3.barycentric.vertices_and_centroid", "[lab03][points:3]") {
+TEST_CASE("lab3.barycentric.vertices_and_centroid", "[lab03][task:T7][points:3]") {
     const Vec2 a(1, 2), b(7, 3), c(2, 9);
     CHECK(glm::all(glm::epsilonEqual(barycentric(a, a, b, c), Vec3(1, 0, 0), 1e-15)));
     CHECK(glm::all(glm::epsilonEqual(barycentric(b, a, b, c), Vec3(0, 1, 0), 1e-15)));
@@ -20,7 +20,7 @@ TEST_CASE("lab3.barycentric.vertices_and_centroid", "[lab03][points:3]") {
     CHECK(glm::all(glm::epsilonEqual(barycentric((b + c) / 2.0, a, b, c), Vec3(0, 0.5, 0.5), 1e-15)));
 }
 
-TEST_CASE("lab3.barycentric.reproduces_attributes", "[lab03][points:3]") {
+TEST_CASE("lab3.barycentric.reproduces_attributes", "[lab03][task:T7][points:3]") {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> u(-50, 50);
     for (int k = 0; k < 200; ++k) {
@@ -45,7 +45,7 @@ TEST_CASE("lab3.barycentric.reproduces_attributes", "[lab03][points:3]") {
     CHECK(out.x < 0);
 }
 
-TEST_CASE("lab3.barycentric.degenerate", "[lab03][points:2][extreme]") {
+TEST_CASE("lab3.barycentric.degenerate", "[lab03][task:T7][points:2][extreme]") {
     const Vec3 w = barycentric(Vec2(1, 1), Vec2(0, 0), Vec2(1, 1), Vec2(2, 2));
     CHECK(w == Vec3(1.0 / 3.0));
     const Vec3 z = barycentric(Vec2(5, 1), Vec2(3, 3), Vec2(3, 3), Vec2(3, 3));

@@ -6,7 +6,7 @@
 
 using namespace lab3test;
 
-TEST_CASE("lab3.bbox.hand", "[lab03][points:4]") {
+TEST_CASE("lab3.bbox.hand", "[lab03][task:T4][points:4]") {
     const PixelRect big{-1000, -1000, 1000, 1000};
     // Vertices between centres: x in [1.2, 4.9] holds centres 1.5 .. 4.5 → pixels 1..4.
     CHECK(bounding_box({px(1.2, 2.0), px(4.9, 2.0), px(3.0, 6.0)}, big) == PixelRect{1, 2, 5, 6});
@@ -16,7 +16,7 @@ TEST_CASE("lab3.bbox.hand", "[lab03][points:4]") {
     CHECK(bounding_box({px(2.6, 0.0), px(3.4, 0.0), px(3.0, 9.0)}, big).empty());
 }
 
-TEST_CASE("lab3.bbox.tile_and_negative", "[lab03][points:2][extreme]") {
+TEST_CASE("lab3.bbox.tile_and_negative", "[lab03][task:T4][points:2][extreme]") {
     const PixelRect big{-1000, -1000, 1000, 1000};
     // Negative coordinates: x in [−2.7, −0.6] holds centres −2.5, −1.5 → pixels −3, −2; y in [−1, 0.75] holds −0.5, 0.5 → rows −1, 0
     // (floor, not truncation toward zero).

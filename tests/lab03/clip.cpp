@@ -26,7 +26,7 @@ double bary_error(const ClipPolygon& poly, const Vec4& a, const Vec4& b, const V
 }
 }  // namespace
 
-TEST_CASE("lab3.clip.inside_unchanged", "[lab03][points:4]") {
+TEST_CASE("lab3.clip.inside_unchanged", "[lab03][task:T1][points:4]") {
     const Vec4 a(-0.5, -0.5, 0.2, 1.0), b(0.5, -0.5, 0.1, 1.0), c(0.0, 0.5, -0.3, 2.0);
     const ClipPolygon p = clip_triangle(a, b, c, 2.0);
     REQUIRE(p.count == 3);
@@ -38,7 +38,7 @@ TEST_CASE("lab3.clip.inside_unchanged", "[lab03][points:4]") {
     CHECK(p.v[2].bary == Vec3(0, 0, 1));
 }
 
-TEST_CASE("lab3.clip.one_vertex_past_near", "[lab03][points:4]") {
+TEST_CASE("lab3.clip.one_vertex_past_near", "[lab03][task:T1][points:4]") {
     // c has z > w: beyond the plane z = w. The edges b→c and c→a cross it
     // where w − z = 0: the result is a quadrilateral.
     const Vec4 a(-0.5, -0.5, 0.0, 1.0), b(0.5, -0.5, 0.0, 1.0), c(0.0, 0.5, 3.0, 1.0);
@@ -63,7 +63,7 @@ TEST_CASE("lab3.clip.one_vertex_past_near", "[lab03][points:4]") {
     CHECK(found);
 }
 
-TEST_CASE("lab3.clip.all_behind_camera", "[lab03][points:3][extreme]") {
+TEST_CASE("lab3.clip.all_behind_camera", "[lab03][task:T1][points:3][extreme]") {
     // w < 0 for all three vertices: nothing is visible, whatever x, y, z say.
     const ClipPolygon p = clip_triangle(Vec4(0.1, 0.1, 0.5, -1.0), Vec4(0.3, 0.1, -0.5, -2.0),
                                         Vec4(0.1, 0.4, 0.0, -0.5), 2.0);
@@ -76,7 +76,7 @@ TEST_CASE("lab3.clip.all_behind_camera", "[lab03][points:3][extreme]") {
     CHECK(clip_triangle(Vec4(nan, 0, 0, 1), Vec4(1, 0, 0, 1), Vec4(0, 1, 0, 1), 2.0).count == 0);
 }
 
-TEST_CASE("lab3.clip.crossing_w0", "[lab03][points:4][extreme]") {
+TEST_CASE("lab3.clip.crossing_w0", "[lab03][task:T1][points:4][extreme]") {
     // One vertex in front (w = 1), two behind the eye (w = −1): dividing these
     // by w would flip them to the wrong side of the screen. Only the visible
     // part may remain, with w > 0 everywhere.
@@ -94,7 +94,7 @@ TEST_CASE("lab3.clip.crossing_w0", "[lab03][points:4][extreme]") {
     CHECK(bary_error(p, a, b, c) < 1e-12);
 }
 
-TEST_CASE("lab3.clip.guard_band", "[lab03][points:3]") {
+TEST_CASE("lab3.clip.guard_band", "[lab03][task:T1][points:3]") {
     // x reaches 100·w: beyond a guard band of G = 10, cut at x = G·w.
     const Vec4 a(-1, -1, 0, 1), b(100, -1, 0, 1), c(-1, 1, 0, 1);
     const ClipPolygon p = clip_triangle(a, b, c, 10.0);

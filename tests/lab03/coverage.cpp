@@ -32,7 +32,7 @@ void check_against_reference(const Tri& t, int w, int h) {
 }
 }  // namespace
 
-TEST_CASE("lab3.coverage.single_vs_reference", "[lab03][points:5]") {
+TEST_CASE("lab3.coverage.single_vs_reference", "[lab03][task:T6][points:5]") {
     check_against_reference({px(3.3, 2.1), px(90.7, 20.4), px(40.2, 70.9)}, 100, 80);
     check_against_reference({px(10, 10), px(60, 10), px(10, 60)}, 100, 80);          // edges along pixel boundaries
     check_against_reference({px(10.5, 10.5), px(60.5, 10.5), px(10.5, 60.5)}, 100, 80);  // edges through centres
@@ -45,7 +45,7 @@ TEST_CASE("lab3.coverage.single_vs_reference", "[lab03][points:5]") {
     CHECK(total == 100);
 }
 
-TEST_CASE("lab3.coverage.fan_exactly_once", "[lab03][points:5]") {
+TEST_CASE("lab3.coverage.fan_exactly_once", "[lab03][task:T6][points:5]") {
     // A fan around a point on a pixel centre, rim far outside the screen: the
     // union is a convex polygon containing the screen, every centre once.
     const int w = 150, h = 100, n = 24;
@@ -69,7 +69,7 @@ TEST_CASE("lab3.coverage.fan_exactly_once", "[lab03][points:5]") {
     CHECK(all_equal(c, 1));
 }
 
-TEST_CASE("lab3.coverage.grid_exactly_once", "[lab03][points:5]") {
+TEST_CASE("lab3.coverage.grid_exactly_once", "[lab03][task:T6][points:5]") {
     // Jittered grids with random diagonals (the screen is not a multiple of the tile size).
     for (unsigned seed : {1u, 2u, 3u}) {
         INFO("grid_mesh(200, 130, 13, 9, 0.45, seed " << seed << ")");
@@ -79,7 +79,7 @@ TEST_CASE("lab3.coverage.grid_exactly_once", "[lab03][points:5]") {
     }
 }
 
-TEST_CASE("lab3.coverage.vertex_order", "[lab03][points:3]") {
+TEST_CASE("lab3.coverage.vertex_order", "[lab03][task:T6][points:3]") {
     // Rotating a triangle's vertices changes nothing; reversing them (clockwise,
     // drawn without culling) changes nothing either.
     // Every vertex order of every triangle of the mesh is tried, one order at a
@@ -142,7 +142,7 @@ TEST_CASE("lab3.coverage.vertex_order", "[lab03][points:3]") {
     CHECK(owner1 == owner0);
 }
 
-TEST_CASE("lab3.coverage.top_left.shared_edge", "[lab03][points:4][extreme]") {
+TEST_CASE("lab3.coverage.top_left.shared_edge", "[lab03][task:T6][points:4][extreme]") {
     // Two triangles sharing an edge that passes exactly through pixel centres,
     // horizontally, vertically and diagonally: each centre on it is owned once.
     const int w = 16, h = 16;
@@ -206,7 +206,7 @@ std::int64_t shoelace2(const std::vector<FixedVec2>& poly) {
 }
 }  // namespace
 
-TEST_CASE("lab3.errata.polygon_into_triangles", "[lab03][points:0]") {
+TEST_CASE("lab3.errata.polygon_into_triangles", "[lab03][task:T6][points:0]") {
     // The notes (Triangle Meshes, 优点): "任何多边形都可以拆成多边形" — meant: into
     // TRIANGLES (三角形). The frame relies on it: a clipped triangle is a convex
     // polygon, drawn as a fan of triangles around its vertex 0 (draw.hpp). Here

@@ -10,7 +10,7 @@
 
 using namespace rasterlab;
 
-TEST_CASE("lab3.golden.benchmark_flat", "[lab03][points:0][golden][image]") {
+TEST_CASE("lab3.golden.benchmark_flat", "[lab03][task:T6][points:0][golden][image]") {
     const int w = 480, h = 270;
     const Scene scene = make_benchmark_scene();
     lab3::SceneView view = lab3::flatten_scene(scene, w, h);

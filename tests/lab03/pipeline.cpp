@@ -35,7 +35,7 @@ std::vector<DrawCall> benchmark_draws(const Scene& s) {
 }
 }  // namespace
 
-TEST_CASE("lab3.pipeline.benchmark_fragment_count", "[lab03][points:5]") {
+TEST_CASE("lab3.pipeline.benchmark_fragment_count", "[lab03][task:T6][points:5]") {
     // llvmpipe (shared/bench/llvmpipe/results.md): the benchmark scene at
     // 1920x1080, back faces culled, no depth test, rasterizes 1,742,576 fragments.
     const Scene scene = make_benchmark_scene();
@@ -52,7 +52,7 @@ TEST_CASE("lab3.pipeline.benchmark_fragment_count", "[lab03][points:5]") {
     CHECK(report.count(counters::triangles_degenerate) >= 512);
 }
 
-TEST_CASE("lab3.pipeline.threads_bit_identical", "[lab03][points:3]") {
+TEST_CASE("lab3.pipeline.threads_bit_identical", "[lab03][task:T6][points:3]") {
     // Overlapping triangles of different colours drawn in order: the picture
     // depends on draw order, and must not depend on the number of threads.
     const Scene scene = make_benchmark_scene();

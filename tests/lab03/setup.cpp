@@ -9,7 +9,7 @@ namespace {
 std::int64_t eval(const Edge& e, const FixedVec2& p) { return e.a * p.x + e.b * p.y + e.c; }
 }  // namespace
 
-TEST_CASE("lab3.setup.area_and_edges", "[lab03][points:4]") {
+TEST_CASE("lab3.setup.area_and_edges", "[lab03][task:T5][points:4]") {
     // Counter-clockwise right triangle with legs of 4 and 3 pixels: area2 = 12 px² = 12·256² units.
     const Tri t{px(1, 1), px(5, 1), px(1, 4)};
     TriangleSetup s;
@@ -30,7 +30,7 @@ TEST_CASE("lab3.setup.area_and_edges", "[lab03][points:4]") {
     CHECK(s.edge[0].b == -4 * 256);
 }
 
-TEST_CASE("lab3.setup.culling", "[lab03][points:3]") {
+TEST_CASE("lab3.setup.culling", "[lab03][task:T5][points:3]") {
     const Tri cw{px(1, 1), px(1, 4), px(5, 1)};  // clockwise on screen (y up)
     TriangleSetup s;
     CHECK_FALSE(setup_triangle(cw, CullMode::back, s));
@@ -46,14 +46,14 @@ TEST_CASE("lab3.setup.culling", "[lab03][points:3]") {
     }
 }
 
-TEST_CASE("lab3.setup.zero_area", "[lab03][points:2][extreme]") {
+TEST_CASE("lab3.setup.zero_area", "[lab03][task:T5][points:2][extreme]") {
     TriangleSetup s;
     CHECK_FALSE(setup_triangle({px(1, 1), px(2, 2), px(3, 3)}, CullMode::none, s));    // collinear
     CHECK_FALSE(setup_triangle({px(1, 1), px(1, 1), px(3, 7)}, CullMode::none, s));    // repeated vertex
     CHECK_FALSE(setup_triangle({px(2, 2), px(2, 2), px(2, 2)}, CullMode::back, s));    // a point
 }
 
-TEST_CASE("lab3.setup.top_left_flags", "[lab03][points:3]") {
+TEST_CASE("lab3.setup.top_left_flags", "[lab03][task:T5][points:3]") {
     // Triangle (0,0) (4,0) (0,4), counter-clockwise. Its edges:
     //   edge 0: (4,0) → (0,4), the hypotenuse, inside below-left: neither top nor left;
     //   edge 1: (0,4) → (0,0), vertical, inside to its right: LEFT;

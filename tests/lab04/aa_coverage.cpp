@@ -63,7 +63,7 @@ std::vector<Tri> mesh_through_samples(int w, int h, int cell, FixedVec2 off) {
 }
 }  // namespace
 
-TEST_CASE("lab4.aa.coverage.sample_vs_reference", "[lab04][points:4]") {
+TEST_CASE("lab4.aa.coverage.sample_vs_reference", "[lab04][task:T2][points:4]") {
     const int w = 100, h = 80;
     const std::vector<Tri> tris = {
         {px(3.3, 2.1), px(90.7, 20.4), px(40.2, 70.9)},
@@ -102,7 +102,7 @@ TEST_CASE("lab4.aa.coverage.sample_vs_reference", "[lab04][points:4]") {
     CHECK(a.rows == b.rows);
 }
 
-TEST_CASE("lab4.aa.coverage.shared_edges_through_samples", "[lab04][points:3][extreme]") {
+TEST_CASE("lab4.aa.coverage.shared_edges_through_samples", "[lab04][task:T2][points:3][extreme]") {
     // Vertices exactly on the samples of every pattern, edges through whole
     // rows of samples: every sample of every pixel is owned exactly once.
     const int w = 72, h = 30;  // two tiles side by side
@@ -128,7 +128,7 @@ TEST_CASE("lab4.aa.coverage.shared_edges_through_samples", "[lab04][points:3][ex
     }
 }
 
-TEST_CASE("lab4.aa.coverage.smaller_than_sample_spacing", "[lab04][points:2][extreme]") {
+TEST_CASE("lab4.aa.coverage.smaller_than_sample_spacing", "[lab04][task:T2][points:2][extreme]") {
     // SSAA 4x4 samples are 1/4 px apart. A triangle 0.1 px across between
     // samples covers none of them; one around a single sample covers exactly it.
     const SamplePattern g = ordered_grid(4);
@@ -164,7 +164,7 @@ TEST_CASE("lab4.aa.coverage.smaller_than_sample_spacing", "[lab04][points:2][ext
     CHECK(img.at(3, 3, 0) == 0.1f);
 }
 
-TEST_CASE("lab4.aa.resolve.average", "[lab04][points:1]") {
+TEST_CASE("lab4.aa.resolve.average", "[lab04][task:T3][points:1]") {
     const std::vector<glm::vec4> four = {{0, 0, 0, 0}, {1, 1, 1, 1}, {0.5f, 0.25f, 0.75f, 1}, {0.25f, 0.5f, 0, 1}};
     // Sums of multiples of 1/16 and a division by 4: exact in any arithmetic.
     const glm::vec4 r = resolve(four);
@@ -213,7 +213,7 @@ TEST_CASE("lab4.aa.resolve.average", "[lab04][points:1]") {
     }
 }
 
-TEST_CASE("lab4.aa.resolve.no_black_edge", "[lab04][points:4]") {
+TEST_CASE("lab4.aa.resolve.no_black_edge", "[lab04][task:T3][points:4]") {
     // GAMES101's classic "black edge": two triangles of ONE colour share the
     // square's diagonal. Averaging each triangle's coverage fraction into the
     // pixel (without a colour per sample) leaves the seam pixels part

@@ -31,7 +31,7 @@ ImageF corner_image() {
 }
 }  // namespace
 
-TEST_CASE("lab4.aa.fxaa.flat_and_straight", "[lab04][points:1]") {
+TEST_CASE("lab4.aa.fxaa.flat_and_straight", "[lab04][task:T4][points:1]") {
     // R2: a constant image has no edge: copied, bit for bit.
     const ImageF flat = filled(13, 7, {0.3f, 0.6f, 0.1f, 1.0f});
     CHECK(fxaa(flat) == flat);
@@ -52,7 +52,7 @@ TEST_CASE("lab4.aa.fxaa.flat_and_straight", "[lab04][points:1]") {
     CHECK_THROWS_AS(fxaa(ImageF(4, 4, 3)), InputError);
 }
 
-TEST_CASE("lab4.aa.fxaa.staircase", "[lab04][points:2]") {
+TEST_CASE("lab4.aa.fxaa.staircase", "[lab04][task:T4][points:2]") {
     // The corner image (default settings) checked by the SHAPE of the blend
     // (T4's R3, R4), not by one implementation's pixel values: the contract leaves
     // the luma weights, the search's steps and the sub-pixel curve free. For
@@ -131,7 +131,7 @@ TEST_CASE("lab4.aa.fxaa.staircase", "[lab04][points:2]") {
     }
 }
 
-TEST_CASE("lab4.aa.fxaa.nan_pixels", "[lab04][points:2][extreme]") {
+TEST_CASE("lab4.aa.fxaa.nan_pixels", "[lab04][task:T4][points:2][extreme]") {
     // Stated behaviour: a pixel with a non-finite luma in its 3x3 neighbourhood
     // is copied unchanged, and non-finite lumas end searches: NaN stays where it
     // is, never spreads, never throws.
@@ -166,7 +166,7 @@ TEST_CASE("lab4.aa.fxaa.nan_pixels", "[lab04][points:2][extreme]") {
     }
 }
 
-TEST_CASE("lab4.aa.taa.accumulate", "[lab04][points:1]") {
+TEST_CASE("lab4.aa.taa.accumulate", "[lab04][task:T5][points:1]") {
     ImageF history = filled(3, 2, {9, 9, 9, 9});
     taa_accumulate(history, filled(3, 2, {0.25f, 0.5f, 1, 1}), 0);  // frame 0 copies
     CHECK(history == filled(3, 2, {0.25f, 0.5f, 1, 1}));

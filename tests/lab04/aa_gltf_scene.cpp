@@ -9,7 +9,7 @@
 
 using namespace aatest;
 
-TEST_CASE("lab4.aa.objects_scene_round_trips_through_glb", "[lab04][points:0]") {
+TEST_CASE("lab4.aa.objects_scene_round_trips_through_glb", "[lab04][task:T3][points:0]") {
     const int w = 128, h = 72;
     const AaScene direct = objects_scene(w, h);
     const auto path = rasterlab::test::scratch_dir("lab04") / "objects.glb";

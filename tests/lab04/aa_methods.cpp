@@ -2,6 +2,8 @@
 // area coverage (computed here with OpenCV's convex intersection, not with
 // your pixel_coverage) stays under a bound; TAA converges; and a 0-point
 // diagnostic prints the study's table (errors only: tests never time).
+// FXAA (Lab4.T4, which a course may make a bonus task) has tests of its own
+// here (lab4.aa.fxaa.*): no other test needs your fxaa.
 #include "support/catch.hpp"
 
 #include <iostream>
@@ -11,10 +13,22 @@
 
 using namespace aatest;
 
-TEST_CASE("lab4.aa.methods.study_table", "[lab04][points:0]") {
-    // Diagnostic: the errors of every method on every scene (no timing).
-    std::vector<Method> ms(methods().begin(), methods().end());
+TEST_CASE("lab4.aa.methods.study_table", "[lab04][task:T3][points:0]") {
+    // Diagnostic: the errors of every method but FXAA on every scene (no timing);
+    // FXAA's rows are lab4.aa.fxaa.study_table.
+    std::vector<Method> ms;
+    for (const Method& m : methods())
+        if (m.kind != MethodKind::fxaa) ms.push_back(m);
     for (int n : {1, 2, 4, 16, 32}) ms.push_back(taa_frames(n));
+    const std::vector<StudyRow> rows = run_study(study_scenes(1), ms, 2, 0);
+    std::cout << study_table(rows);
+    CHECK(rows.size() == 3 * ms.size());
+}
+
+TEST_CASE("lab4.aa.fxaa.study_table", "[lab04][task:T4][points:0]") {
+    // Diagnostic: FXAA's rows of the study's table, beside one sample per pixel
+    // (the picture FXAA post-processes), on every scene (no timing).
+    const std::vector<Method> ms{find_method("none"), find_method("fxaa")};
     const std::vector<StudyRow> rows = run_study(study_scenes(1), ms, 2, 0);
     std::cout << study_table(rows);
     CHECK(rows.size() == 3 * ms.size());
@@ -37,24 +51,31 @@ constexpr Bound kBounds[] = {
     // RMSE (0.0632, 0.0968, 0.0042) × 1.4, not × 1.2: a variant with Rec. 709
     // luma, a Sobel direction and one-pixel steps measured 0.0604, 0.0849,
     // 0.0047 (up to 12 % above the reference). On text the bound lies above
-    // `none`'s 0.111, so there the ranking check below (FXAA beats one sample
-    // per pixel) is the one that binds.
+    // `none`'s 0.111, so there the ranking check of lab4.aa.fxaa.error_bounds
+    // (FXAA beats one sample per pixel) is the one that binds.
     {"fxaa", {0.089, 0.136, 0.0059}},
     {"taa8", {0.038, 0.037, 0.0030}},
 };
+
+bool is_fxaa(const Bound& b) { return find_method(b.method).kind == MethodKind::fxaa; }
 }  // namespace
 
-TEST_CASE("lab4.aa.methods.error_bounds", "[lab04][points:4]") {
+TEST_CASE("lab4.aa.methods.error_bounds", "[lab04][task:T3][points:3]") {
+    // Every method of kBounds but FXAA (its bounds and its ranking against `none`
+    // are lab4.aa.fxaa.error_bounds).
     const std::vector<AaScene> scenes = study_scenes(1);
     std::vector<Reference> refs;
     for (const AaScene& s : scenes) refs.push_back(opencv_scene_reference(s));
+    std::vector<const Bound*> bounds;  // none, ssaa4, ssaa16, … in kBounds' order
+    for (const Bound& b : kBounds)
+        if (!is_fxaa(b)) bounds.push_back(&b);
     std::vector<std::vector<double>> rmse(scenes.size());
-    for (const Bound& b : kBounds) {
-        const Method m = find_method(b.method);
+    for (const Bound* b : bounds) {
+        const Method m = find_method(b->method);
         for (std::size_t k = 0; k < scenes.size(); ++k) {
             const ErrorStats e = scene_error(m, scenes[k], refs[k]);
-            INFO(b.method << " on " << scenes[k].name << ": RMSE " << e.rmse << ", max " << e.max_abs);
-            CHECK(e.rmse < b.rmse[k]);
+            INFO(b->method << " on " << scenes[k].name << ": RMSE " << e.rmse << ", max " << e.max_abs);
+            CHECK(e.rmse < b->rmse[k]);
             rmse[k].push_back(e.rmse);
         }
     }
@@ -62,7 +83,7 @@ TEST_CASE("lab4.aa.methods.error_bounds", "[lab04][points:4]") {
     for (std::size_t k = 0; k < scenes.size(); ++k) {
         INFO(scenes[k].name);
         for (std::size_t i = 1; i < rmse[k].size(); ++i) {
-            INFO(kBounds[i].method << " against " << kBounds[0].method);
+            INFO(bounds[i]->method << " against " << bounds[0]->method);
             CHECK(rmse[k][i] < rmse[k][0]);
         }
         CHECK(rmse[k][2] < 0.5 * rmse[k][1]);
@@ -71,7 +92,27 @@ TEST_CASE("lab4.aa.methods.error_bounds", "[lab04][points:4]") {
     CHECK(scene_error(find_method("ssaa16"), scenes[2], refs[2]).max_abs < 0.07);
 }
 
-TEST_CASE("lab4.aa.taa.error_falls_with_frames", "[lab04][points:2]") {
+TEST_CASE("lab4.aa.fxaa.error_bounds", "[lab04][task:T4][points:1]") {
+    // FXAA's part of lab4.aa.methods.error_bounds: under its bound (kBounds) on
+    // every scene, and better than one sample per pixel.
+    const std::vector<AaScene> scenes = study_scenes(1);
+    const Bound* fx = nullptr;
+    for (const Bound& b : kBounds)
+        if (is_fxaa(b)) fx = &b;
+    REQUIRE(fx != nullptr);
+    REQUIRE(std::string_view(kBounds[0].method) == "none");
+    for (std::size_t k = 0; k < scenes.size(); ++k) {
+        const Reference ref = opencv_scene_reference(scenes[k]);
+        const ErrorStats e = scene_error(find_method(fx->method), scenes[k], ref);
+        const ErrorStats none = scene_error(find_method(kBounds[0].method), scenes[k], ref);
+        INFO(fx->method << " on " << scenes[k].name << ": RMSE " << e.rmse << ", max " << e.max_abs << "; "
+                        << kBounds[0].method << ": RMSE " << none.rmse);
+        CHECK(e.rmse < fx->rmse[k]);
+        CHECK(e.rmse < none.rmse);
+    }
+}
+
+TEST_CASE("lab4.aa.taa.error_falls_with_frames", "[lab04][task:T5][points:2]") {
     // TAA = the samples of MSAA spread over time: the running mean of N
     // jittered frames is the N-sample average at the jitter positions, and its
     // error against the exact coverage falls as frames accumulate.

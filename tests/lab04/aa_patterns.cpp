@@ -19,7 +19,7 @@ std::vector<std::pair<long long, long long>> offsets(const SamplePattern& p) {
 using Offsets = std::vector<std::pair<long long, long long>>;
 }  // namespace
 
-TEST_CASE("lab4.aa.patterns.ordered_grid", "[lab04][points:2]") {
+TEST_CASE("lab4.aa.patterns.ordered_grid", "[lab04][task:T1][points:2]") {
     CHECK(offsets(ordered_grid(1)) == Offsets{{0, 0}});
     CHECK(offsets(ordered_grid(2)) == Offsets{{-64, -64}, {64, -64}, {-64, 64}, {64, 64}});
     const SamplePattern g4 = ordered_grid(4);
@@ -36,7 +36,7 @@ TEST_CASE("lab4.aa.patterns.ordered_grid", "[lab04][points:2]") {
     CHECK_THROWS_AS(ordered_grid(8), InputError);  // 64 samples: more than kMaxSamples
 }
 
-TEST_CASE("lab4.aa.patterns.rotated_and_msaa", "[lab04][points:2]") {
+TEST_CASE("lab4.aa.patterns.rotated_and_msaa", "[lab04][task:T1][points:2]") {
     const SamplePattern r = rotated_grid_4(), m = msaa4_pattern();
     CHECK(offsets(r) == Offsets{{32, 96}, {-96, 32}, {-32, -96}, {96, -32}});
     CHECK(offsets(m) == Offsets{{-32, 96}, {96, 32}, {-96, -32}, {32, -96}});
@@ -57,7 +57,7 @@ TEST_CASE("lab4.aa.patterns.rotated_and_msaa", "[lab04][points:2]") {
     }
 }
 
-TEST_CASE("lab4.aa.taa.halton", "[lab04][points:2]") {
+TEST_CASE("lab4.aa.taa.halton", "[lab04][task:T5][points:2]") {
     CHECK(halton(0, 2) == 0.0);
     CHECK(halton(1, 2) == 0.5);
     CHECK(halton(2, 2) == 0.25);
@@ -75,7 +75,7 @@ TEST_CASE("lab4.aa.taa.halton", "[lab04][points:2]") {
     CHECK_THROWS_AS(halton(3, 1), InputError);
 }
 
-TEST_CASE("lab4.aa.taa.jitter", "[lab04][points:1]") {
+TEST_CASE("lab4.aa.taa.jitter", "[lab04][task:T5][points:1]") {
     CHECK(taa_jitter(0) == FixedVec2{0, -43});   // (1/2, 1/3)
     CHECK(taa_jitter(1) == FixedVec2{-64, 43});  // (1/4, 2/3)
     CHECK(taa_jitter(2) == FixedVec2{64, -100}); // (3/4, 1/9): (1/9 - 1/2)*256 = -99.6

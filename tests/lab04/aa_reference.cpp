@@ -10,7 +10,7 @@
 using namespace aatest;
 using V = glm::dvec2;
 
-TEST_CASE("lab4.aa.reference.pixel_coverage", "[lab04][points:3]") {
+TEST_CASE("lab4.aa.reference.pixel_coverage", "[lab04][task:T6][points:3]") {
     const std::array<V, 3> big{V(0, 0), V(10, 0), V(0, 10)};
     CHECK(pixel_coverage(big, 2, 3) == 1.0);                 // inside
     CHECK(pixel_coverage(big, 4, 4) == 1.0);                 // touches the hypotenuse at a corner
@@ -42,7 +42,7 @@ TEST_CASE("lab4.aa.reference.pixel_coverage", "[lab04][points:3]") {
     CHECK(wrong == 0);
 }
 
-TEST_CASE("lab4.aa.reference.overlap_assumption", "[lab04][points:1][extreme]") {
+TEST_CASE("lab4.aa.reference.overlap_assumption", "[lab04][task:T6][points:1][extreme]") {
     // The reference adds the triangles' coverages (exact when they do not
     // overlap). Every lab scene meets that: no pixel is covered more than once.
     for (const AaScene& s : {starburst_scene(96, 96, 24), text_scene(96, 48), objects_scene(128, 72)}) {

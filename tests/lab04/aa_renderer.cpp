@@ -1,7 +1,9 @@
 // Lab 4's sample renderer (labs/04_antialiasing/sample_draw.hpp) with your
 // cover_sample (T2) and resolve (T3): one sample reproduces Lab 3's picture bit
 // for bit, renders do not depend on the thread count, and MSAA shades once per
-// covered pixel, not once per sample.
+// covered pixel, not once per sample. FXAA (Lab4.T4, which a course may make a
+// bonus task) has its parts of the every-method tests as tests of its own
+// (lab4.aa.fxaa.*): no other test here needs your fxaa.
 #include "support/catch.hpp"
 
 #include <atomic>
@@ -18,7 +20,7 @@
 
 using namespace aatest;
 
-TEST_CASE("lab4.aa.renderer.one_sample_is_lab3", "[lab04][points:3]") {
+TEST_CASE("lab4.aa.renderer.one_sample_is_lab3", "[lab04][task:T2][points:3]") {
     // The benchmark scene through Lab 3's FlatRenderer and through the sample
     // renderer with one sample at the centre: the same picture, bit for bit,
     // and the same fragment count.
@@ -41,14 +43,12 @@ TEST_CASE("lab4.aa.renderer.one_sample_is_lab3", "[lab04][points:3]") {
     CHECK(a.color() == b.color());
 }
 
-TEST_CASE("lab4.aa.renderer.threads_bit_identical", "[lab04][points:2]") {
-    // 600 random, overlapping triangles in 3 draws of different colours (the
-    // picture depends on draw order) under every method: 1, 2 and 7 threads
-    // give the same bits.
-    const int w = 200, h = 130;
+namespace {
+// 600 random, overlapping triangles in 3 draws of different colours (the
+// picture depends on draw order), on a w x h screen.
+void add_random_overlapping(FlatDraws& d, int w, int h) {
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> ux(-20, w + 20), uy(-20, h + 20), ud(-25, 25);
-    FlatDraws d;
     const glm::vec4 colours[] = {{0.9f, 0.45f, 0.1f, 1.0f}, {0.25f, 0.55f, 0.25f, 0.5f}, {0.2f, 0.3f, 0.9f, 1.0f}};
     for (const glm::vec4& c : colours) {
         std::vector<Tri> tris;
@@ -60,17 +60,44 @@ TEST_CASE("lab4.aa.renderer.threads_bit_identical", "[lab04][points:2]") {
         }
         d.add(tris, c, w, h);
     }
+}
+
+// Method m at 1, 2 and 7 threads: the same bits.
+void check_threads_bit_identical(const Method& m, const FlatDraws& d, int w, int h) {
+    std::vector<ImageF> out;
+    for (int threads : {1, 2, 7})
+        out.push_back(render_method(m, d.draws, w, h, {0, 0, 0, 1}, CullMode::none, nullptr, threads));
+    CHECK(out[0] == out[1]);
+    CHECK(out[0] == out[2]);
+}
+}  // namespace
+
+TEST_CASE("lab4.aa.renderer.threads_bit_identical", "[lab04][task:T3][points:2]") {
+    // 600 random, overlapping triangles in 3 draws of different colours (the
+    // picture depends on draw order) under every method but FXAA (that one is
+    // lab4.aa.fxaa.threads_bit_identical): 1, 2 and 7 threads give the same bits.
+    const int w = 200, h = 130;
+    FlatDraws d;
+    add_random_overlapping(d, w, h);
     for (const Method& m : methods()) {
+        if (m.kind == MethodKind::fxaa) continue;
         INFO("method " << m.name);
-        std::vector<ImageF> out;
-        for (int threads : {1, 2, 7})
-            out.push_back(render_method(m, d.draws, w, h, {0, 0, 0, 1}, CullMode::none, nullptr, threads));
-        CHECK(out[0] == out[1]);
-        CHECK(out[0] == out[2]);
+        check_threads_bit_identical(m, d, w, h);
     }
 }
 
-TEST_CASE("lab4.aa.msaa.shades_pixels_not_samples", "[lab04][points:4]") {
+TEST_CASE("lab4.aa.fxaa.threads_bit_identical", "[lab04][task:T4][points:0]") {
+    // FXAA's part of lab4.aa.renderer.threads_bit_identical: the same triangles,
+    // the method fxaa at 1, 2 and 7 threads: the same bits.
+    const int w = 200, h = 130;
+    FlatDraws d;
+    add_random_overlapping(d, w, h);
+    const Method m = find_method("fxaa");
+    INFO("method " << m.name);
+    check_threads_bit_identical(m, d, w, h);
+}
+
+TEST_CASE("lab4.aa.msaa.shades_pixels_not_samples", "[lab04][task:T2][points:4]") {
     // A triangle over a 40x30 screen, hand-placed so its edges cut pixels. With
     // MSAA 4x the shader runs once per pixel with at least one covered sample;
     // SSAA runs once per covered sample. Both counts from the brute-force
@@ -115,7 +142,7 @@ struct CountingShader {
 };
 }  // namespace
 
-TEST_CASE("lab4.aa.msaa.real_shader_calls", "[lab04][points:1]") {
+TEST_CASE("lab4.aa.msaa.real_shader_calls", "[lab04][task:T2][points:1]") {
     // The same with a shader that is really called per fragment: MSAA calls it
     // once per covered pixel (at the pixel centre), SSAA once per covered sample.
     const int w = 48, h = 40;
@@ -149,12 +176,10 @@ TEST_CASE("lab4.aa.msaa.real_shader_calls", "[lab04][points:1]") {
     }
 }
 
-TEST_CASE("lab4.aa.renderer.gltf_file_every_method", "[lab04][points:1]") {
-    // Any glTF scene: a small one (a sphere on a plane, two materials, no
-    // camera: flatten_scene frames it) written as a .glb with common's
-    // write_glb, loaded back and drawn with every method gives the same
-    // pictures as the scene in memory; antialiasing changes some pixels (the
-    // edges), never most of them.
+namespace {
+// A small glTF scene: a sphere on a plane, two materials, no camera
+// (flatten_scene frames it).
+Scene sphere_on_plane() {
     Scene scene;
     scene.meshes.push_back(make_uv_sphere(24, 12, 1.0f, glm::vec3(0, 1, 0), 0));
     scene.meshes.push_back(make_plane(3.0f, 4, 1.0f, 1));
@@ -167,6 +192,33 @@ TEST_CASE("lab4.aa.renderer.gltf_file_every_method", "[lab04][points:1]") {
     b.mesh = 1;
     scene.nodes = {a, b};
     scene.roots = {0, 1};
+    return scene;
+}
+
+// Method m on the scene in memory (va) and loaded back from its .glb (vb): the
+// same picture; against one sample per pixel (`none`) it changes some pixels,
+// never most of them (none itself: no pixel).
+void check_gltf_method(const Method& m, const lab3::SceneView& va, const lab3::SceneView& vb, const ImageF& none, int w,
+                       int h) {
+    const ImageF x = render_method(m, va.draws, w, h, {0, 0, 0, 1}, CullMode::back);
+    const ImageF y = render_method(m, vb.draws, w, h, {0, 0, 0, 1}, CullMode::back);
+    CHECK(x == y);
+    int changed = 0;
+    for (int py = 0; py < h; ++py)
+        for (int px_ = 0; px_ < w; ++px_) changed += x.at(px_, py, 0) != none.at(px_, py, 0);
+    if (m.kind == MethodKind::none) CHECK(changed == 0);
+    else CHECK(changed > 0);
+    CHECK(changed < w * h / 2);
+}
+}  // namespace
+
+TEST_CASE("lab4.aa.renderer.gltf_file_every_method", "[lab04][task:T3][points:1]") {
+    // Any glTF scene: a small one (a sphere on a plane, two materials, no
+    // camera: flatten_scene frames it) written as a .glb with common's
+    // write_glb, loaded back and drawn with every method but FXAA (that one is
+    // lab4.aa.fxaa.gltf_file) gives the same pictures as the scene in memory;
+    // antialiasing changes some pixels (the edges), never most of them.
+    const Scene scene = sphere_on_plane();
     const std::filesystem::path glb = scratch_dir("lab04") / "sphere_plane.glb";
     write_glb(glb, scene);
     const Scene loaded = load_gltf(glb);
@@ -176,15 +228,27 @@ TEST_CASE("lab4.aa.renderer.gltf_file_every_method", "[lab04][points:1]") {
     REQUIRE(vb.draws.size() == 2);
     const ImageF none = render_method(find_method("none"), va.draws, w, h, {0, 0, 0, 1}, CullMode::back);
     for (const Method& m : methods()) {
+        if (m.kind == MethodKind::fxaa) continue;
         INFO(m.name);
-        const ImageF x = render_method(m, va.draws, w, h, {0, 0, 0, 1}, CullMode::back);
-        const ImageF y = render_method(m, vb.draws, w, h, {0, 0, 0, 1}, CullMode::back);
-        CHECK(x == y);
-        int changed = 0;
-        for (int py = 0; py < h; ++py)
-            for (int px_ = 0; px_ < w; ++px_) changed += x.at(px_, py, 0) != none.at(px_, py, 0);
-        if (m.kind == MethodKind::none) CHECK(changed == 0);
-        else CHECK(changed > 0);
-        CHECK(changed < w * h / 2);
+        check_gltf_method(m, va, vb, none, w, h);
     }
+}
+
+TEST_CASE("lab4.aa.fxaa.gltf_file", "[lab04][task:T4][points:0]") {
+    // FXAA's part of lab4.aa.renderer.gltf_file_every_method: the same scene
+    // (written to a file of its own), loaded back and drawn with fxaa, gives the
+    // same picture as the scene in memory; FXAA changes some pixels (the edges),
+    // never most of them.
+    const Scene scene = sphere_on_plane();
+    const std::filesystem::path glb = scratch_dir("lab04") / "sphere_plane_fxaa.glb";
+    write_glb(glb, scene);
+    const Scene loaded = load_gltf(glb);
+    const int w = 96, h = 54;
+    const lab3::SceneView va = lab3::flatten_scene(scene, w, h), vb = lab3::flatten_scene(loaded, w, h);
+    REQUIRE(va.draws.size() == 2);
+    REQUIRE(vb.draws.size() == 2);
+    const ImageF none = render_method(find_method("none"), va.draws, w, h, {0, 0, 0, 1}, CullMode::back);
+    const Method m = find_method("fxaa");
+    INFO(m.name);
+    check_gltf_method(m, va, vb, none, w, h);
 }

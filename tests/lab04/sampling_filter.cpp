@@ -43,7 +43,7 @@ double band_energy(const ImageF& img, double lo, double hi) {
 
 }  // namespace
 
-TEST_CASE("lab4.filter.box_vs_direct", "[lab04][points:2]") {
+TEST_CASE("lab4.filter.box_vs_direct", "[lab04][task:S4][points:2]") {
     const ImageF img = random_image(13, 9, 21, 2);
     for (int k : {1, 2, 3, 4, 5, 20}) {  // even k; k = 20 wraps more than once
         INFO("k = " << k);
@@ -62,7 +62,7 @@ TEST_CASE("lab4.filter.box_vs_direct", "[lab04][points:2]") {
     }
 }
 
-TEST_CASE("lab4.filter.convolution_theorem", "[lab04][points:3]") {
+TEST_CASE("lab4.filter.convolution_theorem", "[lab04][task:S5][points:3]") {
     // 97x61 (both prime): option 1 (a direct sum in space) against option 2
     // (multiplying spectra), with an asymmetric 5x3 kernel so a flipped or
     // shifted kernel shows.
@@ -89,7 +89,7 @@ TEST_CASE("lab4.filter.convolution_theorem", "[lab04][points:3]") {
     CHECK(worst < 1e-5);
 }
 
-TEST_CASE("lab4.filter.box_is_low_pass", "[lab04][points:2]") {
+TEST_CASE("lab4.filter.box_is_low_pass", "[lab04][task:S4][points:2]") {
     // A sinusoid at f = 0.1 cycles/pixel comes out multiplied by sin(πkf)/(k·sin(πf)):
     // k = 10 spans exactly one period and removes it; k = 15 flips its sign.
     const ImageF s = sinusoid(60, 40, 6, 0);
@@ -114,7 +114,7 @@ TEST_CASE("lab4.filter.box_is_low_pass", "[lab04][points:2]") {
     CHECK(prev < 1e-3);
 }
 
-TEST_CASE("lab4.errata.blur_is_low_pass", "[lab04][points:1]") {
+TEST_CASE("lab4.errata.blur_is_low_pass", "[lab04][task:S4][points:1]") {
     // Errata: the notes say "对图像进行模糊就是对图像进行高通滤波" (blurring is high-pass
     // filtering) and "卷积核越大，低通部分越少". Blurring is LOW-pass: on a photo, a box
     // blur removes most energy above 0.25 cycles/pixel and keeps most below 0.05; a
@@ -132,7 +132,7 @@ TEST_CASE("lab4.errata.blur_is_low_pass", "[lab04][points:1]") {
     CHECK(mid15 < mid7);
 }
 
-TEST_CASE("lab4.prefilter.filter_then_sample", "[lab04][points:2]") {
+TEST_CASE("lab4.prefilter.filter_then_sample", "[lab04][task:S4][points:2]") {
     // x = cos(2π·10n/240) + cos(2π·48n/240): f1 = 1/24 and f2 = 0.2 cycles/pixel.
     // Keeping every 4th sample (new Nyquist 0.125), f2 aliases to bin 12 of 60.
     //  * sample only:           f1 and the alias both at amplitude 1: half the energy aliased;

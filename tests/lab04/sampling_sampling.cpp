@@ -9,7 +9,7 @@
 
 using namespace lab4test;
 
-TEST_CASE("lab4.sampling.positions", "[lab04][points:1]") {
+TEST_CASE("lab4.sampling.positions", "[lab04][task:S3][points:1]") {
     ImageF img(7, 5, 2);
     for (int y = 0; y < 5; ++y)
         for (int x = 0; x < 7; ++x) {
@@ -43,7 +43,7 @@ TEST_CASE("lab4.sampling.positions", "[lab04][points:1]") {
     CHECK(sample_image(img, 1, SampleMode::impulse_train) == img);
 }
 
-TEST_CASE("lab4.sampling.repeats_the_spectrum", "[lab04][points:3]") {
+TEST_CASE("lab4.sampling.repeats_the_spectrum", "[lab04][task:S3][points:3]") {
     // The identity on a random 12x12 image sampled every 3 pixels (offset o = 1).
     const int n = 12, s = 3, m = n / s, o = s / 2;
     const ImageF img = random_image(n, n, 11);
@@ -87,7 +87,7 @@ TEST_CASE("lab4.sampling.repeats_the_spectrum", "[lab04][points:3]") {
     CHECK(band_sparse > 5.0);  // the copies land inside the band (|F| there is ~8..48)
 }
 
-TEST_CASE("lab4.alias.frequency", "[lab04][points:1]") {
+TEST_CASE("lab4.alias.frequency", "[lab04][task:S6][points:1]") {
     CHECK(alias_frequency(0.3, 1.0) == Approx(0.3));
     CHECK(alias_frequency(0.7, 1.0) == Approx(-0.3));
     CHECK(alias_frequency(1.0, 1.0) == Approx(0.0).margin(1e-12));   // a sample per period: looks still
@@ -99,7 +99,7 @@ TEST_CASE("lab4.alias.frequency", "[lab04][points:1]") {
     CHECK(alias_frequency(1e-3, 1e3) == Approx(1e-3));
 }
 
-TEST_CASE("lab4.alias.wagon_wheel", "[lab04][points:2]") {
+TEST_CASE("lab4.alias.wagon_wheel", "[lab04][task:S6][points:2]") {
     // 8 spokes at 24 frames per second. The spoke pattern repeats 8 times a turn,
     // so the frames sample a signal of 8·rate Hz at 24 Hz; its alias, divided by
     // 8, is the rotation we see. 2.9 turns/s → 23.2 Hz → alias −0.8 Hz → −0.1 turn/s
@@ -118,7 +118,7 @@ TEST_CASE("lab4.alias.wagon_wheel", "[lab04][points:2]") {
     }
 }
 
-TEST_CASE("lab4.alias.moire", "[lab04][points:2]") {
+TEST_CASE("lab4.alias.moire", "[lab04][task:S6][points:2]") {
     // A fine grating of 0.45 cycles/pixel (bin 108 of 240), kept every 2nd pixel:
     // 0.9 cycles per sample, whose alias is −0.1: a coarse moiré of period 10 samples
     // (bin 12 of 120). Every 3rd pixel: 1.35 → 0.35 cycles per sample (bin 28 of 80).
@@ -139,7 +139,7 @@ TEST_CASE("lab4.alias.moire", "[lab04][points:2]") {
     }
 }
 
-TEST_CASE("lab4.errata.moire_is_undersampling", "[lab04][points:0]") {
+TEST_CASE("lab4.errata.moire_is_undersampling", "[lab04][task:S3][points:0]") {
     // The notes (Sampling Artifacts): "Moire Patterns(摩尔纹) - understanding images";
     // meant: UNDERSAMPLING images. A moiré is the alias of a pattern sampled below
     // twice its frequency; the same pattern sampled densely enough shows none.
@@ -173,7 +173,7 @@ TEST_CASE("lab4.errata.moire_is_undersampling", "[lab04][points:0]") {
     }
 }
 
-TEST_CASE("lab4.sampling.jaggies", "[lab04][points:1]") {
+TEST_CASE("lab4.sampling.jaggies", "[lab04][task:S3][points:1]") {
     // An edge y < 0.37x + 3.1 (in output pixels), drawn on an 8x finer grid, then
     // brought to 24x16 pixels. Point sampling keeps one fine sample per pixel: only
     // 0 or 1, a staircase (锯齿). Box-filtering first gives each pixel the share

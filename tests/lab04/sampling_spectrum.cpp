@@ -41,7 +41,7 @@ ImageF pad_with_mean(const ImageF& img, int w, int h) {
 
 }  // namespace
 
-TEST_CASE("lab4.spectrum.dft_vs_bruteforce", "[lab04][points:2]") {
+TEST_CASE("lab4.spectrum.dft_vs_bruteforce", "[lab04][task:S1][points:2]") {
     for (auto [w, h] : {std::pair{6, 5}, std::pair{7, 3}, std::pair{8, 8}}) {
         INFO(w << "x" << h);
         const ImageF img = random_image(w, h, static_cast<std::uint64_t>(w * 100 + h));
@@ -54,7 +54,7 @@ TEST_CASE("lab4.spectrum.dft_vs_bruteforce", "[lab04][points:2]") {
     }
 }
 
-TEST_CASE("lab4.spectrum.padding_to_optimal_size", "[lab04][points:2]") {
+TEST_CASE("lab4.spectrum.padding_to_optimal_size", "[lab04][task:S1][points:2]") {
     // 7 → 8 and 13 → 15 (products of 2, 3, 5), per OpenCV.
     const ImageF img = random_image(7, 13, 5);
     const ImageF f = dft2d(img, DftPadding::optimal);
@@ -71,7 +71,7 @@ TEST_CASE("lab4.spectrum.padding_to_optimal_size", "[lab04][points:2]") {
     check_spectrum(g, img2, 1e-4);
 }
 
-TEST_CASE("lab4.spectrum.log_centred", "[lab04][points:2]") {
+TEST_CASE("lab4.spectrum.log_centred", "[lab04][task:S2][points:2]") {
     // By hand on a 5x3 spectrum (odd sizes): bin (u, v) goes to ((u + 2) mod 5, (v + 1) mod 3).
     ImageF s(5, 3, 2, 0.0f);
     s.at(0, 0, 0) = 3;  // |F| = 5 at DC
@@ -101,7 +101,7 @@ TEST_CASE("lab4.spectrum.log_centred", "[lab04][points:2]") {
     CHECK(others == 3);
 }
 
-TEST_CASE("lab4.spectrum.constant_image", "[lab04][points:1][extreme]") {
+TEST_CASE("lab4.spectrum.constant_image", "[lab04][task:S2][points:1][extreme]") {
     // A constant has all its energy at DC, also when padded (the mean fill keeps it
     // constant): 9x7 pads to 9x8, DC = 0.7·72. log(1 + 0) = 0 elsewhere, never −∞ or NaN.
     const ImageF img(9, 7, 1, 0.7f);
@@ -124,7 +124,7 @@ TEST_CASE("lab4.spectrum.constant_image", "[lab04][points:1][extreme]") {
     }
 }
 
-TEST_CASE("lab4.spectrum.tiny_sizes", "[lab04][points:1][extreme]") {
+TEST_CASE("lab4.spectrum.tiny_sizes", "[lab04][task:S1][points:1][extreme]") {
     // 1x1: the DFT is the pixel itself.
     const ImageF one(1, 1, 1, 0.3f);
     const ImageF f = dft2d(one, DftPadding::optimal);
@@ -143,7 +143,7 @@ TEST_CASE("lab4.spectrum.tiny_sizes", "[lab04][points:1][extreme]") {
     check_spectrum(rp, pad_with_mean(row, 18, 1), 1e-4);
 }
 
-TEST_CASE("lab4.spectrum.natural_photo", "[lab04][points:1][image]") {
+TEST_CASE("lab4.spectrum.natural_photo", "[lab04][task:S1][points:1][image]") {
     // The CC0 "camera" photograph (common/assets/LICENSES). A natural image has
     // most of its AC energy at low frequencies: measured from YOUR spectrum, the
     // share above 0.25 cycles/pixel must agree with cv::dft's and be small.

@@ -13,7 +13,7 @@
 using namespace rasterlab;
 using namespace rasterlab::lab5;
 
-TEST_CASE("lab5.depth.window_depth_mapping", "[lab05][points:4]") {
+TEST_CASE("lab5.depth.window_depth_mapping", "[lab05][task:T1][points:4]") {
     CHECK(window_depth(1.0) == 0.0);   // near plane
     CHECK(window_depth(-1.0) == 1.0);  // far plane
     CHECK(window_depth(0.0) == 0.5);
@@ -28,7 +28,7 @@ TEST_CASE("lab5.depth.window_depth_mapping", "[lab05][points:4]") {
     }
 }
 
-TEST_CASE("lab5.depth.matches_opengl_window_depth", "[lab05][points:3]") {
+TEST_CASE("lab5.depth.matches_opengl_window_depth", "[lab05][task:T1][points:3]") {
     // Points on the view axis at distances 0.1 .. 100 (the benchmark's near/far):
     // OpenGL's window depth is (z_gl/w_gl + 1)/2 with glm::perspective; ours is
     // window_depth(z_ndc) with z_ndc = −z_gl/w_gl (Lab 2's convention).
@@ -41,7 +41,7 @@ TEST_CASE("lab5.depth.matches_opengl_window_depth", "[lab05][points:3]") {
     }
 }
 
-TEST_CASE("lab5.depth.less_test", "[lab05][points:3]") {
+TEST_CASE("lab5.depth.less_test", "[lab05][task:T1][points:3]") {
     CHECK(depth_less(0.25f, 0.5f));
     CHECK_FALSE(depth_less(0.5f, 0.25f));
     CHECK_FALSE(depth_less(0.5f, 0.5f));  // equal: the first surface keeps the pixel
@@ -52,7 +52,7 @@ TEST_CASE("lab5.depth.less_test", "[lab05][points:3]") {
     CHECK_FALSE(depth_less(0.5f, nan));
 }
 
-TEST_CASE("lab5.depth.the_flipped_image_trap", "[lab05][points:2]") {
+TEST_CASE("lab5.depth.the_flipped_image_trap", "[lab05][task:T1][points:2]") {
     // Two points on the view axis, 1 and 10 units away (near 0.1, far 100). In
     // NDC (Lab 2) the NEARER one has the LARGER z; a LESS test on raw NDC z
     // would keep the farther one. The window depth orders them correctly.

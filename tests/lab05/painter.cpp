@@ -17,7 +17,7 @@ std::vector<std::array<double, 3>> depths_of(const std::vector<STri>& tris) {
 }
 }  // namespace
 
-TEST_CASE("lab5.painter.order_far_to_near", "[lab05][points:4]") {
+TEST_CASE("lab5.painter.order_far_to_near", "[lab05][task:T4][points:4]") {
     const std::vector<std::array<double, 3>> d{
         {0.5, 0.5, 0.5}, {0.9, 0.8, 0.7}, {0.1, 0.2, 0.3}, {0.2, 0.8, 0.5}, {0.6, 0.6, 0.3}};
     // Means: 0.5, 0.8, 0.2, 0.5, 0.5 → 1 first, then 0, 3, 4 (equal: submission order), then 2.
@@ -33,7 +33,7 @@ TEST_CASE("lab5.painter.order_far_to_near", "[lab05][points:4]") {
     CHECK(differing(painter_owner(layers, order, 64, 48), reference_owner(layers, 64, 48)) == 0);
 }
 
-TEST_CASE("lab5.painter.fails_on_cyclic_overlap", "[lab05][points:5]") {
+TEST_CASE("lab5.painter.fails_on_cyclic_overlap", "[lab05][task:T4][points:5]") {
     // Each strip is in front of the next where they cross: NO order of the
     // three is right; the z-buffer is.
     const std::vector<STri> tris = cyclic_triple();
@@ -51,7 +51,7 @@ TEST_CASE("lab5.painter.fails_on_cyclic_overlap", "[lab05][points:5]") {
     CHECK(orders == 6);
 }
 
-TEST_CASE("lab5.painter.fails_on_interpenetration", "[lab05][points:4]") {
+TEST_CASE("lab5.painter.fails_on_interpenetration", "[lab05][task:T4][points:4]") {
     const std::vector<STri> tris = interpenetrating_pair();
     const std::vector<int> ref = reference_owner(tris, 80, 60);
     const std::vector<int> order = painter_order(depths_of(tris));

@@ -15,7 +15,7 @@ namespace {
 double eval(const DepthPlane& p, double x, double y) { return p.d0 + p.a * (x - p.x0) + p.b * (y - p.y0); }
 }  // namespace
 
-TEST_CASE("lab5.plane.hand_values", "[lab05][points:3]") {
+TEST_CASE("lab5.plane.hand_values", "[lab05][task:T2][points:3]") {
     // (0,0) d=0.2, (4,0) d=0.6, (0,2) d=0.4: ∂d/∂x = 0.1, ∂d/∂y = 0.1.
     const STri t{{glm::dvec3(0, 0, 1 - 2 * 0.2), glm::dvec3(4, 0, 1 - 2 * 0.6), glm::dvec3(0, 2, 1 - 2 * 0.4)}};
     const DepthPlane p = depth_plane(setup_of(t), screen_of(t));
@@ -32,7 +32,7 @@ TEST_CASE("lab5.plane.hand_values", "[lab05][points:3]") {
     CHECK(q.d0 == Approx(0.4).margin(1e-15));
 }
 
-TEST_CASE("lab5.plane.reproduces_vertex_depths", "[lab05][points:4]") {
+TEST_CASE("lab5.plane.reproduces_vertex_depths", "[lab05][task:T2][points:4]") {
     // Random triangles of both windings, some a million pixels from the origin.
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> pos(-50, 50), z(-1, 1);
@@ -59,7 +59,7 @@ TEST_CASE("lab5.plane.reproduces_vertex_depths", "[lab05][points:4]") {
     CHECK(checked > 190);
 }
 
-TEST_CASE("lab5.plane.matches_ray_depth_of_3d_triangle", "[lab05][points:4]") {
+TEST_CASE("lab5.plane.matches_ray_depth_of_3d_triangle", "[lab05][task:T2][points:4]") {
     // A tilted 3D triangle projected with GLM (OpenGL convention, NDC z negated
     // into ours). At pixel centres inside it, the plane's depth must equal the
     // window depth of the point where the pixel's ray meets the 3D triangle:

@@ -23,7 +23,7 @@ std::uint32_t bits(float x) {
 double window(double z, double n, double f) { return f * (n - z) / (z * (n - f)); }
 }  // namespace
 
-TEST_CASE("lab5.precision.codes_of_near_and_far", "[lab05][points:3]") {
+TEST_CASE("lab5.precision.codes_of_near_and_far", "[lab05][task:T5][points:3]") {
     const double n = -0.1, f = -100.0;
     CHECK(depth_code(DepthFormat::fixed24, n, n, f) == 0u);
     CHECK(depth_code(DepthFormat::fixed24, f, n, f) == 16777215u);
@@ -39,7 +39,7 @@ TEST_CASE("lab5.precision.codes_of_near_and_far", "[lab05][points:3]") {
           static_cast<std::uint32_t>(std::floor(100.0 * 0.1 / (0.2 * 99.9) * 16777215.0 + 0.5)));
 }
 
-TEST_CASE("lab5.precision.codes_monotone_and_one_step_apart", "[lab05][points:3]") {
+TEST_CASE("lab5.precision.codes_monotone_and_one_step_apart", "[lab05][task:T5][points:3]") {
     const double n = -0.01, f = -1000.0;
     for (DepthFormat fmt : kDepthFormats) {
         INFO(format_name(fmt));
@@ -66,7 +66,7 @@ TEST_CASE("lab5.precision.codes_monotone_and_one_step_apart", "[lab05][points:3]
     }
 }
 
-TEST_CASE("lab5.precision.bad_input", "[lab05][points:1]") {
+TEST_CASE("lab5.precision.bad_input", "[lab05][task:T5][points:1]") {
     CHECK_THROWS_AS(depth_code(DepthFormat::fixed24, 0.5, 0.1, 100.0), InputError);     // distances, not z
     CHECK_THROWS_AS(depth_code(DepthFormat::fixed24, -0.5, -100.0, -0.1), InputError);  // n < f
     CHECK_THROWS_AS(depth_code(DepthFormat::fixed24, -200.0, -0.1, -100.0), InputError);
@@ -76,7 +76,7 @@ TEST_CASE("lab5.precision.bad_input", "[lab05][points:1]") {
                       Catch::Matchers::ContainsSubstring("depth_code"));
 }
 
-TEST_CASE("lab5.precision.fraction_matches_quantization_step", "[lab05][points:4][extreme]") {
+TEST_CASE("lab5.precision.fraction_matches_quantization_step", "[lab05][task:T5][points:4][extreme]") {
     // Prediction: two exact depths Δ quantization steps apart land on the same
     // code with probability max(0, 1 − Δ) (the rounding phase is uniform over
     // the image); for floats the step is the ulp at the stored value. The
@@ -125,7 +125,7 @@ TEST_CASE("lab5.precision.fraction_matches_quantization_step", "[lab05][points:4
     }
 }
 
-TEST_CASE("lab5.precision.reversed_z_float_wins", "[lab05][points:4][extreme]") {
+TEST_CASE("lab5.precision.reversed_z_float_wins", "[lab05][task:T5][points:4][extreme]") {
     // Over the study's grid (ratios 1e1..1e8 with far = 1e5, so 1e8 is
     // near = 1e-3, far = 1e5; three viewing distances; δ = 1e-4):
     //  * reversed-Z float resolves EVERY pixel (its relative step, 2^-24..2^-23,

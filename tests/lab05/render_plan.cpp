@@ -13,7 +13,7 @@
 
 using namespace rasterlab;
 
-TEST_CASE("lab5.render_plan.depth_buffer_only_when_needed", "[lab05][points:0]") {
+TEST_CASE("lab5.render_plan.depth_buffer_only_when_needed", "[lab05][task:T3][points:0]") {
     RenderOptions o;
     o.width = 320;
     o.height = 180;

@@ -117,7 +117,7 @@ Framebuffer render_with(const std::vector<DrawCall>& draws, int w, int h, int sa
 
 }  // namespace
 
-TEST_CASE("lab5.renderer.benchmark_counts_match_llvmpipe", "[lab05][points:5]") {
+TEST_CASE("lab5.renderer.benchmark_counts_match_llvmpipe", "[lab05][task:T3][points:5]") {
     // llvmpipe (shared/bench/llvmpipe/results.md), 1920x1080, back faces
     // culled, draw order sphere then ground, depth LESS cleared to 1:
     // 1,742,576 fragments rasterized, 1,555,040 pass the depth test and are shaded.
@@ -139,7 +139,7 @@ TEST_CASE("lab5.renderer.benchmark_counts_match_llvmpipe", "[lab05][points:5]") 
     CHECK(report.count(counters::shader_invocations_late_depth) == 1742576);
 }
 
-TEST_CASE("lab5.renderer.order_independent", "[lab05][points:5]") {
+TEST_CASE("lab5.renderer.order_independent", "[lab05][task:T3][points:5]") {
     // The z-buffer's result does not depend on the submission order: the same
     // picture, bit for bit, for random permutations of 40 interpenetrating
     // triangles — with one sample per pixel and with 4x MSAA (per-sample depth).
@@ -164,7 +164,7 @@ TEST_CASE("lab5.renderer.order_independent", "[lab05][points:5]") {
     }
 }
 
-TEST_CASE("lab5.renderer.threads_bit_identical", "[lab05][points:2]") {
+TEST_CASE("lab5.renderer.threads_bit_identical", "[lab05][task:T3][points:2]") {
     const int w = 300, h = 200, n = 60;
     const ScreenScene sc = screen_scene(random_triangles(81, n, w, h), random_colors(82, n), w, h);
     std::vector<int> order(n);
@@ -177,7 +177,7 @@ TEST_CASE("lab5.renderer.threads_bit_identical", "[lab05][points:2]") {
     }
 }
 
-TEST_CASE("lab5.renderer.msaa_needs_depth_per_sample", "[lab05][points:5]") {
+TEST_CASE("lab5.renderer.msaa_needs_depth_per_sample", "[lab05][task:T3][points:5]") {
     // A near red triangle, then a far blue quad over the whole screen, 4x MSAA.
     // Exact expectation per pixel: k of its 4 samples inside the red triangle
     // (exact integer test, per sample) → colour (k·red + (4 − k)·blue)/4.
@@ -251,7 +251,7 @@ TEST_CASE("lab5.renderer.msaa_needs_depth_per_sample", "[lab05][points:5]") {
     }
 }
 
-TEST_CASE("lab5.renderer.early_depth_test_saving", "[lab05][points:3]") {
+TEST_CASE("lab5.renderer.early_depth_test_saving", "[lab05][task:T3][points:3]") {
     // The early depth test skips shading the fragments that fail. Drawn front
     // to back (sphere, then the ground behind it) it skips every hidden ground
     // fragment; drawn back to front it skips nothing — and the picture is the
@@ -288,7 +288,7 @@ TEST_CASE("lab5.renderer.early_depth_test_saving", "[lab05][points:3]") {
     CHECK(images[0].color() == images[1].color());
 }
 
-TEST_CASE("lab5.renderer.late_depth_test_same_picture_more_shading", "[lab05][points:0]") {
+TEST_CASE("lab5.renderer.late_depth_test_same_picture_more_shading", "[lab05][task:T3][points:0]") {
     // The option early_depth_test = false shades every covered fragment and
     // tests afterwards: the picture must not change, and the shader runs
     // exactly (rasterized) times instead of (passing) times.

@@ -89,7 +89,7 @@ void report_owner_maps(const std::vector<STri>& tris, const std::vector<int>& st
 
 }  // namespace
 
-TEST_CASE("lab5.ztest.matches_per_pixel_reference", "[lab05][points:6]") {
+TEST_CASE("lab5.ztest.matches_per_pixel_reference", "[lab05][task:T3][points:6]") {
     // Every covered sample against the exact plane (long double), within the
     // contract's stated tolerance depth_tolerance(p) = 2⁻²¹·(1 + 64(|a| + |b|)):
     // any evaluation in double, or per row in double and along it in float, is
@@ -156,7 +156,7 @@ TEST_CASE("lab5.ztest.matches_per_pixel_reference", "[lab05][points:6]") {
     CHECK(ties < decided / 1000);  // the tolerance leaves almost every sample decided
 }
 
-TEST_CASE("lab5.ztest.write_false_and_equal_depth", "[lab05][points:3]") {
+TEST_CASE("lab5.ztest.write_false_and_equal_depth", "[lab05][task:T3][points:3]") {
     const int w = 64, h = 64;
     std::vector<float> depth(static_cast<std::size_t>(w) * h, kDepthClear);
     const DepthPlane flat{0, 0, 0, 0, 0.5};
@@ -195,7 +195,7 @@ TEST_CASE("lab5.ztest.write_false_and_equal_depth", "[lab05][points:3]") {
     CHECK(d2[0] == 0.0f);
 }
 
-TEST_CASE("lab5.ztest.touches_only_the_mask", "[lab05][points:2]") {
+TEST_CASE("lab5.ztest.touches_only_the_mask", "[lab05][task:T3][points:2]") {
     // A 200x130 target filled with a canary; a tile in the middle; only the
     // mask's pixels may change.
     const int w = 200, h = 130;
@@ -219,7 +219,7 @@ TEST_CASE("lab5.ztest.touches_only_the_mask", "[lab05][points:2]") {
     CHECK(wrong == 0);
 }
 
-TEST_CASE("lab5.zbuffer.nearest_wins_in_any_order", "[lab05][points:6]") {
+TEST_CASE("lab5.zbuffer.nearest_wins_in_any_order", "[lab05][task:T3][points:6]") {
     // Random overlapping triangles at random tilts (they interpenetrate): the
     // z-buffer's picture equals the per-pixel nearest surface (reference), and
     // is the same for every one of 12 random submission orders.

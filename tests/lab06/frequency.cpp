@@ -7,7 +7,7 @@
 
 using namespace lab6test;
 
-TEST_CASE("lab6.frequency.error_table", "[lab06][points:0]") {
+TEST_CASE("lab6.frequency.error_table", "[lab06][task:T14][points:0]") {
     const int levels[5][2] = {{8, 4}, {16, 8}, {32, 16}, {64, 32}, {128, 64}};
     double err[3][5];
     for (int f = 0; f < 3; ++f)

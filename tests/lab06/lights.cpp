@@ -9,7 +9,7 @@
 
 using namespace lab6test;
 
-TEST_CASE("lab6.light.point_inverse_square", "[lab06][points:3]") {
+TEST_CASE("lab6.light.point_inverse_square", "[lab06][task:T6][points:3]") {
     const PunctualLight L = point_light({0, 0, 0}, 30.0f, {1.0f, 0.5f, 0.25f});
     for (float r : {1.0f, 2.0f, 10.0f}) {
         const LightSample s = light_sample(L, {0, r, 0});
@@ -28,7 +28,7 @@ TEST_CASE("lab6.light.point_inverse_square", "[lab06][points:3]") {
     CHECK(s.E.x == Approx(30.0 / 29.0).epsilon(1e-6));
 }
 
-TEST_CASE("lab6.light.directional_no_falloff", "[lab06][points:2]") {
+TEST_CASE("lab6.light.directional_no_falloff", "[lab06][task:T6][points:2]") {
     // Travels down −y with 3 lux: l = +y everywhere, E = 3 · colour, r = 0.
     const PunctualLight L = directional_light({0, -1, 0}, 3.0f, {1.0f, 0.5f, 0.0f});
     for (const glm::vec3 P : {glm::vec3(0.0f), glm::vec3(100, -50, 7), glm::vec3(1e4f)}) {
@@ -40,7 +40,7 @@ TEST_CASE("lab6.light.directional_no_falloff", "[lab06][points:2]") {
     }
 }
 
-TEST_CASE("lab6.light.range_window", "[lab06][points:2]") {
+TEST_CASE("lab6.light.range_window", "[lab06][task:T6][points:2]") {
     PunctualLight L = point_light({0, 0, 0}, 16.0f);
     L.range = 4.0f;
     // r = 2 = range/2: (1 − (1/2)⁴) · 16 / 4 = 15/16 · 4 = 3.75.
@@ -54,7 +54,7 @@ TEST_CASE("lab6.light.range_window", "[lab06][points:2]") {
     CHECK(light_sample(point_light({0, 0, 0}, 16.0f), {5, 0, 0}).E.x == Approx(0.64).epsilon(1e-6));
 }
 
-TEST_CASE("lab6.light.at_the_shading_point", "[lab06][points:2][extreme]") {
+TEST_CASE("lab6.light.at_the_shading_point", "[lab06][task:T6][points:2][extreme]") {
     const PunctualLight L = point_light({1, 2, 3}, 5.0f);
     // r = 1e-6 < kMinLightDistance = 1e-4: the falloff uses 1e-4 → E = 5e8, finite.
     const LightSample s = light_sample(L, {1.0f, 2.0f, 3.0f - 1e-6f});
@@ -75,7 +75,7 @@ TEST_CASE("lab6.light.at_the_shading_point", "[lab06][points:2][extreme]") {
     CHECK(near(c, glm::vec3(0.1f)));
 }
 
-TEST_CASE("lab6.light.from_gltf_node", "[lab06][points:2]") {
+TEST_CASE("lab6.light.from_gltf_node", "[lab06][task:T6][points:2]") {
     // A glTF point light on a node translated to (0, 4, 0); intensity 8 cd, red.
     Light g;
     g.name = "bulb";

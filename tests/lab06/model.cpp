@@ -19,7 +19,7 @@ const Surface kPoint{{0, 0, 0}, {0, 0, 1}};
 const glm::vec3 kHandEye(0, 0, 10);
 }  // namespace
 
-TEST_CASE("lab6.blinn_phong.sum_of_terms", "[lab06][points:4]") {
+TEST_CASE("lab6.blinn_phong.sum_of_terms", "[lab06][task:T7][points:4]") {
     const std::vector<PunctualLight> lights{point_light({3, 0, 4}, 50.0f)};
     // L_a = 0.1; L_d = 0.5 · 2 · 0.8 = 0.8; L_s = 0.25 · 2 · (3/√10)² = 0.25 · 2 · 0.9 = 0.45.
     const glm::vec3 L = blinn_phong(kPoint, kHandEye, hand_material(), lights, glm::vec3(1.0f));
@@ -40,7 +40,7 @@ TEST_CASE("lab6.blinn_phong.sum_of_terms", "[lab06][points:4]") {
     CHECK(near(blinn_phong(kPoint, kHandEye, m, red, glm::vec3(0.0f)), {0.45f, 0.0f, 0.0f}, 2e-6f));
 }
 
-TEST_CASE("lab6.blinn_phong.original_phong_model", "[lab06][points:2]") {
+TEST_CASE("lab6.blinn_phong.original_phong_model", "[lab06][task:T7][points:2]") {
     const std::vector<PunctualLight> lights{point_light({3, 0, 4}, 50.0f)};
     // r = (−0.6, 0, 0.8), r·v = 0.8, p = 2: L_s = 0.25 · 2 · 0.64 = 0.32; total 0.1 + 0.8 + 0.32.
     CHECK(near(phong(kPoint, kHandEye, hand_material(), lights, glm::vec3(1.0f)), glm::vec3(1.22f), 2e-6f));
@@ -49,7 +49,7 @@ TEST_CASE("lab6.blinn_phong.original_phong_model", "[lab06][points:2]") {
           phong(kPoint, kHandEye, hand_material(), lights, glm::vec3(1.0f)).x);
 }
 
-TEST_CASE("lab6.blinn_phong.eye_at_the_point", "[lab06][points:1][extreme]") {
+TEST_CASE("lab6.blinn_phong.eye_at_the_point", "[lab06][task:T7][points:1][extreme]") {
     // v = 0 (the eye on the surface): h = l, everything finite.
     const std::vector<PunctualLight> lights{point_light({3, 0, 4}, 50.0f)};
     const glm::vec3 L = blinn_phong(kPoint, kPoint.position, hand_material(), lights, glm::vec3(1.0f));
@@ -61,7 +61,7 @@ TEST_CASE("lab6.blinn_phong.eye_at_the_point", "[lab06][points:1][extreme]") {
                glm::vec3(0.1f)));
 }
 
-TEST_CASE("lab6.blinn_phong.gltf_material_mapping", "[lab06][points:1]") {
+TEST_CASE("lab6.blinn_phong.gltf_material_mapping", "[lab06][task:T7][points:1]") {
     // glTF: base (0.8, 0.4, 0.2), metallic 0, roughness 0.5 → k_d = k_a = base,
     // k_s = 0.04, p = 2/α² − 2 with α = 0.25: 32 − 2 = 30 (material_from_gltf, given).
     Material g;
@@ -81,7 +81,7 @@ TEST_CASE("lab6.blinn_phong.gltf_material_mapping", "[lab06][points:1]") {
     CHECK(near(M, {0.8f, 0.4f, 0.2f}, 2e-6f));
 }
 
-TEST_CASE("lab6.hdr.to_display", "[lab06][points:3][extreme]") {
+TEST_CASE("lab6.hdr.to_display", "[lab06][task:T15][points:3][extreme]") {
     // Within [0, 1] clamp changes nothing; Reinhard maps x to x/(1 + x).
     CHECK(to_display({0.5f, 0.0f, 1.0f}, ToneMap::clamp) == glm::vec3(0.5f, 0.0f, 1.0f));
     CHECK(near(to_display({0.5f, 0.0f, 1.0f}, ToneMap::reinhard), {1.0f / 3.0f, 0.0f, 0.5f}));

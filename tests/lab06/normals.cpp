@@ -8,7 +8,7 @@
 
 using namespace lab6test;
 
-TEST_CASE("lab6.face_normal.hand", "[lab06][points:2]") {
+TEST_CASE("lab6.face_normal.hand", "[lab06][task:T8][points:2]") {
     CHECK(near(face_normal({0, 0, 0}, {1, 0, 0}, {0, 1, 0}), {0, 0, 1}));
     CHECK(near(face_normal({0, 0, 0}, {0, 1, 0}, {1, 0, 0}), {0, 0, -1}));  // clockwise: flipped
     CHECK(near(face_normal({1, 0, 0}, {0, 1, 0}, {0, 0, 1}), unit(1, 1, 1)));
@@ -21,7 +21,7 @@ TEST_CASE("lab6.face_normal.hand", "[lab06][points:2]") {
     CHECK(face_normal({3, 3, 3}, {3, 3, 3}, {3, 3, 3}) == glm::vec3(0.0f));
 }
 
-TEST_CASE("lab6.vertex_normals.cube_corner_area_vs_angle", "[lab06][points:4]") {
+TEST_CASE("lab6.vertex_normals.cube_corner_area_vs_angle", "[lab06][task:T9][points:4]") {
     // The corner (1, 1, 1) of corner_cube() is a fan of 5 triangles: 2 on +x,
     // 2 on +y, 1 on +z (each triangle has area 2, so its cross product has length 4).
     // Area weighting (the notes): Σ cross = (8, 8, 4) → (2, 2, 1)/3 — it depends
@@ -47,7 +47,7 @@ TEST_CASE("lab6.vertex_normals.cube_corner_area_vs_angle", "[lab06][points:4]") 
     }
 }
 
-TEST_CASE("lab6.vertex_normals.sphere_vs_analytic", "[lab06][points:4]") {
+TEST_CASE("lab6.vertex_normals.sphere_vs_analytic", "[lab06][task:T9][points:4]") {
     // UV spheres (rings even) at two tessellations, h and h/2. The analytic
     // normal at a vertex is its unit position.
     //  * By mirror symmetry about the equator (and the meridian planes) the
@@ -93,7 +93,7 @@ TEST_CASE("lab6.vertex_normals.sphere_vs_analytic", "[lab06][points:4]") {
     }
 }
 
-TEST_CASE("lab6.vertex_normals.degenerate_faces", "[lab06][points:3][extreme]") {
+TEST_CASE("lab6.vertex_normals.degenerate_faces", "[lab06][task:T9][points:3][extreme]") {
     // A square (two triangles, normal +z) plus: a zero-area triangle with a
     // repeated vertex, a collinear one, and an isolated vertex 4.
     const std::vector<glm::vec3> pos{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {5, 5, 5}, {0.5f, 0.5f, 0}};
@@ -116,7 +116,7 @@ TEST_CASE("lab6.vertex_normals.degenerate_faces", "[lab06][points:3][extreme]") 
     CHECK_THROWS_AS(vertex_normals(pos, {0, 1, 6}, NormalWeighting::angle), rasterlab::InputError);
 }
 
-TEST_CASE("lab6.repair_normals.zero_normals_from_file", "[lab06][points:2][extreme]") {
+TEST_CASE("lab6.repair_normals.zero_normals_from_file", "[lab06][task:T10][points:2][extreme]") {
     // A square whose file normals are: good, zero, NaN, not unit.
     const std::vector<glm::vec3> pos{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
     const std::vector<std::uint32_t> idx{0, 1, 2, 0, 2, 3};
@@ -136,7 +136,7 @@ TEST_CASE("lab6.repair_normals.zero_normals_from_file", "[lab06][points:2][extre
     }
 }
 
-TEST_CASE("lab6.pixel_normal.interpolate_then_renormalize", "[lab06][points:3]") {
+TEST_CASE("lab6.pixel_normal.interpolate_then_renormalize", "[lab06][task:T11][points:3]") {
     const glm::vec3 a(1, 0, 0), b(0, 1, 0), c(0, 0, 1);
     CHECK(near(interpolate_normal(a, b, c, {1, 0, 0}), a));
     CHECK(near(interpolate_normal(a, b, c, {0, 0, 1}), c));
@@ -150,7 +150,7 @@ TEST_CASE("lab6.pixel_normal.interpolate_then_renormalize", "[lab06][points:3]")
     CHECK(interpolate_normal(a, -a, c, {0.5f, 0.5f, 0.0f}) == glm::vec3(0.0f));
 }
 
-TEST_CASE("lab6.shading_normal.back_faces", "[lab06][points:1][extreme]") {
+TEST_CASE("lab6.shading_normal.back_faces", "[lab06][task:T12][points:1][extreme]") {
     const glm::vec3 n = unit(1, 2, 3);
     CHECK(shading_normal(n, true, false) == n);
     CHECK(shading_normal(n, true, true) == n);

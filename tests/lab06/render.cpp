@@ -42,7 +42,7 @@ ImageF render(const Mesh& mesh, int w, int h, int threads, const glm::dmat4* mvp
 }
 }  // namespace
 
-TEST_CASE("lab6.render.phong_sphere_vs_ray_cast", "[lab06][points:2]") {
+TEST_CASE("lab6.render.phong_sphere_vs_ray_cast", "[lab06][task:T14][points:2]") {
     const int w = 160, h = 160;
     const ImageF img = render<ShadingFrequency::phong>(make_uv_sphere(128, 64, 1.0f), w, h, 2);
     // Reference per pixel centre: the ray meets the unit sphere at P, normal P;
@@ -81,7 +81,7 @@ TEST_CASE("lab6.render.phong_sphere_vs_ray_cast", "[lab06][points:2]") {
     CHECK(off <= interior / 200);
 }
 
-TEST_CASE("lab6.render.threads_bit_identical", "[lab06][points:2]") {
+TEST_CASE("lab6.render.threads_bit_identical", "[lab06][task:T14][points:2]") {
     const Mesh mesh = make_uv_sphere(24, 12, 1.0f);
     const ImageF g1 = render<ShadingFrequency::gouraud>(mesh, 130, 90, 1);
     CHECK(g1 == render<ShadingFrequency::gouraud>(mesh, 130, 90, 2));
@@ -120,7 +120,7 @@ TEST_CASE("lab6.render.threads_bit_identical", "[lab06][points:2]") {
     CHECK(n == report.count(counters::fragments));
 }
 
-TEST_CASE("lab6.render.plane_perspective_correct", "[lab06][points:2]") {
+TEST_CASE("lab6.render.plane_perspective_correct", "[lab06][task:T14][points:2]") {
     // The benchmark's ground as ONE quad (two triangles over [−10, 10]², y = 0)
     // seen from the benchmark's camera: each triangle spans a large depth range,
     // so world positions interpolated with screen-space weights would land far

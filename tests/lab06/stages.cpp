@@ -21,7 +21,7 @@ Uniforms lit(ShadingFrequency f) {
 }
 }  // namespace
 
-TEST_CASE("lab6.vertex_shader.mvp_and_normal_matrix", "[lab06][points:3]") {
+TEST_CASE("lab6.vertex_shader.mvp_and_normal_matrix", "[lab06][task:T13][points:3]") {
     Uniforms u = lit(ShadingFrequency::phong);
     // Model: scale x by 2, then translate by (1, 0, 0). A plane x + y = 1 has
     // normal (1, 1, 0)/√2; scaled, it becomes x/2 + y = 1 with normal ∝ (1/2, 1, 0).
@@ -41,7 +41,7 @@ TEST_CASE("lab6.vertex_shader.mvp_and_normal_matrix", "[lab06][points:3]") {
     CHECK(o.color == glm::vec3(0.0f));
 }
 
-TEST_CASE("lab6.vertex_shader.gouraud_colour", "[lab06][points:2]") {
+TEST_CASE("lab6.vertex_shader.gouraud_colour", "[lab06][task:T13][points:2]") {
     const Uniforms u = lit(ShadingFrequency::gouraud);
     // The vertex (0, 0, 0) with normal +z: light at r = 5 (E = 1), eye above:
     // 0.1 + 0.5 + 0.5 = 1.1.
@@ -50,7 +50,7 @@ TEST_CASE("lab6.vertex_shader.gouraud_colour", "[lab06][points:2]") {
     CHECK(near(o.normal, {0, 0, 1}));
 }
 
-TEST_CASE("lab6.fragment_shader.three_frequencies", "[lab06][points:3]") {
+TEST_CASE("lab6.fragment_shader.three_frequencies", "[lab06][task:T14][points:3]") {
     // One triangle in the plane z = 0 whose vertex normals lean outward.
     const VertexIn in[3] = {{{-1, -1, 0}, unit(-1, -1, 2)}, {{1, -1, 0}, unit(1, -1, 2)}, {{0, 1, 0}, unit(0, 1, 2)}};
     for (ShadingFrequency f : {ShadingFrequency::flat, ShadingFrequency::gouraud, ShadingFrequency::phong}) {
@@ -80,7 +80,7 @@ TEST_CASE("lab6.fragment_shader.three_frequencies", "[lab06][points:3]") {
     }
 }
 
-TEST_CASE("lab6.fragment_shader.phong_keeps_the_highlight_gouraud_loses", "[lab06][points:3]") {
+TEST_CASE("lab6.fragment_shader.phong_keeps_the_highlight_gouraud_loses", "[lab06][task:T14][points:3]") {
     // 「Shading Frequencies」: Gouraud "对高光的插值不好": a highlight inside a
     // triangle whose vertices are not lit by it vanishes. A large flat triangle,
     // normals +z everywhere, the light and the eye right above its centroid:

@@ -4,14 +4,14 @@
 
 using namespace lab6test;
 
-TEST_CASE("lab6.ambient.hand", "[lab06][points:2]") {
+TEST_CASE("lab6.ambient.hand", "[lab06][task:T1][points:2]") {
     // L_a = k_a · I_a per channel: (0.1, 0.2, 0.4) · (2, 1, 0.5) = (0.2, 0.2, 0.2).
     CHECK(near(ambient_term({0.1f, 0.2f, 0.4f}, {2.0f, 1.0f, 0.5f}), {0.2f, 0.2f, 0.2f}));
     CHECK(near(ambient_term({0.05f, 0.05f, 0.05f}, glm::vec3(1.0f)), glm::vec3(0.05f)));
     CHECK(ambient_term(glm::vec3(0.0f), glm::vec3(7.0f)) == glm::vec3(0.0f));
 }
 
-TEST_CASE("lab6.diffuse.hand", "[lab06][points:3]") {
+TEST_CASE("lab6.diffuse.hand", "[lab06][task:T2][points:3]") {
     const glm::vec3 n(0, 0, 1), kd(0.8f, 0.4f, 0.2f), E(2.0f, 2.0f, 1.0f);
     // Light straight above: max(0, n·l) = 1 → k_d · E = (1.6, 0.8, 0.2).
     CHECK(near(diffuse_term(kd, E, n, n), {1.6f, 0.8f, 0.2f}));
@@ -29,7 +29,7 @@ TEST_CASE("lab6.diffuse.hand", "[lab06][points:3]") {
     CHECK(diffuse_term(kd, E, n, glm::vec3(0.0f)) == glm::vec3(0.0f));
 }
 
-TEST_CASE("lab6.half_vector.hand", "[lab06][points:2]") {
+TEST_CASE("lab6.half_vector.hand", "[lab06][task:T3][points:2]") {
     // v = l → h = v.
     CHECK(near(half_vector(in_xz(30), in_xz(30)), in_xz(30)));
     // Perpendicular: h = (x + z)/√2.
@@ -43,7 +43,7 @@ TEST_CASE("lab6.half_vector.hand", "[lab06][points:2]") {
     CHECK(near(h, unit(-2, 3, 5), 1e-6f));
 }
 
-TEST_CASE("lab6.half_vector.opposite", "[lab06][points:2][extreme]") {
+TEST_CASE("lab6.half_vector.opposite", "[lab06][task:T3][points:2][extreme]") {
     // v = −l: h is undefined; the contract says zero.
     CHECK(half_vector({0, 0, 1}, {0, 0, -1}) == glm::vec3(0.0f));
     CHECK(half_vector(in_xz(40), -in_xz(40)) == glm::vec3(0.0f));
@@ -60,7 +60,7 @@ TEST_CASE("lab6.half_vector.opposite", "[lab06][points:2][extreme]") {
     CHECK(s == glm::vec3(0.0f));
 }
 
-TEST_CASE("lab6.specular.hand", "[lab06][points:3]") {
+TEST_CASE("lab6.specular.hand", "[lab06][task:T4][points:3]") {
     const glm::vec3 n(0, 0, 1), ks(0.5f, 0.25f, 1.0f), E(2.0f);
     // n = h: max(0, 1)^p = 1 → k_s · E.
     CHECK(near(specular_term(ks, E, n, n, 64.0f), {1.0f, 0.5f, 2.0f}));
@@ -83,7 +83,7 @@ TEST_CASE("lab6.specular.hand", "[lab06][points:3]") {
     CHECK(specular_term(ks, E, n, in_xz(20), 100.0f).x < specular_term(ks, E, n, in_xz(20), 10.0f).x);
 }
 
-TEST_CASE("lab6.specular.extreme_exponents", "[lab06][points:3][extreme]") {
+TEST_CASE("lab6.specular.extreme_exponents", "[lab06][task:T4][points:3][extreme]") {
     const glm::vec3 n(0, 0, 1), one(1.0f);
     // p = 0: 1 on the whole side n·h > 0, 0 at and beyond n·h = 0 ("0^0" counts as 0).
     CHECK(specular_term(one, one, n, in_xz(80), 0.0f) == one);
@@ -107,7 +107,7 @@ TEST_CASE("lab6.specular.extreme_exponents", "[lab06][points:3][extreme]") {
     CHECK(big.x == Approx(1.0f).margin(1e-6));
 }
 
-TEST_CASE("lab6.phong.reflection_vector", "[lab06][points:3]") {
+TEST_CASE("lab6.phong.reflection_vector", "[lab06][task:T5][points:3]") {
     const glm::vec3 n(0, 0, 1);
     // r = 2(n·l)n − l: l = (0.6, 0, 0.8) → r = (−0.6, 0, 0.8).
     CHECK(near(reflect_direction(n, {0.6f, 0.0f, 0.8f}), {-0.6f, 0.0f, 0.8f}));
@@ -120,7 +120,7 @@ TEST_CASE("lab6.phong.reflection_vector", "[lab06][points:3]") {
     CHECK(phong_specular_term(glm::vec3(1.0f), glm::vec3(1.0f), r, -r, 0.0f) == glm::vec3(0.0f));
 }
 
-TEST_CASE("lab6.phong_vs_blinn.contrast", "[lab06][points:4]") {
+TEST_CASE("lab6.phong_vs_blinn.contrast", "[lab06][task:T5][points:4]") {
     // Coplanar n, l, v: l at +40° from n, v at −40° + θ, so the mirror direction r
     // is at −40° and θ = angle(r, v). The half vector h sits at θ/2 from n:
     // Blinn-Phong's cos α = cos(θ/2) while Phong's r·v = cos θ.

@@ -33,7 +33,7 @@ double direct_box(const ImageF& tex, double s0, double s1, double t0, double t1,
 }
 }  // namespace
 
-TEST_CASE("lab7.ripmap.sizes_and_diagonal", "[lab07][points:1]") {
+TEST_CASE("lab7.ripmap.sizes_and_diagonal", "[lab07][task:T10][points:1]") {
     const Ripmap r = build_ripmap(random_texture(8, 4, 1));
     REQUIRE(r.nx == 4);
     REQUIRE(r.ny == 3);
@@ -63,7 +63,7 @@ TEST_CASE("lab7.ripmap.sizes_and_diagonal", "[lab07][points:1]") {
     CHECK_THROWS_AS(build_ripmap(ImageF()), rasterlab::InputError);
 }
 
-TEST_CASE("lab7.ripmap.memory_three_extra", "[lab07][points:2]") {
+TEST_CASE("lab7.ripmap.memory_three_extra", "[lab07][task:T10][points:1]") {
     // 「Ripmaps」: "生成需要3倍的存储量" — 3× EXTRA: Σ_i Σ_j 2^-i 2^-j = (2 − 2^-k)² → 4× in total.
     const Ripmap r = build_ripmap(ImageF(256, 256, 4));
     const double total = static_cast<double>(r.texels()) / (256.0 * 256.0);
@@ -87,7 +87,7 @@ TEST_CASE("lab7.ripmap.memory_three_extra", "[lab07][points:2]") {
     }
 }
 
-TEST_CASE("lab7.ripmap.lookup_axis", "[lab07][points:1]") {
+TEST_CASE("lab7.ripmap.lookup_axis", "[lab07][task:T11][points:1]") {
     const ImageF tex = random_texture(32, 32, 5);
     const Ripmap r = build_ripmap(tex);
     const glm::dvec2 uv(0.41, 0.57);
@@ -99,7 +99,7 @@ TEST_CASE("lab7.ripmap.lookup_axis", "[lab07][points:1]") {
     CHECK(diff(sample_ripmap(r, uv, {}), sample_bilinear(tex, uv)) < 1e-6);
 }
 
-TEST_CASE("lab7.sat.hand_values", "[lab07][points:1]") {
+TEST_CASE("lab7.sat.hand_values", "[lab07][task:T12][points:1]") {
     const ImageF tex = texture(3, 2, [](int i, int j) { return i + 3 * j + 1; });  // 1 2 3 / 4 5 6
     const SummedAreaTable sat = build_sat(tex);
     CHECK(sat.width == 3);
@@ -117,7 +117,7 @@ TEST_CASE("lab7.sat.hand_values", "[lab07][points:1]") {
     CHECK_THROWS_AS(build_sat(ImageF()), rasterlab::InputError);
 }
 
-TEST_CASE("lab7.sat.wrap_boxes", "[lab07][points:1]") {
+TEST_CASE("lab7.sat.wrap_boxes", "[lab07][task:T13][points:1]") {
     const ImageF tex = random_texture(5, 3, 8);
     const SummedAreaTable sat = build_sat(tex);
     struct Box { double s0, s1, t0, t1; };
@@ -134,7 +134,7 @@ TEST_CASE("lab7.sat.wrap_boxes", "[lab07][points:1]") {
     CHECK(sat_box_average(sat, std::nan(""), 1, 0, 1)[0] == Approx(sat.mean[0]));
 }
 
-TEST_CASE("lab7.sat.precision_4096", "[lab07][points:2][extreme]") {
+TEST_CASE("lab7.sat.precision_4096", "[lab07][task:T12][points:1][extreme]") {
     // A 4096² one-channel texture of random values: the 1×1 and 3×3 boxes in the
     // far corner from the double, mean-offset table vs the texels themselves.
     const int n = 4096;
@@ -172,7 +172,7 @@ TEST_CASE("lab7.sat.precision_4096", "[lab07][points:2][extreme]") {
     CHECK(float_err > 0.01);  // why the contract asks for double sums
 }
 
-TEST_CASE("lab7.sat.lookup", "[lab07][points:1]") {
+TEST_CASE("lab7.sat.lookup", "[lab07][task:T13][points:1]") {
     const ImageF tex = random_texture(16, 16, 12);
     const SummedAreaTable sat = build_sat(tex);
     // Zero derivatives: a one-texel box around the point [extreme].
@@ -189,7 +189,7 @@ TEST_CASE("lab7.sat.lookup", "[lab07][points:1]") {
     CHECK(std::abs(b.x - direct_box(tex, 3, 7, 8, 10, {})) < 1e-6);
 }
 
-TEST_CASE("lab7.ewa.basic", "[lab07][points:1]") {
+TEST_CASE("lab7.ewa.basic", "[lab07][task:T14][points:1]") {
     const ImageF tex = random_texture(32, 32, 13);
     const MipChain chain = build_mipmap(tex);
     // Zero derivatives: a Gaussian of about one texel — finite, within the texels' range [extreme].
@@ -220,7 +220,7 @@ TEST_CASE("lab7.ewa.basic", "[lab07][points:1]") {
     CHECK(diff(sample_ewa(chain, {0.2, 0.3}, {{50, 0}, {0, 50}}), fetch(chain.levels.back(), 0, 0)) < 1e-7);
 }
 
-TEST_CASE("lab7.ewa.taps_bounded", "[lab07][points:1][extreme]") {
+TEST_CASE("lab7.ewa.taps_bounded", "[lab07][task:T14][points:1][extreme]") {
     // Random and grazing (up to 10⁴:1) footprints never visit more than kEwaMaxTaps texels.
     const MipChain chain = build_mipmap(random_texture(256, 256, 17));
     std::mt19937 rng(9);
@@ -241,7 +241,7 @@ TEST_CASE("lab7.ewa.taps_bounded", "[lab07][points:1][extreme]") {
     CHECK(worst >= 50);  // grazing footprints do use many taps
 }
 
-TEST_CASE("lab7.ewa.orientation", "[lab07][points:1]") {
+TEST_CASE("lab7.ewa.orientation", "[lab07][task:T14][points:1]") {
     // Diagonal stripes, constant along (1, 1): texel = 1 when (i − j) mod 8 < 4.
     // A footprint 8 texels long ALONG the stripes and ½ across, centred on a
     // 1-stripe: EWA keeps the stripe (≈ 1); the axis-aligned ripmap must take

@@ -28,7 +28,8 @@ void quad(Occluders& o, glm::dvec3 c, glm::dvec3 a, glm::dvec3 b) {
 
 }  // namespace
 
-TEST_CASE("lab7.ao.hemisphere_and_rays", "[lab07][points:1]") {
+TEST_CASE("lab7.ao.hemisphere_and_rays", "[lab07][task:T30][points:0.5]") {
+    // cosine_hemisphere (T30); ray_triangle (T31) is lab7.ao.ray_triangle.
     double mean_cos = 0;
     const int m = 64;
     for (int j = 0; j < m; ++j)
@@ -40,6 +41,9 @@ TEST_CASE("lab7.ao.hemisphere_and_rays", "[lab07][points:1]") {
             mean_cos += w.z;
         }
     CHECK(mean_cos / (m * m) == Approx(2.0 / 3.0).margin(1e-3));  // E[cos θ] under pdf cos θ/π
+}
+
+TEST_CASE("lab7.ao.ray_triangle", "[lab07][task:T31][points:0.5]") {
     const glm::dvec3 a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
     CHECK(ray_triangle({0.25, 0.25, 2}, {0, 0, -1}, a, b, c) == Approx(2.0));
     CHECK(ray_triangle({0.25, 0.25, -2}, {0, 0, 1}, a, b, c) == Approx(2.0));  // back side counts
@@ -50,7 +54,7 @@ TEST_CASE("lab7.ao.hemisphere_and_rays", "[lab07][points:1]") {
     CHECK(ray_triangle({0.25, 0.25, 2}, {1, 0, 0}, a, b, c) < 0);   // parallel
 }
 
-TEST_CASE("lab7.ao.analytic", "[lab07][points:2]") {
+TEST_CASE("lab7.ao.analytic", "[lab07][task:T32][points:2]") {
     const glm::dvec3 p(0, 0, 0), n(0, 1, 0);
     const double R = 1e6;
     Occluders none;
@@ -67,7 +71,7 @@ TEST_CASE("lab7.ao.analytic", "[lab07][points:2]") {
     CHECK(ambient_occlusion(p, n, none, 0, inf) == 1.0);
 }
 
-TEST_CASE("lab7.ao.bake", "[lab07][points:1]") {
+TEST_CASE("lab7.ao.bake", "[lab07][task:T33][points:1]") {
     Mesh plane = make_plane(1.0f, 2, 0.5f);
     Primitive& pr = plane.primitives[0];
     for (glm::vec2& uv : pr.uvs) uv += glm::vec2(0.5f);  // uv = (x, z)/2 + ½ ∈ [0, 1]²

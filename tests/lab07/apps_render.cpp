@@ -50,7 +50,7 @@ ImageF render_plane(const Primitive& pr, std::span<const glm::vec2> uvs, const I
 
 }  // namespace
 
-TEST_CASE("lab7.apps.textured_quad_texel_exact", "[lab07][points:1]") {
+TEST_CASE("lab7.apps.textured_quad_texel_exact", "[lab07][task:T4][points:1]") {
     const int W = 64;
     const ImageF tex = random_texture(W, W, 77);
     Mesh plane = make_plane(1.0f, 1, 0.5f);

@@ -29,7 +29,7 @@ void check_orthonormal(const Frame& f, float eps) {
 
 }  // namespace
 
-TEST_CASE("lab7.tbn.from_uv", "[lab07][points:2]") {
+TEST_CASE("lab7.tbn.from_uv", "[lab07][task:T20][points:2]") {
     // Plane y = 0 with uv = (x, z): ∂p/∂u = x̂, ∂p/∂v = ẑ.
     const glm::vec3 p0(0, 0, 0), p1(1, 0, 0), p2(0, 0, 1);
     UvTangents g = tangent_from_uv(p0, p1, p2, {0, 0}, {1, 0}, {0, 1});
@@ -54,7 +54,7 @@ TEST_CASE("lab7.tbn.from_uv", "[lab07][points:2]") {
     CHECK(tangent_from_uv(p0, p1, p2, {0, 0}, {1, 1}, {2, 2}).dpdu == glm::vec3(0.0f));
 }
 
-TEST_CASE("lab7.tbn.robust_at_poles", "[lab07][points:3][extreme]") {
+TEST_CASE("lab7.tbn.robust_at_poles", "[lab07][task:T21][points:3][extreme]") {
     // GAMES101's formula breaks at ±y: that is why T21 exists.
     const glm::vec3 g = games101_tangent({0, 1, 0});
     CHECK_FALSE((std::isfinite(g.x) && std::isfinite(g.z)));
@@ -88,7 +88,7 @@ TEST_CASE("lab7.tbn.robust_at_poles", "[lab07][points:3][extreme]") {
     check_orthonormal(tbn_frame({0, 1, 0}, {NAN, 0, 0, 1}), 1e-6f);
 }
 
-TEST_CASE("lab7.tbn.gram_schmidt", "[lab07][points:2]") {
+TEST_CASE("lab7.tbn.gram_schmidt", "[lab07][task:T22][points:2]") {
     // n = +y, tangent along +x: the exact frame (x, cross(y, x) = −z, y).
     Frame f = tbn_frame({0, 1, 0}, {1, 0, 0, 1});
     CHECK(near3(f.t, {1, 0, 0}, 0));
@@ -104,7 +104,7 @@ TEST_CASE("lab7.tbn.gram_schmidt", "[lab07][points:2]") {
     check_orthonormal(f, 1e-6f);
 }
 
-TEST_CASE("lab7.normalmap.decode_scale", "[lab07][points:2]") {
+TEST_CASE("lab7.normalmap.decode_scale", "[lab07][task:T23][points:2]") {
     const Frame f = tbn_frame({0, 0, 1}, {1, 0, 0, 1});  // t = x, b = y, n = z
     CHECK(near3(normal_from_map(f, {0.5f, 0.5f, 1.0f}), {0, 0, 1}, 1e-7f));
     CHECK(near3(normal_from_map(f, {1.0f, 0.5f, 0.5f}), {1, 0, 0}, 1e-7f));
@@ -119,7 +119,7 @@ TEST_CASE("lab7.normalmap.decode_scale", "[lab07][points:2]") {
     CHECK(near3(normal_from_map(g, {0.5f, 0.5f, 0.5f}), {0, 1, 0}, 0));  // zero n_ts → n
 }
 
-TEST_CASE("lab7.bump.ramp_exact", "[lab07][points:2]") {
+TEST_CASE("lab7.bump.ramp_exact", "[lab07][task:T24][points:2]") {
     // Height texel i = i (a ramp in texels): dh/du = W per uv unit... per contract
     // h(u) = s − ½ with s = u·W between centres, so dh/du = W, dh/dv = 0.
     const int W = 16, H = 8;
@@ -150,7 +150,7 @@ TEST_CASE("lab7.bump.ramp_exact", "[lab07][points:2]") {
     CHECK(near3(bump_normal(n, {0, 0, 0}, {0, 0, 0}, {0.7, -0.2}, 1.0f), n, 0));  // degenerate → n
 }
 
-TEST_CASE("lab7.bump.matches_displacement", "[lab07][points:2]") {
+TEST_CASE("lab7.bump.matches_displacement", "[lab07][task:T24][points:2]") {
     // A smooth height on a plane (64 × 64 cells over [−1, 1]², uv = (x, z)/2 + ½ via uv_per_unit 0.5
     // and repeat); displace it, take the displaced mesh's FACE normals (a cross product here),
     // and compare with bump_normal at the face centroids. The two differ by the
@@ -182,7 +182,7 @@ TEST_CASE("lab7.bump.matches_displacement", "[lab07][points:2]") {
     CHECK(worst < 0.02);
 }
 
-TEST_CASE("lab7.displace.basic", "[lab07][points:1]") {
+TEST_CASE("lab7.displace.basic", "[lab07][task:T25][points:1]") {
     const ImageF c = texture(4, 4, [](int, int) { return 0.5; });
     Mesh s = make_uv_sphere(16, 8, 1.0f);
     const Primitive& p = s.primitives[0];

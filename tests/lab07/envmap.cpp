@@ -49,7 +49,7 @@ Texel smooth(const glm::dvec3& d) {
 
 }  // namespace
 
-TEST_CASE("lab7.latlong.hand_values_round_trip", "[lab07][points:1]") {
+TEST_CASE("lab7.latlong.hand_values_round_trip", "[lab07][task:T15][points:1]") {
     CHECK(near2(latlong_uv({0, 0, -1}), {0.5, 0.5}, 1e-15));
     CHECK(near2(latlong_uv({1, 0, 0}), {0.75, 0.5}, 1e-15));
     CHECK(near2(latlong_uv({-2, 0, 0}), {0.25, 0.5}, 1e-15));  // not unit
@@ -71,7 +71,7 @@ TEST_CASE("lab7.latlong.hand_values_round_trip", "[lab07][points:1]") {
     }
 }
 
-TEST_CASE("lab7.latlong.solid_angle", "[lab07][points:2]") {
+TEST_CASE("lab7.latlong.solid_angle", "[lab07][task:T16][points:2]") {
     const int W = 64, H = 32;
     double sum = 0;
     for (int j = 0; j < H; ++j) {
@@ -87,7 +87,7 @@ TEST_CASE("lab7.latlong.solid_angle", "[lab07][points:2]") {
     CHECK(latlong_texel_solid_angle(H, W, H) == 0.0);
 }
 
-TEST_CASE("lab7.cube.faces_table", "[lab07][points:2]") {
+TEST_CASE("lab7.cube.faces_table", "[lab07][task:T17][points:2]") {
     // The six axes hit their face's centre.
     const glm::dvec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     for (int k = 0; k < 6; ++k) {
@@ -114,7 +114,7 @@ TEST_CASE("lab7.cube.faces_table", "[lab07][points:2]") {
     CHECK(cube_coord({0, 0, 0}).face == 5);
 }
 
-TEST_CASE("lab7.cube.round_trip", "[lab07][points:1]") {
+TEST_CASE("lab7.cube.round_trip", "[lab07][task:T17][points:1]") {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> U(0.0, 1.0);
     for (int k = 0; k < 6; ++k)
@@ -131,7 +131,7 @@ TEST_CASE("lab7.cube.round_trip", "[lab07][points:1]") {
         }
 }
 
-TEST_CASE("lab7.cube.seams_edges", "[lab07][points:2]") {
+TEST_CASE("lab7.cube.seams_edges", "[lab07][task:T18][points:2]") {
     const int N = 16;
     const CubeMap cube = cube_map_from(N, smooth);
     // A constant map returns the constant everywhere, edges and corners included.
@@ -179,7 +179,7 @@ TEST_CASE("lab7.cube.seams_edges", "[lab07][points:2]") {
     CHECK(e.x == Approx((0.0 + 5.0) / 2));  // faces 0 and 5 weighted ½ each
 }
 
-TEST_CASE("lab7.cube.seams_corners", "[lab07][points:2][extreme]") {
+TEST_CASE("lab7.cube.seams_corners", "[lab07][task:T18][points:2][extreme]") {
     const int N = 4;
     const CubeMap coded = coded_cube(N);
     // At every cube corner: the mean of the three corner texels, whichever face
@@ -211,7 +211,7 @@ TEST_CASE("lab7.cube.seams_corners", "[lab07][points:2][extreme]") {
             }
 }
 
-TEST_CASE("lab7.reflect.law", "[lab07][points:1]") {
+TEST_CASE("lab7.reflect.law", "[lab07][task:T19][points:1]") {
     const glm::dvec3 n(0, 1, 0);
     CHECK(near3(reflect_incident({0, -1, 0}, n), {0, 1, 0}, 0));
     CHECK(near3(reflect_incident({1, 0, 0}, n), {1, 0, 0}, 0));
@@ -222,7 +222,7 @@ TEST_CASE("lab7.reflect.law", "[lab07][points:1]") {
     CHECK(glm::dot(r, m) == Approx(-glm::dot(i, m)));
 }
 
-TEST_CASE("lab7.envmap.load_errors", "[lab07][points:0]") {
+TEST_CASE("lab7.envmap.load_errors", "[lab07][task:T18][points:0]") {
     const std::filesystem::path dir = scratch_dir("lab07_envmap_load");
     std::filesystem::remove_all(dir / "cube");  // a previous run's faces
     CHECK_THROWS_AS(load_environment_map(dir / "missing.exr"), InputError);

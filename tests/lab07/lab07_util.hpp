@@ -58,6 +58,14 @@ inline double diff(const Texel& a, const Texel& b) { return diff(a, glm::dvec4(b
 // uv of the centre of texel (i, j) of a W × H texture.
 inline glm::dvec2 centre(int i, int j, int w, int h) { return {(i + 0.5) / w, (j + 0.5) / h}; }
 
+// The filters of the method table (filters.hpp) that belong to the anisotropic
+// tasks T10–T14: ripmap (T10–T11), sat (T12–T13), ewa (T14). A course may make
+// those tasks bonus, so a test of T1–T9 that walks the table skips these, and a
+// test tagged with an anisotropic task walks them with the same checks.
+inline bool anisotropic(const FilterMethod& f) {
+    return f.kind == FilterKind::ripmap || f.kind == FilterKind::sat || f.kind == FilterKind::ewa;
+}
+
 // A wrap mode's name, for the INFO of a loop over the modes.
 inline const char* wrap_name(Wrap m) {
     switch (m) {

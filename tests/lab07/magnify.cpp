@@ -8,7 +8,7 @@
 
 using namespace lab7test;
 
-TEST_CASE("lab7.nearest.texels", "[lab07][points:1]") {
+TEST_CASE("lab7.nearest.texels", "[lab07][task:T3][points:1]") {
     const ImageF tex = texture(4, 3, [](int i, int j) { return 10 * j + i; });
     for (int j = 0; j < 3; ++j)
         for (int i = 0; i < 4; ++i) {
@@ -28,7 +28,7 @@ TEST_CASE("lab7.nearest.texels", "[lab07][points:1]") {
     CHECK(sample_nearest(ImageF(), {0.5, 0.5}) == Texel(0.0f));
 }
 
-TEST_CASE("lab7.nearest.tiny_textures", "[lab07][points:1][extreme]") {
+TEST_CASE("lab7.nearest.tiny_textures", "[lab07][task:T3][points:1][extreme]") {
     const ImageF one = texture(1, 1, [](int, int) { return 0.7; });
     const ImageF row = texture(5, 1, [](int i, int) { return i; });
     for (double u : {-3.2, 0.0, 0.5, 0.999, 1.0, 7.5}) {
@@ -46,7 +46,7 @@ TEST_CASE("lab7.nearest.tiny_textures", "[lab07][points:1][extreme]") {
     }
 }
 
-TEST_CASE("lab7.bilinear.hand_values", "[lab07][points:2]") {
+TEST_CASE("lab7.bilinear.hand_values", "[lab07][task:T4][points:2]") {
     // 2×2: 0 1 (bottom row) / 2 3 (top row). Clamp, so the centre region is exact.
     const ImageF tex = texture(2, 2, [](int i, int j) { return i + 2 * j; });
     const WrapMode clamp{Wrap::clamp_to_edge, Wrap::clamp_to_edge};
@@ -68,7 +68,7 @@ TEST_CASE("lab7.bilinear.hand_values", "[lab07][points:2]") {
     }
 }
 
-TEST_CASE("lab7.bilinear.edges_wrap", "[lab07][points:1]") {
+TEST_CASE("lab7.bilinear.edges_wrap", "[lab07][task:T4][points:1]") {
     const ImageF tex = texture(4, 1, [](int i, int) { return i; });  // 0 1 2 3
     // u = 0: s = −0.5 → halfway between texel −1 and 0.
     CHECK(sample_bilinear(tex, {0.0, 0.5}, {Wrap::repeat, Wrap::repeat}).x == Approx(1.5));   // (3 + 0)/2
@@ -78,7 +78,7 @@ TEST_CASE("lab7.bilinear.edges_wrap", "[lab07][points:1]") {
     CHECK(sample_bilinear(tex, {1.25, 0.5}, {Wrap::mirrored_repeat, Wrap::repeat}).x == Approx(2.5));  // u → 0.75
 }
 
-TEST_CASE("lab7.bilinear.extreme_magnification", "[lab07][points:1][extreme]") {
+TEST_CASE("lab7.bilinear.extreme_magnification", "[lab07][task:T4][points:1][extreme]") {
     // 10⁴ samples across one texel gap: monotone, between the two texels, exactly linear.
     const ImageF tex = texture(2, 1, [](int i, int) { return i; });
     const WrapMode clamp{Wrap::clamp_to_edge, Wrap::clamp_to_edge};
@@ -95,7 +95,7 @@ TEST_CASE("lab7.bilinear.extreme_magnification", "[lab07][points:1][extreme]") {
     CHECK(linear);
 }
 
-TEST_CASE("lab7.bicubic.kernel", "[lab07][points:1]") {
+TEST_CASE("lab7.bicubic.kernel", "[lab07][task:T5][points:1]") {
     CHECK(catmull_rom(0.0) == 1.0);
     CHECK(catmull_rom(1.0) == Approx(0.0).margin(1e-15));
     CHECK(catmull_rom(2.0) == 0.0);
@@ -108,7 +108,7 @@ TEST_CASE("lab7.bicubic.kernel", "[lab07][points:1]") {
     }
 }
 
-TEST_CASE("lab7.bicubic.interpolates_and_quadratic", "[lab07][points:2]") {
+TEST_CASE("lab7.bicubic.interpolates_and_quadratic", "[lab07][task:T5][points:2]") {
     const ImageF r = random_texture(6, 5, 7);
     for (int j = 0; j < 5; ++j)
         for (int i = 0; i < 6; ++i) {
@@ -131,7 +131,7 @@ TEST_CASE("lab7.bicubic.interpolates_and_quadratic", "[lab07][points:2]") {
     CHECK(sample_bicubic(c, {0.123, 0.877}).x == Approx(0.3f).margin(1e-7));
 }
 
-TEST_CASE("lab7.bicubic.overshoot", "[lab07][points:1]") {
+TEST_CASE("lab7.bicubic.overshoot", "[lab07][task:T5][points:1]") {
     // A unit step between texels 3 and 4 of 8 (clamp): at s − ½ = 2 + 2/3 the
     // weight of texel 4 is k(4/3) = −2/27, so the result undershoots to −2/27.
     const ImageF step = texture(8, 1, [](int i, int) { return i >= 4 ? 1.0 : 0.0; });

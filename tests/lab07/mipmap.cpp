@@ -9,7 +9,7 @@
 
 using namespace lab7test;
 
-TEST_CASE("lab7.mip.halve_hand_values", "[lab07][points:2]") {
+TEST_CASE("lab7.mip.halve_hand_values", "[lab07][task:T6][points:2]") {
     // Even side: pairs averaged.
     const ImageF four = texture(4, 1, [](int i, int) { return i * i; });  // 0 1 4 9
     const ImageF h4 = halve_axis(four, 0);
@@ -38,7 +38,7 @@ TEST_CASE("lab7.mip.halve_hand_values", "[lab07][points:2]") {
     CHECK(hx.at(0, 1, 0) == Approx(1.0));
 }
 
-TEST_CASE("lab7.mip.chain_sizes_and_mean", "[lab07][points:1]") {
+TEST_CASE("lab7.mip.chain_sizes_and_mean", "[lab07][task:T6][points:1]") {
     struct Case { int w, h; int levels; };
     for (const Case c : {Case{8, 8, 4}, Case{5, 3, 3}, Case{300, 200, 9}, Case{1, 7, 3}, Case{16, 1, 5}}) {
         INFO(c.w << "x" << c.h);
@@ -68,7 +68,7 @@ TEST_CASE("lab7.mip.chain_sizes_and_mean", "[lab07][points:1]") {
     CHECK_THROWS_AS(build_mipmap(ImageF(4, 4, 3)), rasterlab::InputError);
 }
 
-TEST_CASE("lab7.mip.memory_one_third", "[lab07][points:2]") {
+TEST_CASE("lab7.mip.memory_one_third", "[lab07][task:T6][points:2]") {
     // 「mipmap」: "生成Mipmap要多1/3的存储量". For 2^k × 2^k: Σ_{l=1..k} 4^-l = (1 − 4^-k)/3.
     const MipChain chain = build_mipmap(ImageF(512, 512, 4));
     const double extra = static_cast<double>(chain.texels()) / (512.0 * 512.0) - 1.0;
@@ -85,7 +85,7 @@ TEST_CASE("lab7.mip.memory_one_third", "[lab07][points:2]") {
     CHECK(std::abs(extra_r - 1.0 / 3.0) < 1e-3);
 }
 
-TEST_CASE("lab7.mip.one_by_one", "[lab07][points:1][extreme]") {
+TEST_CASE("lab7.mip.one_by_one", "[lab07][task:T9][points:1][extreme]") {
     const ImageF one = texture(1, 1, [](int, int) { return 0.25; });
     const MipChain chain = build_mipmap(one);
     CHECK(chain.count() == 1);
@@ -95,7 +95,7 @@ TEST_CASE("lab7.mip.one_by_one", "[lab07][points:1][extreme]") {
     }
 }
 
-TEST_CASE("lab7.lod.hand_values", "[lab07][points:1]") {
+TEST_CASE("lab7.lod.hand_values", "[lab07][task:T7][points:1]") {
     // One texel per pixel → 0; 4 texels per pixel → 2; ρ is the LONGER side.
     CHECK(mip_level({{1.0 / 256, 0}, {0, 1.0 / 256}}, 256, 256) == Approx(0.0).margin(1e-12));
     CHECK(mip_level({{4.0 / 256, 0}, {0, 4.0 / 256}}, 256, 256) == Approx(2.0));
@@ -109,7 +109,7 @@ TEST_CASE("lab7.lod.hand_values", "[lab07][points:1]") {
     CHECK(mip_level({{0.25 / 64, 0}, {0, 0.25 / 64}}, 64, 64) == Approx(-2.0));
 }
 
-TEST_CASE("lab7.lod.zero_and_nonfinite", "[lab07][points:1][extreme]") {
+TEST_CASE("lab7.lod.zero_and_nonfinite", "[lab07][task:T7][points:1][extreme]") {
     CHECK(mip_level({}, 256, 256) == kLodMin);
     CHECK(mip_level({{std::nan(""), 0}, {0, 0}}, 256, 256) == kLodMax);
     CHECK(mip_level({{0, 0}, {INFINITY, 0}}, 256, 256) == kLodMax);
@@ -119,7 +119,7 @@ TEST_CASE("lab7.lod.zero_and_nonfinite", "[lab07][points:1][extreme]") {
     CHECK(diff(sample_trilinear(chain, {0.3, 0.6}, mip_level({}, 16, 16)), sample_bilinear(tex, {0.3, 0.6})) < 1e-7);
 }
 
-TEST_CASE("lab7.lod.quad_derivatives", "[lab07][points:1]") {
+TEST_CASE("lab7.lod.quad_derivatives", "[lab07][task:T7][points:1]") {
     // uv(x, y) = (0.01x + 0.002y + 0.3, −0.004x + 0.03y): exact gradient.
     auto f = [](double x, double y) { return glm::dvec2(0.01 * x + 0.002 * y + 0.3, -0.004 * x + 0.03 * y); };
     const UvDerivatives d = quad_derivatives({f(10, 20), f(11, 20), f(10, 21), f(11, 21)});
@@ -129,7 +129,7 @@ TEST_CASE("lab7.lod.quad_derivatives", "[lab07][points:1]") {
     CHECK(d.dy.y == Approx(0.03));
 }
 
-TEST_CASE("lab7.lod.clamped_above_top", "[lab07][points:1][extreme]") {
+TEST_CASE("lab7.lod.clamped_above_top", "[lab07][task:T9][points:1][extreme]") {
     // λ far above the last level reads the 1×1 level: the texture's mean.
     const ImageF tex = random_texture(32, 8, 21);
     const MipChain chain = build_mipmap(tex);
@@ -142,7 +142,7 @@ TEST_CASE("lab7.lod.clamped_above_top", "[lab07][points:1][extreme]") {
     }
 }
 
-TEST_CASE("lab7.mip_nearest.levels", "[lab07][points:1]") {
+TEST_CASE("lab7.mip_nearest.levels", "[lab07][task:T8][points:1]") {
     const ImageF tex = random_texture(16, 16, 2);
     const MipChain chain = build_mipmap(tex);
     const glm::dvec2 uv(0.37, 0.61);
@@ -151,7 +151,7 @@ TEST_CASE("lab7.mip_nearest.levels", "[lab07][points:1]") {
     CHECK(diff(sample_mip_nearest(chain, uv, 1.6), sample_bilinear(chain.levels[2], uv)) == 0.0);
 }
 
-TEST_CASE("lab7.errata.integer_footprint_is_not_a_level", "[lab07][points:0]") {
+TEST_CASE("lab7.errata.integer_footprint_is_not_a_level", "[lab07][task:T9][points:0]") {
     // The notes (mipmap › 计算Mipmap层级D): "如果纹素为 L×L 为整数 … 在 log2 L 层查询"
     // and "如果L不为整数 … 三线性插值". What decides is whether D = log2 L is an
     // integer, not L: L = 3 texels per pixel is an integer, but D = log2 3 =
@@ -179,7 +179,7 @@ TEST_CASE("lab7.errata.integer_footprint_is_not_a_level", "[lab07][points:0]") {
     CHECK(three < 7.5 - 1.0);
 }
 
-TEST_CASE("lab7.trilinear.hand_values", "[lab07][points:2]") {
+TEST_CASE("lab7.trilinear.hand_values", "[lab07][task:T9][points:2]") {
     // 4×4 texel (i, j) = i + 4j. Level 1 (2×2) = means of 2×2 blocks: 2.5, 4.5, 10.5, 12.5;
     // level 2 = 7.5. Clamp-to-edge, so the hand values need no wrap-around.
     const ImageF tex = texture(4, 4, [](int i, int j) { return i + 4 * j; });

@@ -37,7 +37,7 @@ double independent_noise(const glm::dvec3& p, const Permutation& perm) {
 
 }  // namespace
 
-TEST_CASE("lab7.perlin.lattice_zero_and_fade", "[lab07][points:1]") {
+TEST_CASE("lab7.perlin.lattice_zero_and_fade", "[lab07][task:T26][points:1]") {
     CHECK(fade(0.0) == 0.0);
     CHECK(fade(1.0) == 1.0);
     CHECK(fade(0.5) == 0.5);
@@ -51,7 +51,7 @@ TEST_CASE("lab7.perlin.lattice_zero_and_fade", "[lab07][points:1]") {
             }
 }
 
-TEST_CASE("lab7.perlin.matches_definition", "[lab07][points:1]") {
+TEST_CASE("lab7.perlin.matches_definition", "[lab07][task:T27][points:1]") {
     const Permutation P = make_permutation(2024);
     std::mt19937 rng(9);
     std::uniform_real_distribution<double> U(-300.0, 300.0);
@@ -63,7 +63,7 @@ TEST_CASE("lab7.perlin.matches_definition", "[lab07][points:1]") {
     CHECK(perlin_noise({NAN, 0, 0}, P) == 0.0);
 }
 
-TEST_CASE("lab7.perlin.range", "[lab07][points:1]") {
+TEST_CASE("lab7.perlin.range", "[lab07][task:T27][points:1]") {
     const Permutation P = make_permutation(3);
     std::mt19937 rng(4);
     std::uniform_real_distribution<double> U(-50.0, 50.0);
@@ -80,7 +80,7 @@ TEST_CASE("lab7.perlin.range", "[lab07][points:1]") {
     CHECK(lo < -0.7);
 }
 
-TEST_CASE("lab7.perlin.continuity", "[lab07][points:1]") {
+TEST_CASE("lab7.perlin.continuity", "[lab07][task:T27][points:1]") {
     // Steps of 1e-4 straddling lattice planes (where a wrong hash or fade would jump).
     const Permutation P = make_permutation(5);
     std::mt19937 rng(6);
@@ -100,7 +100,7 @@ TEST_CASE("lab7.perlin.continuity", "[lab07][points:1]") {
     CHECK(worst <= 15 * step);
 }
 
-TEST_CASE("lab7.perlin.seed_determinism", "[lab07][points:1]") {
+TEST_CASE("lab7.perlin.seed_determinism", "[lab07][task:T27][points:1]") {
     const Permutation a = make_permutation(42), b = make_permutation(42), c = make_permutation(43);
     CHECK(a.p == b.p);
     CHECK(a.p != c.p);
@@ -125,7 +125,8 @@ TEST_CASE("lab7.perlin.seed_determinism", "[lab07][points:1]") {
     CHECK(differ > 90);
 }
 
-TEST_CASE("lab7.perlin.fbm_marble", "[lab07][points:1]") {
+TEST_CASE("lab7.perlin.fbm_marble", "[lab07][task:T28][points:0.5]") {
+    // fbm (T28); marble (T29), which is built on it, is checked by lab7.perlin.marble.
     const Permutation P = make_permutation(8);
     const glm::dvec3 p(1.3, -2.7, 0.45);
     CHECK(fbm(p, P, 1) == perlin_noise(p, P));
@@ -137,6 +138,16 @@ TEST_CASE("lab7.perlin.fbm_marble", "[lab07][points:1]") {
         INFO("sample " << n);
         const glm::dvec3 q(U(rng), U(rng), U(rng));
         CHECK(std::abs(fbm(q, P, 5)) <= 2.0 * (1 + 0.5 + 0.25 + 0.125 + 0.0625));
+    }
+}
+
+TEST_CASE("lab7.perlin.marble", "[lab07][task:T29][points:0.5]") {
+    const Permutation P = make_permutation(8);
+    std::mt19937 rng(10);
+    std::uniform_real_distribution<double> U(-10.0, 10.0);
+    for (int n = 0; n < 2000; ++n) {
+        INFO("sample " << n);
+        const glm::dvec3 q(U(rng), U(rng), U(rng));
         const glm::vec3 c = marble(q, P);
         CHECK(c.x >= 0.18f - 1e-6f);
         CHECK(c.x <= 0.92f + 1e-6f);

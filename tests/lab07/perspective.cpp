@@ -33,7 +33,7 @@ glm::dvec2 ray_cast_uv(glm::dvec2 p) {
 }
 }  // namespace
 
-TEST_CASE("lab7.perspective.equal_w_is_screen", "[lab07][points:1]") {
+TEST_CASE("lab7.perspective.equal_w_is_screen", "[lab07][task:T1][points:1]") {
     const glm::dvec3 l(0.2, 0.3, 0.5);
     const glm::dvec3 w = perspective_weights(l, glm::dvec3(0.25));
     CHECK(w.x == Approx(0.2).margin(1e-15));
@@ -44,7 +44,7 @@ TEST_CASE("lab7.perspective.equal_w_is_screen", "[lab07][points:1]") {
     CHECK(v == glm::dvec3(0, 1, 0));
 }
 
-TEST_CASE("lab7.perspective.edge_midpoint_hand_value", "[lab07][points:2]") {
+TEST_CASE("lab7.perspective.edge_midpoint_hand_value", "[lab07][task:T1][points:2]") {
     // The screen midpoint of edge A (w = 1) – C (w = 4): λ = (½, 0, ½). The 3D
     // point there is at parameter (½·¼)/(½·1 + ½·¼) = 0.2 from A, not 0.5.
     const glm::dvec3 w = perspective_weights(glm::dvec3(0.5, 0, 0.5), glm::dvec3(1.0, 1.0, 0.25));
@@ -58,7 +58,7 @@ TEST_CASE("lab7.perspective.edge_midpoint_hand_value", "[lab07][points:2]") {
     CHECK(truth.y == Approx(0.8 * uvA.y + 0.2 * uvC.y).margin(1e-12));
 }
 
-TEST_CASE("lab7.perspective.tilted_plane_vs_raycast", "[lab07][points:3]") {
+TEST_CASE("lab7.perspective.tilted_plane_vs_raycast", "[lab07][task:T1][points:3]") {
     // Every pixel centre inside the projected triangle: perspective-correct uv
     // equals the ray cast; screen-space uv is wrong by up to (√r − 1)/(√r + 1)
     // of the uv range along a line whose end depths have ratio r (here r = 4:
@@ -89,7 +89,7 @@ TEST_CASE("lab7.perspective.tilted_plane_vs_raycast", "[lab07][points:3]") {
     CHECK(max_screen > 0.32);
 }
 
-TEST_CASE("lab7.perspective.degenerate", "[lab07][points:1][extreme]") {
+TEST_CASE("lab7.perspective.degenerate", "[lab07][task:T1][points:1][extreme]") {
     // A zero or non-finite denominator returns λ unchanged (no NaN).
     const glm::dvec3 l(0.25, 0.25, 0.5);
     CHECK(perspective_weights(l, glm::dvec3(0.0)) == l);

@@ -1,4 +1,6 @@
 // Lab7.T2 — wrap modes. Expected values: hand tables from the definitions.
+// (lab7.wrap.nonfinite_uv_anisotropic: the same non-finite uv through the
+// anisotropic filters, T10–T14.)
 #include "support/catch.hpp"
 
 #include <climits>
@@ -9,7 +11,7 @@
 
 using namespace lab7test;
 
-TEST_CASE("lab7.wrap.uv_hand_values", "[lab07][points:1]") {
+TEST_CASE("lab7.wrap.uv_hand_values", "[lab07][task:T2][points:1]") {
     CHECK(wrap_uv(0.25, Wrap::repeat) == 0.25);
     CHECK(wrap_uv(1.25, Wrap::repeat) == 0.25);
     CHECK(wrap_uv(-0.25, Wrap::repeat) == 0.75);
@@ -24,7 +26,7 @@ TEST_CASE("lab7.wrap.uv_hand_values", "[lab07][points:1]") {
     CHECK(wrap_uv(0.6, Wrap::clamp_to_edge) == 0.6);
 }
 
-TEST_CASE("lab7.wrap.texel_tables", "[lab07][points:1]") {
+TEST_CASE("lab7.wrap.texel_tables", "[lab07][task:T2][points:1]") {
     // n = 4, i = −6 .. 9
     const int rep[] = {2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1, 2, 3, 0, 1};
     const int mir[] = {2, 3, 3, 2, 1, 0, 0, 1, 2, 3, 3, 2, 1, 0, 0, 1};
@@ -49,7 +51,7 @@ TEST_CASE("lab7.wrap.texel_tables", "[lab07][points:1]") {
         }
 }
 
-TEST_CASE("lab7.wrap.int_extremes", "[lab07][points:1][extreme]") {
+TEST_CASE("lab7.wrap.int_extremes", "[lab07][task:T2][points:1][extreme]") {
     // INT_MIN = −2^31: −2^31 mod 4 = 0, mod 5 = 2 (2^31 = 2147483648 ≡ 3 mod 5).
     CHECK(wrap_texel(INT_MIN, 4, Wrap::repeat) == 0);
     CHECK(wrap_texel(INT_MIN, 5, Wrap::repeat) == 2);
@@ -61,16 +63,14 @@ TEST_CASE("lab7.wrap.int_extremes", "[lab07][points:1][extreme]") {
     CHECK(wrap_texel(INT_MIN, 4, Wrap::mirrored_repeat) == 0);
 }
 
-TEST_CASE("lab7.wrap.nonfinite_uv", "[lab07][points:1][extreme]") {
+namespace {
+// Every filter of the table with anisotropic(f) == aniso returns a finite texel
+// (of the uv 0 region) for non-finite uv and derivatives.
+void check_nonfinite_uv_filters(bool aniso) {
     const double bad[] = {std::nan(""), INFINITY, -INFINITY};
-    for (double u : bad)
-        for (Wrap m : {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge}) {
-            INFO("wrap_uv(" << u << ", " << wrap_name(m) << ")");
-            CHECK(wrap_uv(u, m) == 0.0);
-        }
-    // Every filter of the table returns the texel at uv 0 region, finite.
     const ImageF tex = random_texture(8, 8, 3);
     for (const FilterMethod& f : filters()) {
+        if (anisotropic(f) != aniso) continue;
         const FilteredTexture t(tex, f);
         for (double u : bad) {
             INFO(f.name << " u = " << u);
@@ -79,8 +79,26 @@ TEST_CASE("lab7.wrap.nonfinite_uv", "[lab07][points:1][extreme]") {
         }
     }
 }
+}  // namespace
 
-TEST_CASE("lab7.wrap.large_uv_repeat_precision", "[lab07][points:1][extreme]") {
+TEST_CASE("lab7.wrap.nonfinite_uv", "[lab07][task:T2][points:1][extreme]") {
+    const double bad[] = {std::nan(""), INFINITY, -INFINITY};
+    for (double u : bad)
+        for (Wrap m : {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge}) {
+            INFO("wrap_uv(" << u << ", " << wrap_name(m) << ")");
+            CHECK(wrap_uv(u, m) == 0.0);
+        }
+    // Every filter of T3–T9 returns the texel at uv 0 region, finite (the
+    // anisotropic filters: lab7.wrap.nonfinite_uv_anisotropic).
+    check_nonfinite_uv_filters(false);
+}
+
+TEST_CASE("lab7.wrap.nonfinite_uv_anisotropic", "[lab07][task:T14][points:1][extreme]") {
+    // The same for the anisotropic filters (ripmap, sat, ewa: T10–T14).
+    check_nonfinite_uv_filters(true);
+}
+
+TEST_CASE("lab7.wrap.large_uv_repeat_precision", "[lab07][task:T2][points:1][extreme]") {
     // u = 10⁶ + f under repeat samples exactly like f: wrap_uv subtracts the
     // integer part in double before scaling (10⁶ + 0.3 carries 0.3 to ~1e-10).
     for (double f : {0.3, 0.0625, 0.99}) {

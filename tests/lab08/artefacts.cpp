@@ -26,7 +26,7 @@ double self_shadowed(const ShadowMap& map, const glm::dvec3& to_light, ShadowBia
 }
 }  // namespace
 
-TEST_CASE("lab8.acne.without_bias_and_gone_with_bias", "[lab08][points:3]") {
+TEST_CASE("lab8.acne.without_bias_and_gone_with_bias", "[lab08][task:T5][points:3]") {
     // A lit plane; the light 60° from its normal (tan θ = √3).
     const double theta = glm::radians(60.0);
     const glm::dvec3 d(std::sin(theta), -std::cos(theta), 0.0);  // the way the light travels
@@ -53,7 +53,7 @@ TEST_CASE("lab8.acne.without_bias_and_gone_with_bias", "[lab08][points:3]") {
     CHECK(self_shadowed(map, -d, {static_cast<float>(s * std::tan(glm::radians(20.0))), 0.0f, 1.0f}) > 0.05);
 }
 
-TEST_CASE("lab8.peter_panning.contact_gap", "[lab08][points:3]") {
+TEST_CASE("lab8.peter_panning.contact_gap", "[lab08][task:T6][points:3]") {
     // A wall x = 0, y ∈ [0, 1], z ∈ [−1, 1], facing −x (toward the light), standing on
     // the ground. The light travels (sin θ, −cos θ, 0): the wall's shadow lies on
     // x ∈ [0, tan θ]. A receiver at x = g is occluded by the wall at height g/tan θ,

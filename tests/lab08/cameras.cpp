@@ -8,7 +8,7 @@
 
 using namespace lab8test;
 
-TEST_CASE("lab8.camera.spot_vs_glm", "[lab08][points:3]") {
+TEST_CASE("lab8.camera.spot_vs_glm", "[lab08][task:T2][points:3]") {
     struct Case {
         glm::dvec3 pos, dir;
         double outer, n, f;
@@ -36,7 +36,7 @@ TEST_CASE("lab8.camera.spot_vs_glm", "[lab08][points:3]") {
     }
 }
 
-TEST_CASE("lab8.camera.benchmark_light_matrix", "[lab08][points:3]") {
+TEST_CASE("lab8.camera.benchmark_light_matrix", "[lab08][task:T2][points:3]") {
     // The benchmark's light (docs/performance.md, variant d): perspective(90°, 1, 1, 20) · lookAt((3,5,2), (0,0.5,0), (0,1,0)),
     // sc = (M·P).xyz/w · ½ + ½. A spot light with a 45° cone is that camera.
     const glm::dvec3 L(3, 5, 2), C(0, 0.5, 0);
@@ -97,7 +97,7 @@ static void check_directional(const glm::dvec3& dir, const Box& box) {
     CHECK(smax.z == Approx(1 - pad / ez).margin(1e-9));
 }
 
-TEST_CASE("lab8.camera.directional_fit", "[lab08][points:4]") {
+TEST_CASE("lab8.camera.directional_fit", "[lab08][task:T1][points:4]") {
     check_directional({-1, -2, -0.5}, {{-10, 0, -10}, {10, 2, 10}});
     check_directional({0.3, -1, 0.2}, {{-1, -1, -1}, {1, 1, 1}});
     check_directional({1, 0, 0}, {{5, 5, 5}, {6, 9, 7}});
@@ -110,7 +110,7 @@ TEST_CASE("lab8.camera.directional_fit", "[lab08][points:4]") {
     CHECK(z0 > z2);  // farther from the light (the light shines down): larger depth
 }
 
-TEST_CASE("lab8.camera.directional_vertical_and_flat", "[lab08][points:2][extreme]") {
+TEST_CASE("lab8.camera.directional_vertical_and_flat", "[lab08][task:T1][points:2][extreme]") {
     check_directional({0, -1, 0}, {{-3, 0, -3}, {3, 0, 3}});  // flat box, light straight down: up = +z
     check_directional({0, 1, 0}, {{-3, 0, -3}, {3, 0, 3}});
     // A box of one point: the eye and the pad still give near < far, and the point is inside.
@@ -120,7 +120,7 @@ TEST_CASE("lab8.camera.directional_vertical_and_flat", "[lab08][points:2][extrem
     CHECK(shadow_coord(p.clip, {2, 2, 2}).inside);
 }
 
-TEST_CASE("lab8.camera.errors", "[lab08][points:1]") {
+TEST_CASE("lab8.camera.errors", "[lab08][task:T2][points:1]") {
     const double nan = std::nan("");
     const Box box{{-1, -1, -1}, {1, 1, 1}};
     CHECK_THROWS_AS(directional_light_camera({0, 0, 0}, box), InputError);
@@ -139,7 +139,7 @@ TEST_CASE("lab8.camera.errors", "[lab08][points:1]") {
     CHECK_THROWS_AS(point_light_face_camera({0, 0, 0}, 0, 1, std::numeric_limits<double>::infinity()), InputError);
 }
 
-TEST_CASE("lab8.cube.face_selection_axes_edges", "[lab08][points:4]") {
+TEST_CASE("lab8.cube.face_selection_axes_edges", "[lab08][task:T3][points:4]") {
     CHECK(cube_face({1, 0, 0}) == pos_x);
     CHECK(cube_face({-1, 0, 0}) == neg_x);
     CHECK(cube_face({0, 2, 0}) == pos_y);
@@ -165,7 +165,7 @@ TEST_CASE("lab8.cube.face_selection_axes_edges", "[lab08][points:4]") {
     CHECK(cube_face({std::numeric_limits<double>::infinity(), 1, 0}) == -1);
 }
 
-TEST_CASE("lab8.cube.face_cameras_vs_glm_and_cover", "[lab08][points:3]") {
+TEST_CASE("lab8.cube.face_cameras_vs_glm_and_cover", "[lab08][task:T3][points:3]") {
     const glm::dvec3 L(1, 2, -3);
     const glm::dvec3 axis[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     const glm::dvec3 up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
@@ -197,7 +197,7 @@ TEST_CASE("lab8.cube.face_cameras_vs_glm_and_cover", "[lab08][points:3]") {
     CHECK(e.sc.x == Approx(0.5).margin(1e-12));
 }
 
-TEST_CASE("lab8.errata.not_only_point_lights", "[lab08][points:0]") {
+TEST_CASE("lab8.errata.not_only_point_lights", "[lab08][task:T6][points:0]") {
     // The notes (shadow mapping › 问题): "只能点光源、硬阴影" — read literally,
     // shadow maps work only for point lights. They work for every light whose
     // light comes from ONE point or ONE direction (a punctual light): a

@@ -21,7 +21,7 @@ ShadowMap map_of(int w, int h, const std::function<float(int, int)>& f) {
 ShadowCoord at(double x, double y, double z) { return {{x, y, z}, true}; }
 }  // namespace
 
-TEST_CASE("lab8.project.near_far_corners", "[lab08][points:3]") {
+TEST_CASE("lab8.project.near_far_corners", "[lab08][task:T4][points:3]") {
     // A spot light at the origin looking down −z, 90° cone, near 1, far 10.
     const LightCamera cam = spot_light_camera({0, 0, 0}, {0, 0, -1}, glm::radians(45.0), 1.0, 10.0);
     auto sc = [&](glm::dvec3 p) { return shadow_coord(cam.clip, p); };
@@ -54,7 +54,7 @@ TEST_CASE("lab8.project.near_far_corners", "[lab08][points:3]") {
     }
 }
 
-TEST_CASE("lab8.project.outside_rule", "[lab08][points:2][extreme]") {
+TEST_CASE("lab8.project.outside_rule", "[lab08][task:T4][points:2][extreme]") {
     const LightCamera cam = spot_light_camera({0, 0, 0}, {0, 0, -1}, glm::radians(45.0), 1.0, 10.0);
     CHECK_FALSE(shadow_coord(cam.clip, {0, 0, 3}).inside);      // behind the light: w < 0
     CHECK_FALSE(shadow_coord(cam.clip, {0, 0, 0}).inside);      // at the light: w = 0
@@ -71,7 +71,7 @@ TEST_CASE("lab8.project.outside_rule", "[lab08][points:2][extreme]") {
     CHECK(shadow_test(m, at(0.5, 0.5, 0.5), 0.0f) == 0.0f);  // the same map shadows an inside point
 }
 
-TEST_CASE("lab8.bias.hand_values", "[lab08][points:2]") {
+TEST_CASE("lab8.bias.hand_values", "[lab08][task:T5][points:2]") {
     const ShadowBias b{0.001f, 0.002f, 0.01f};
     CHECK(depth_bias({0.004f, 0.0f, 0.05f}, 0.3) == Approx(0.004f));
     CHECK(depth_bias(b, 1.0) == Approx(0.001f));
@@ -84,7 +84,7 @@ TEST_CASE("lab8.bias.hand_values", "[lab08][points:2]") {
     CHECK_THROWS_AS(depth_bias({0.02f, 0.0f, 0.01f}, 1.0), InputError);
 }
 
-TEST_CASE("lab8.bias.grazing_facing_away_nan", "[lab08][points:1][extreme]") {
+TEST_CASE("lab8.bias.grazing_facing_away_nan", "[lab08][task:T5][points:1][extreme]") {
     const ShadowBias b{0.001f, 0.002f, 0.01f};
     CHECK(depth_bias(b, 0.0) == 0.01f);
     CHECK(depth_bias(b, -0.5) == 0.01f);
@@ -92,7 +92,7 @@ TEST_CASE("lab8.bias.grazing_facing_away_nan", "[lab08][points:1][extreme]") {
     CHECK(depth_bias(b, std::nan("")) == 0.01f);
 }
 
-TEST_CASE("lab8.compare.single_tap", "[lab08][points:3]") {
+TEST_CASE("lab8.compare.single_tap", "[lab08][task:T6][points:3]") {
     const ShadowMap flat = map_of(8, 8, [](int, int) { return 0.5f; });
     CHECK(shadow_test(flat, at(0.3, 0.3, 0.4), 0.0f) == 1.0f);    // in front of the stored surface
     CHECK(shadow_test(flat, at(0.3, 0.3, 0.6), 0.0f) == 0.0f);    // behind it
@@ -116,7 +116,7 @@ TEST_CASE("lab8.compare.single_tap", "[lab08][points:3]") {
     CHECK(shadow_test(id, at(1.0, 1.0, 0.62), 0.0f) == 1.0f);
 }
 
-TEST_CASE("lab8.compare.one_by_one_map", "[lab08][points:2][extreme]") {
+TEST_CASE("lab8.compare.one_by_one_map", "[lab08][task:T6][points:2][extreme]") {
     const ShadowMap one = map_of(1, 1, [](int, int) { return 0.25f; });
     for (double x : {0.0, 0.3, 1.0}) {
         INFO("sc = (" << x << ", " << 1 - x << ")");
@@ -127,7 +127,7 @@ TEST_CASE("lab8.compare.one_by_one_map", "[lab08][points:2][extreme]") {
     }
 }
 
-TEST_CASE("lab8.pcf.straight_edge_coverage", "[lab08][points:4]") {
+TEST_CASE("lab8.pcf.straight_edge_coverage", "[lab08][task:T7][points:4]") {
     // Columns i < 10 hold an occluder (depth 0.1), the rest nothing (1): a
     // straight vertical shadow edge at x = 10 texels. A receiver at depth 0.5
     // centred on column c sees k columns c − r … c + r; the lit fraction is
@@ -157,7 +157,7 @@ TEST_CASE("lab8.pcf.straight_edge_coverage", "[lab08][points:4]") {
     }
 }
 
-TEST_CASE("lab8.pcf.map_border_and_errors", "[lab08][points:1]") {
+TEST_CASE("lab8.pcf.map_border_and_errors", "[lab08][task:T7][points:1]") {
     // At the map's border the taps clamp to the edge texels: a map lit only in column 0.
     const ShadowMap m = map_of(8, 8, [](int i, int) { return i == 0 ? 1.0f : 0.0f; });
     CHECK(pcf(m, at(0.01, 0.5, 0.5), 0.0f, 3) == Approx(2.0 / 3.0).margin(1e-6));  // columns −1→0, 0, 1

@@ -11,7 +11,7 @@ namespace {
 double window_depth(double z, double n, double f) { return f * (z - n) / (z * (f - n)); }
 }  // namespace
 
-TEST_CASE("lab8.pass1.plane_depth_against_analysis", "[lab08][points:3]") {
+TEST_CASE("lab8.pass1.plane_depth_against_analysis", "[lab08][task:T2][points:3]") {
     const TestMesh g = ground(-30, 30, -30, 30, 0.0, 8);
     const Caster casters[] = {g.caster()};
     ShadowPass pass(2);
@@ -62,7 +62,7 @@ TEST_CASE("lab8.pass1.plane_depth_against_analysis", "[lab08][points:3]") {
     }
 }
 
-TEST_CASE("lab8.pass1.depth_only_counters", "[lab08][points:2]") {
+TEST_CASE("lab8.pass1.depth_only_counters", "[lab08][task:T2][points:2]") {
     const TestMesh g = ground(-1, 1, -1, 1, 0.0, 2);
     const Caster casters[] = {g.caster()};
     ShadowPass pass(1);
@@ -95,7 +95,7 @@ TEST_CASE("lab8.pass1.depth_only_counters", "[lab08][points:2]") {
     CHECK(shadow_test(map, shadow_coord(down.clip, {0.9, -1.0, 0.9}), 0.001f) == 0.0f);  // below it
 }
 
-TEST_CASE("lab8.pass1.same_culling_as_the_main_pass", "[lab08][points:2]") {
+TEST_CASE("lab8.pass1.same_culling_as_the_main_pass", "[lab08][task:T2][points:2]") {
     const TestMesh g = ground(-1, 1, -1, 1, 0.0, 2);  // faces +y
     const Caster casters[] = {g.caster()};
     ShadowPass pass(1);
@@ -113,7 +113,7 @@ TEST_CASE("lab8.pass1.same_culling_as_the_main_pass", "[lab08][points:2]") {
     CHECK(r2.count(counters::shadow_fragments_stored) == 64);  // 8 × 8 texels of 32²
 }
 
-TEST_CASE("lab8.pass1.same_at_any_thread_count", "[lab08][points:1]") {
+TEST_CASE("lab8.pass1.same_at_any_thread_count", "[lab08][task:T1][points:1]") {
     const TestMesh g = ground(-5, 5, -5, 5, 0.0, 16), c = cuboid({-1, 0, -1}, {1, 2, 1});
     const Caster casters[] = {c.caster(glm::translate(glm::dmat4(1.0), glm::dvec3(0.3, 0, 0))), g.caster()};
     const LightCamera cam = directional_light_camera({1, -2, 0.7}, {{-5, 0, -5}, {5, 2, 5}});

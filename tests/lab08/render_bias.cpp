@@ -33,7 +33,7 @@ Wrong count_wrong(const st::EyePoints& e, const std::vector<float>& ref, const L
 }
 }  // namespace
 
-TEST_CASE("lab8.render_bias.terminator_acne", "[lab08][points:0][extreme]") {
+TEST_CASE("lab8.render_bias.terminator_acne", "[lab08][task:T9][points:0][extreme]") {
     const st::StudyScene s = st::bench_scene(320, 180);
     const Bvh bvh(st::world_triangles(s));
     const st::EyePoints e = st::eye_points(s, bvh);
@@ -59,7 +59,7 @@ TEST_CASE("lab8.render_bias.terminator_acne", "[lab08][points:0][extreme]") {
     CHECK(after.false_light <= before.false_light + after.shaded / 2000);  // no shadow lost to it (0.05 %)
 }
 
-TEST_CASE("lab8.render_bias.texel_slope_values", "[lab08][points:0]") {
+TEST_CASE("lab8.render_bias.texel_slope_values", "[lab08][task:T3][points:0]") {
     // Analysis (texel_slope_bias's comment): orthographic (r − l)/(2R(f − n));
     // perspective tan(fovy/2)·f/((f − n)·R); times the safety factor. The
     // cameras come from Lab8.T1 and T3b, so the values follow their frusta.

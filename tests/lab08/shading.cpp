@@ -33,7 +33,7 @@ lab6::PunctualLight point(glm::vec3 p, float I) {
 }
 }  // namespace
 
-TEST_CASE("lab8.shading.visibility_scales_direct_terms_only", "[lab08][points:3]") {
+TEST_CASE("lab8.shading.visibility_scales_direct_terms_only", "[lab08][task:T7][points:3]") {
     lab6::BlinnPhongMaterial m;
     m.k_a = {0.1f, 0.2f, 0.3f};
     m.k_d = {0.6f, 0.5f, 0.4f};
@@ -89,7 +89,7 @@ TEST_CASE("lab8.shading.visibility_scales_direct_terms_only", "[lab08][points:3]
     CHECK(lab8::shadowed_blinn_phong(s, eye, m, off, Ia, set) == lab6::blinn_phong(s, eye, m, off, Ia));
 }
 
-TEST_CASE("lab8.shading.fast_rows_match_reference", "[lab08][points:2]") {
+TEST_CASE("lab8.shading.fast_rows_match_reference", "[lab08][task:T7][points:2]") {
     const int W = 160, H = 120;
     const TestMesh g = ground(-4, 4, -4, 4, 0.0, 8), c = cuboid({-0.6, 0.0, -0.6}, {0.6, 1.2, 0.6});
     const glm::vec3 eye(0.5f, 3.0f, 5.0f);

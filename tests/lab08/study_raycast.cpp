@@ -21,7 +21,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
-TEST_CASE("lab8.raycast.hand_computed", "[lab08][points:2]") {
+TEST_CASE("lab8.raycast.hand_computed", "[lab08][task:T9][points:2]") {
     // P = A + u·(B − A) + v·(C − A) = (2u, 2v, 0); every value below is exact in binary.
     SECTION("straight down onto the front face") {
         const RayHit h = intersect_triangle({{0.5, 0.25, 3.0}, {0, 0, -1}}, A, B, C, 0.0, kInf);
@@ -66,7 +66,7 @@ TEST_CASE("lab8.raycast.hand_computed", "[lab08][points:2]") {
     }
 }
 
-TEST_CASE("lab8.raycast.constructed_random", "[lab08][points:2]") {
+TEST_CASE("lab8.raycast.constructed_random", "[lab08][task:T9][points:2]") {
     // Choose the answer first: a random triangle, (u, v) inside it with a margin,
     // t and a direction; the origin is the point minus t·dir. Independent of the code.
     std::mt19937 rng(81);
@@ -100,7 +100,7 @@ TEST_CASE("lab8.raycast.constructed_random", "[lab08][points:2]") {
     CHECK(checked > 1000);
 }
 
-TEST_CASE("lab8.raycast.parallel_and_degenerate", "[lab08][points:2][extreme]") {
+TEST_CASE("lab8.raycast.parallel_and_degenerate", "[lab08][task:T9][points:2][extreme]") {
     SECTION("a ray in the triangle's plane, through its interior") {
         CHECK_FALSE(intersect_triangle({{-1, 0.5, 0}, {1, 0, 0}}, A, B, C, 0.0, kInf).hit);
     }
@@ -125,7 +125,7 @@ TEST_CASE("lab8.raycast.parallel_and_degenerate", "[lab08][points:2][extreme]") 
     }
 }
 
-TEST_CASE("lab8.raycast.edges_and_vertices", "[lab08][points:2][extreme]") {
+TEST_CASE("lab8.raycast.edges_and_vertices", "[lab08][task:T9][points:2][extreme]") {
     // The triangle is closed: exactly on an edge or a vertex is a hit.
     const dvec3 down(0, 0, -1);
     struct Case {
@@ -161,7 +161,7 @@ TEST_CASE("lab8.raycast.edges_and_vertices", "[lab08][points:2][extreme]") {
     CHECK(intersect_triangle({{1.5, 0.5, 1}, down}, B, D, C, 0.0, kInf).hit);
 }
 
-TEST_CASE("lab8.raycast.origin_on_surface", "[lab08][points:1][extreme]") {
+TEST_CASE("lab8.raycast.origin_on_surface", "[lab08][task:T9][points:1][extreme]") {
     // A shadow ray starts ON its own surface: t = 0 there, and t_min = 0 is open,
     // so the point does not shadow itself, whichever way the ray goes.
     CHECK_FALSE(intersect_triangle({{0.5, 0.25, 0}, {0.3, 0.2, 1}}, A, B, C, 0.0, kInf).hit);
@@ -175,7 +175,7 @@ TEST_CASE("lab8.raycast.origin_on_surface", "[lab08][points:1][extreme]") {
     CHECK(h.t == Approx(eps).epsilon(1e-9));
 }
 
-TEST_CASE("lab8.raycast.nan_inputs", "[lab08][points:1][extreme]") {
+TEST_CASE("lab8.raycast.nan_inputs", "[lab08][task:T9][points:1][extreme]") {
     const Ray good{{0.5, 0.25, 3.0}, {0, 0, -1}};
     REQUIRE(intersect_triangle(good, A, B, C, 0.0, kInf).hit);
     CHECK_FALSE(intersect_triangle({{kNaN, 0.25, 3.0}, {0, 0, -1}}, A, B, C, 0.0, kInf).hit);
@@ -189,7 +189,7 @@ TEST_CASE("lab8.raycast.nan_inputs", "[lab08][points:1][extreme]") {
     CHECK_FALSE(intersect_triangle({{0.5, 0.25, kInf}, {0, 0, -1}}, A, B, C, 0.0, kInf).hit);
 }
 
-TEST_CASE("lab8.raycast.bvh_matches_brute_force", "[lab08][points:2]") {
+TEST_CASE("lab8.raycast.bvh_matches_brute_force", "[lab08][task:T9][points:2]") {
     // A random soup with some degenerate and some NaN triangles; random rays,
     // many of them aimed at a triangle so that hits are common. The BVH must
     // give the same answers as brute force: the same nearest t, the same

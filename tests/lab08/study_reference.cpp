@@ -12,7 +12,7 @@
 
 using namespace lab8study;
 
-TEST_CASE("lab8.study.reference_matches_analytic_square", "[lab08][points:3]") {
+TEST_CASE("lab8.study.reference_matches_analytic_square", "[lab08][task:T9][points:3]") {
     for (const glm::vec3 dir : {glm::vec3(-0.4f, -1.0f, -0.3f), glm::vec3(0.9f, -0.6f, 0.4f)}) {
         INFO("light direction (" << dir.x << ", " << dir.y << ", " << dir.z << ")");
         const st::StudyScene s = st::square_scene(160, 120, dir);
@@ -65,7 +65,7 @@ std::vector<double> pcf1_errors(const st::StudyScene& s, const std::vector<int>&
 }
 }  // namespace
 
-TEST_CASE("lab8.study.error_decreases_with_resolution", "[lab08][points:3]") {
+TEST_CASE("lab8.study.error_decreases_with_resolution", "[lab08][task:T9][points:3]") {
     // PCF 1 (the notes' hard shadow): the fraction of shaded pixels with the
     // wrong visibility falls as the map gets finer (「shadow mapping › 问题」:
     // "Quality depends on shadow map resolution").
@@ -86,7 +86,7 @@ TEST_CASE("lab8.study.error_decreases_with_resolution", "[lab08][points:3]") {
     }
 }
 
-TEST_CASE("lab8.study.pcf_rmse_bounds", "[lab08][points:2]") {
+TEST_CASE("lab8.study.pcf_rmse_bounds", "[lab08][task:T9][points:2]") {
     // With d = v − v_ref ∈ [−1, 1] per shaded pixel (N of them):
     //   0.25·#{|d| ≥ ½} / N ≤ RMSE² ≤ #{d ≠ 0} / N,
     // and for PCF 1 (v ∈ {0, 1}) RMSE² is exactly the wrong fraction.

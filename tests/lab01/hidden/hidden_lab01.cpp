@@ -41,7 +41,7 @@ std::int64_t cross_i(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int
 }
 }  // namespace
 
-TEST_CASE("lab1.hidden.vectors.random", "[lab01][hidden][points:3]") {
+TEST_CASE("lab1.hidden.vectors.random", "[lab01][task:T1][hidden][points:3]") {
     Rng rng(101);
     for (int i = 0; i < 200; ++i) {
         const Vec3 a = rng.vec3(10), b = rng.vec3(10);
@@ -71,7 +71,7 @@ TEST_CASE("lab1.hidden.vectors.random", "[lab01][hidden][points:3]") {
     }
 }
 
-TEST_CASE("lab1.hidden.inside_triangle.random", "[lab01][hidden][points:3]") {
+TEST_CASE("lab1.hidden.inside_triangle.random", "[lab01][task:T5][hidden][points:3]") {
     // Integer coordinates: the exact answer from 64-bit integer cross products.
     Rng rng(202);
     for (int i = 0; i < 3000; ++i) {
@@ -95,7 +95,7 @@ TEST_CASE("lab1.hidden.inside_triangle.random", "[lab01][hidden][points:3]") {
     }
 }
 
-TEST_CASE("lab1.hidden.transform2d.glm", "[lab01][hidden][points:3]") {
+TEST_CASE("lab1.hidden.transform2d.glm", "[lab01][task:T8][hidden][points:3]") {
     // GLM's gtx/matrix_transform_2d. Note GLM's names: shearX(m, k) puts k in
     // column 0, row 1, i.e. (x, y) → (x, y + k·x) — our shear2d_y.
     Rng rng(303);
@@ -117,7 +117,7 @@ TEST_CASE("lab1.hidden.transform2d.glm", "[lab01][hidden][points:3]") {
     CHECK(max_abs_diff(reflect2d_y(), glm::scale(I, Vec2(-1, 1))) == 0.0);
 }
 
-TEST_CASE("lab1.hidden.rodrigues.random", "[lab01][hidden][points:3]") {
+TEST_CASE("lab1.hidden.rodrigues.random", "[lab01][task:T10][hidden][points:3]") {
     Rng rng(404);
     for (int i = 0; i < 200; ++i) {
         const Vec3 axis = rng.vec3(3);
@@ -154,7 +154,7 @@ TEST_CASE("lab1.hidden.rodrigues.random", "[lab01][hidden][points:3]") {
     }
 }
 
-TEST_CASE("lab1.hidden.euler.random", "[lab01][hidden][points:3]") {
+TEST_CASE("lab1.hidden.euler.random", "[lab01][task:T11][hidden][points:3]") {
     Rng rng(505);
     for (int i = 0; i < 300; ++i) {
         const double roll = rng.uniform(-3.1, 3.1), pitch = rng.uniform(-1.55, 1.55), yaw = rng.uniform(-3.1, 3.1);
@@ -181,7 +181,7 @@ TEST_CASE("lab1.hidden.euler.random", "[lab01][hidden][points:3]") {
     }
 }
 
-TEST_CASE("lab1.hidden.quat.random", "[lab01][hidden][points:3]") {
+TEST_CASE("lab1.hidden.quat.random", "[lab01][task:T13][hidden][points:3]") {
     Rng rng(606);
     for (int i = 0; i < 300; ++i) {
         const Vec3 n = rng.unit();
@@ -207,7 +207,7 @@ TEST_CASE("lab1.hidden.quat.random", "[lab01][hidden][points:3]") {
     }
 }
 
-TEST_CASE("lab1.hidden.slerp.random", "[lab01][hidden][points:2]") {
+TEST_CASE("lab1.hidden.slerp.random", "[lab01][task:T15][hidden][points:2]") {
     Rng rng(707);
     for (int i = 0; i < 200; ++i) {
         const Quat a = glm::angleAxis(rng.uniform(-3, 3), rng.unit());

@@ -25,7 +25,7 @@ struct Rng {
 
 }  // namespace
 
-TEST_CASE("lab2.hidden.model.scene_nodes", "[lab02][hidden][points:3]") {
+TEST_CASE("lab2.hidden.model.scene_nodes", "[lab02][task:T1][hidden][points:3]") {
     Rng rng;
     for (int i = 0; i < 20; ++i) {
         const glm::vec3 t(rng.vec(-50, 50));
@@ -48,7 +48,7 @@ TEST_CASE("lab2.hidden.model.scene_nodes", "[lab02][hidden][points:3]") {
     CHECK(all_finite(model_matrix({1, 2, 3}, glm::quat(1, 0, 0, 0), {0, 0, 0})));
 }
 
-TEST_CASE("lab2.hidden.view.random_cameras", "[lab02][hidden][points:3]") {
+TEST_CASE("lab2.hidden.view.random_cameras", "[lab02][task:T2][hidden][points:3]") {
     Rng rng;
     for (int i = 0; i < 50; ++i) {
         const glm::dvec3 e = rng.vec(-20, 20), g = rng.vec(-1, 1), t = rng.vec(-1, 1);
@@ -67,7 +67,7 @@ TEST_CASE("lab2.hidden.view.random_cameras", "[lab02][hidden][points:3]") {
     REQUIRE_THROWS_AS(view_matrix({0, 0, 0}, {0, 0, -1}, {0, 0, 3}), InputError);
 }
 
-TEST_CASE("lab2.hidden.ortho.random_boxes", "[lab02][hidden][points:1]") {
+TEST_CASE("lab2.hidden.ortho.random_boxes", "[lab02][task:T3][hidden][points:1]") {
     Rng rng;
     for (int i = 0; i < 20; ++i) {
         const double l = rng.uniform(-10, 0), r = l + rng.uniform(0.5, 10);
@@ -86,7 +86,7 @@ TEST_CASE("lab2.hidden.ortho.random_boxes", "[lab02][hidden][points:1]") {
     }
 }
 
-TEST_CASE("lab2.hidden.persp.random_frusta", "[lab02][hidden][points:2]") {
+TEST_CASE("lab2.hidden.persp.random_frusta", "[lab02][task:T5][hidden][points:2]") {
     Rng rng;
     for (int i = 0; i < 20; ++i) {
         const double n = -rng.uniform(0.05, 2), f = n * rng.uniform(2, 1000);
@@ -110,7 +110,7 @@ TEST_CASE("lab2.hidden.persp.random_frusta", "[lab02][hidden][points:2]") {
     }
 }
 
-TEST_CASE("lab2.hidden.fovy.benchmark_camera", "[lab02][hidden][points:2]") {
+TEST_CASE("lab2.hidden.fovy.benchmark_camera", "[lab02][task:T7][hidden][points:2]") {
     // The project's benchmark camera: fovY 45°, 1920×1080, near 0.1, far 100.
     const float fovy = float(pi / 4), aspect = 1920.0f / 1080.0f;
     const glm::dmat4 gl = glm::perspectiveRH_NO(double(fovy), double(aspect), 0.1, 100.0);
@@ -127,7 +127,7 @@ TEST_CASE("lab2.hidden.fovy.benchmark_camera", "[lab02][hidden][points:2]") {
     CHECK(project(m_viewport(1920, 1080), project(mvp, {0, 1.0, 0})).y > 540);
 }
 
-TEST_CASE("lab2.hidden.viewport.odd_sizes", "[lab02][hidden][points:2]") {
+TEST_CASE("lab2.hidden.viewport.odd_sizes", "[lab02][task:T8][hidden][points:2]") {
     // 1×1: the one pixel's centre (0.5, 0.5) is NDC (0, 0).
     CHECK(max_abs_diff(project(m_viewport(1, 1), {0, 0, 0.25}), {0.5, 0.5, 0.25}) == 0.0);
     // 7×3: pixel (6, 2), the top-right one, has its centre at NDC (13/7 − 1, 5/3 − 1).
@@ -136,7 +136,7 @@ TEST_CASE("lab2.hidden.viewport.odd_sizes", "[lab02][hidden][points:2]") {
     CHECK(max_abs_diff(project(m, {-1, 1, 0}), {0, 3, 0}) == 0.0);  // top-left corner
 }
 
-TEST_CASE("lab2.hidden.squished_z.monotone_and_max", "[lab02][hidden][points:2]") {
+TEST_CASE("lab2.hidden.squished_z.monotone_and_max", "[lab02][task:T4][hidden][points:2]") {
     // Increasing in z (the depth order survives), and the largest move
     // z − z' = (√|f| − √|n|)² happens at z = −√(nf).
     const double n = -0.3, f = -70;
@@ -157,7 +157,7 @@ TEST_CASE("lab2.hidden.squished_z.monotone_and_max", "[lab02][hidden][points:2]"
     CHECK(std::abs(squished_z(f, n, f) - f) <= 8 * std::numeric_limits<double>::epsilon() * -f);
 }
 
-TEST_CASE("lab2.hidden.extreme.bad_inputs", "[lab02][hidden][points:2][extreme]") {
+TEST_CASE("lab2.hidden.extreme.bad_inputs", "[lab02][task:T7][hidden][points:2][extreme]") {
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
     REQUIRE_THROWS_AS(m_clip(-0.5f, 1, -1, -10), InputError);
     REQUIRE_THROWS_AS(m_clip(1, -2, -1, -10), InputError);

@@ -34,7 +34,7 @@ std::vector<Tri> project(const std::vector<glm::dvec3>& pts, const std::vector<s
 }
 }  // namespace
 
-TEST_CASE("lab3.clip.watertight_through_near_plane", "[lab03][points:3][hidden][extreme]") {
+TEST_CASE("lab3.clip.watertight_through_near_plane", "[lab03][task:T1][points:3][hidden][extreme]") {
     // A floor grid that extends behind the camera, seen from just above it: many
     // triangles cross the near plane (and w = 0). The clipped mesh must not
     // overlap itself anywhere, and must cover the whole lower part of the image.

@@ -9,7 +9,7 @@
 
 using namespace lab3test;
 
-TEST_CASE("lab3.coverage.random_triangulations", "[lab03][points:4][hidden]") {
+TEST_CASE("lab3.coverage.random_triangulations", "[lab03][task:T6][points:4][hidden]") {
     // Vertices exactly on pixel centres (jitter 0) put many edges through
     // centres; small cells make slivers-free but dense meshes; sizes are not
     // multiples of 64.
@@ -24,7 +24,7 @@ TEST_CASE("lab3.coverage.random_triangulations", "[lab03][points:4][hidden]") {
     }
 }
 
-TEST_CASE("lab3.coverage.draw_order", "[lab03][points:3][hidden]") {
+TEST_CASE("lab3.coverage.draw_order", "[lab03][task:T6][points:3][hidden]") {
     // Which triangle owns a pixel does not depend on the order they are drawn in.
     std::vector<Tri> mesh = grid_mesh(120, 80, 9, 6, 0.4, 7);
     std::vector<int> owner_a, owner_b;
@@ -48,7 +48,7 @@ TEST_CASE("lab3.coverage.draw_order", "[lab03][points:3][hidden]") {
     CHECK(differ == 0);
 }
 
-TEST_CASE("lab3.coverage.slivers", "[lab03][points:2][hidden][extreme]") {
+TEST_CASE("lab3.coverage.slivers", "[lab03][task:T6][points:2][hidden][extreme]") {
     // Needle-thin triangles: one fixed unit wide, or fans of them around a centre.
     const Tri needle{FixedVec2{256 * 2, 256 * 3 + 100}, FixedVec2{256 * 90, 256 * 40 + 128}, FixedVec2{256 * 2 + 1, 256 * 3 + 100}};
     int wrong = 0;
@@ -82,7 +82,7 @@ TEST_CASE("lab3.coverage.slivers", "[lab03][points:2][hidden][extreme]") {
     CHECK(all_equal(slivers, 1));
 }
 
-TEST_CASE("lab3.coverage.huge_coordinates", "[lab03][points:2][hidden][extreme]") {
+TEST_CASE("lab3.coverage.huge_coordinates", "[lab03][task:T6][points:2][hidden][extreme]") {
     // Two triangles with vertices about 1e6 pixels away, sharing a diagonal that
     // crosses the screen: products of coordinates reach ~2^57, int64 holds them.
     const FixedVec2 a = px(-1000000, -1000000), b = px(1000000, -999000), c = px(999000, 1000000), d = px(-1000000, 1000000);

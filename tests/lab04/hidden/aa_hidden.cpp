@@ -12,14 +12,16 @@
 
 using namespace aatest;
 
-TEST_CASE("lab4.aa.hidden.one_pixel_image", "[lab04][points:2][hidden][extreme]") {
-    // A 1x1 image through every method: a triangle over the pixel's lower-left
+TEST_CASE("lab4.aa.hidden.one_pixel_image", "[lab04][task:T3][points:2][hidden][extreme]") {
+    // A 1x1 image through every method but FXAA (that one is
+    // lab4.aa.hidden.fxaa_one_pixel_image): a triangle over the pixel's lower-left
     // half (the diagonal through the pixel corner): each method's result is the
     // background/colour mix its samples say, and never NaN.
     const int w = 1, h = 1;
     FlatDraws d;
     d.add({{px(-0.0, -0.0), px(1, 0), px(0, 1)}}, {1, 1, 1, 1}, w, h);
     for (const Method& m : methods()) {
+        if (m.kind == MethodKind::fxaa) continue;
         INFO(m.name);
         const ImageF img = render_method(m, d.draws, w, h, {0, 0, 0, 1}, CullMode::none);
         REQUIRE(img.width() == 1);
@@ -41,7 +43,21 @@ TEST_CASE("lab4.aa.hidden.one_pixel_image", "[lab04][points:2][hidden][extreme]"
     CHECK(render_method(find_method("ssaa4"), d.draws, w, h, {0, 0, 0, 1}, CullMode::none).at(0, 0, 0) == 0.25f);
 }
 
-TEST_CASE("lab4.aa.hidden.random_meshes_every_sample_once", "[lab04][points:3][hidden]") {
+TEST_CASE("lab4.aa.hidden.fxaa_one_pixel_image", "[lab04][task:T4][points:0][hidden][extreme]") {
+    // FXAA's part of lab4.aa.hidden.one_pixel_image: the same 1x1 image (a
+    // triangle over the pixel's lower-left half) through fxaa: a 1x1 result, never NaN.
+    const int w = 1, h = 1;
+    FlatDraws d;
+    d.add({{px(-0.0, -0.0), px(1, 0), px(0, 1)}}, {1, 1, 1, 1}, w, h);
+    const Method m = find_method("fxaa");
+    INFO(m.name);
+    const ImageF img = render_method(m, d.draws, w, h, {0, 0, 0, 1}, CullMode::none);
+    REQUIRE(img.width() == 1);
+    REQUIRE(img.height() == 1);
+    CHECK(std::isfinite(img.at(0, 0, 0)));
+}
+
+TEST_CASE("lab4.aa.hidden.random_meshes_every_sample_once", "[lab04][task:T2][points:3][hidden]") {
     // A random triangulation of a screen (jittered grid, random diagonals,
     // vertices on the 1/256 grid): every sample of every pixel is covered by
     // exactly one triangle, for every pattern.
@@ -103,7 +119,7 @@ TEST_CASE("lab4.aa.hidden.random_meshes_every_sample_once", "[lab04][points:3][h
     }
 }
 
-TEST_CASE("lab4.aa.hidden.fxaa_thin_images", "[lab04][points:1][hidden][extreme]") {
+TEST_CASE("lab4.aa.hidden.fxaa_thin_images", "[lab04][task:T4][points:1][hidden][extreme]") {
     // 1xN and Nx1 images with steps, and +/-inf: finite stays finite, sizes kept.
     ImageF row(12, 1, 4, 0.0f), col(1, 12, 4, 0.0f);
     for (int i = 6; i < 12; ++i)
@@ -125,7 +141,7 @@ TEST_CASE("lab4.aa.hidden.fxaa_thin_images", "[lab04][points:1][hidden][extreme]
     CHECK(fxaa(ImageF(0, 0, 4)).width() == 0);
 }
 
-TEST_CASE("lab4.aa.hidden.reference_triangulated_square", "[lab04][points:2][hidden]") {
+TEST_CASE("lab4.aa.hidden.reference_triangulated_square", "[lab04][task:T6][points:2][hidden]") {
     // A square [2.3, 9.85]² fanned around an inner point: per pixel the
     // coverages add up to the square's area in that pixel (by hand: products
     // of the overlaps in x and y).
@@ -149,7 +165,7 @@ TEST_CASE("lab4.aa.hidden.reference_triangulated_square", "[lab04][points:2][hid
     CHECK(pixel_coverage({V(4, 4), V(6, 4), V(4, 6)}, 5, 4) == Approx(0.5).margin(1e-12));
 }
 
-TEST_CASE("lab4.aa.hidden.error_bounds_other_scenes", "[lab04][points:2][hidden]") {
+TEST_CASE("lab4.aa.hidden.error_bounds_other_scenes", "[lab04][task:T3][points:2][hidden]") {
     // Other sizes of the scenes: the ranking of the methods holds, and
     // ssaa16 stays within its bound.
     for (const AaScene& s : {starburst_scene(128, 96, 30), text_scene(128, 64), objects_scene(160, 120)}) {
@@ -166,7 +182,7 @@ TEST_CASE("lab4.aa.hidden.error_bounds_other_scenes", "[lab04][points:2][hidden]
     }
 }
 
-TEST_CASE("lab4.aa.hidden.contract_errors", "[lab04][points:1][hidden][extreme]") {
+TEST_CASE("lab4.aa.hidden.contract_errors", "[lab04][task:T5][points:1][hidden][extreme]") {
     CHECK_THROWS_AS(ordered_grid(-2), InputError);
     CHECK_THROWS_AS(halton(0, 0), InputError);
     ImageF a(2, 2, 4), b(2, 2, 3);
@@ -184,7 +200,7 @@ TEST_CASE("lab4.aa.hidden.contract_errors", "[lab04][points:1][hidden][extreme]"
     CHECK_THROWS_AS(r.render({}, o, fb, report), InputError);
 }
 
-TEST_CASE("lab4.aa.hidden.msaa_interior_one_call", "[lab04][points:1][hidden]") {
+TEST_CASE("lab4.aa.hidden.msaa_interior_one_call", "[lab04][task:T2][points:1][hidden]") {
     // A screen-filling quad under MSAA: every pixel is shaded exactly once per
     // triangle that covers one of its samples — interior pixels once in total.
     const int w = 50, h = 40;

@@ -54,7 +54,7 @@ double ac_energy(const ImageF& img) {
 
 }  // namespace
 
-TEST_CASE("lab4.hidden.spectrum.random_sizes", "[lab04][points:3][hidden]") {
+TEST_CASE("lab4.hidden.spectrum.random_sizes", "[lab04][task:S1][points:3][hidden]") {
     const std::pair<int, int> sizes[] = {{1, 1}, {2, 3}, {5, 7}, {11, 4}, {13, 1}, {1, 13}, {8, 9}, {17, 6}};
     for (auto [w, h] : sizes)
         for (DftPadding pad : {DftPadding::none, DftPadding::optimal}) {
@@ -83,7 +83,7 @@ TEST_CASE("lab4.hidden.spectrum.random_sizes", "[lab04][points:3][hidden]") {
         }
 }
 
-TEST_CASE("lab4.hidden.sampling.zone_plate_replicas", "[lab04][points:2][hidden]") {
+TEST_CASE("lab4.hidden.sampling.zone_plate_replicas", "[lab04][task:S3][points:2][hidden]") {
     // The zone plate sampled every 2 and every 4 pixels (offset 1, 2): the sampled
     // spectrum is the phased sum of the shifted copies, checked against cv::dft.
     const int n = 48;
@@ -107,7 +107,7 @@ TEST_CASE("lab4.hidden.sampling.zone_plate_replicas", "[lab04][points:2][hidden]
     }
 }
 
-TEST_CASE("lab4.hidden.filter.convolution_random", "[lab04][points:2][hidden]") {
+TEST_CASE("lab4.hidden.filter.convolution_random", "[lab04][task:S5][points:2][hidden]") {
     struct Case {
         int w, h, kw, kh;
     };
@@ -122,7 +122,7 @@ TEST_CASE("lab4.hidden.filter.convolution_random", "[lab04][points:2][hidden]") 
     }
 }
 
-TEST_CASE("lab4.hidden.filter.box_extreme_sizes", "[lab04][points:1][hidden][extreme]") {
+TEST_CASE("lab4.hidden.filter.box_extreme_sizes", "[lab04][task:S4][points:1][hidden][extreme]") {
     const ImageF tiny = random_image(3, 2, 7);
     CHECK(max_abs_diff(box_filter(tiny, 7), box_direct(tiny, 7)) < 1e-6);  // wraps 2+ times
     const ImageF one(1, 1, 3, 0.25f);
@@ -137,7 +137,7 @@ TEST_CASE("lab4.hidden.filter.box_extreme_sizes", "[lab04][points:1][hidden][ext
     CHECK(p.height() == 3);  // y = 2, 6, 10
 }
 
-TEST_CASE("lab4.hidden.errors", "[lab04][points:2][hidden][extreme]") {
+TEST_CASE("lab4.hidden.errors", "[lab04][task:S3][points:2][hidden][extreme]") {
     const ImageF img = random_image(8, 6, 3), rgb = random_image(8, 6, 4, 3);
     // Each bad input is a rasterlab::InputError naming the function.
     auto names = [](auto&& call, const char* where) {
@@ -165,7 +165,7 @@ TEST_CASE("lab4.hidden.errors", "[lab04][points:2][hidden][extreme]") {
     CHECK(sample_image(img, 11, SampleMode::decimate).width() == 1);
 }
 
-TEST_CASE("lab4.hidden.prefilter.zone_plate_aliased_energy", "[lab04][points:1][hidden]") {
+TEST_CASE("lab4.hidden.prefilter.zone_plate_aliased_energy", "[lab04][task:S4][points:1][hidden]") {
     // Split a zone plate into the part below the new Nyquist (1/8 for step 4) and
     // the rest; everything of the rest that survives sampling is aliased energy.
     // Box-filtering first must cut it well below plain point sampling.

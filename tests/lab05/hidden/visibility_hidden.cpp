@@ -11,7 +11,7 @@
 
 using namespace lab5test;
 
-TEST_CASE("lab5.hidden.plane_far_from_origin", "[lab05][points:3][hidden][extreme]") {
+TEST_CASE("lab5.hidden.plane_far_from_origin", "[lab05][task:T2][points:3][hidden][extreme]") {
     // A triangle with two vertices a million pixels away (as after clipping to
     // the guard band) and a tile at the origin: the plane's depth at the tile's
     // pixel centres must match the exact barycentric reference to 1e-6.
@@ -30,7 +30,7 @@ TEST_CASE("lab5.hidden.plane_far_from_origin", "[lab05][points:3][hidden][extrem
     CHECK(worst < 1e-6);
 }
 
-TEST_CASE("lab5.hidden.msaa_intersection_line", "[lab05][points:3][hidden]") {
+TEST_CASE("lab5.hidden.msaa_intersection_line", "[lab05][task:T3][points:3][hidden]") {
     // Two interpenetrating triangles through the z-buffer with a 4-sample
     // offset per call: per sample, the nearer surface wins — checked against the
     // exact reference at each sample position (triangles shifted by −offset).
@@ -65,7 +65,7 @@ TEST_CASE("lab5.hidden.msaa_intersection_line", "[lab05][points:3][hidden]") {
     }
 }
 
-TEST_CASE("lab5.hidden.painter_many_ties_stable", "[lab05][points:2][hidden]") {
+TEST_CASE("lab5.hidden.painter_many_ties_stable", "[lab05][task:T4][points:2][hidden]") {
     std::vector<std::array<double, 3>> d;
     for (int i = 0; i < 1000; ++i) {
         const double k = (i * 7919 % 10) / 10.0;  // ten depth levels, interleaved
@@ -80,7 +80,7 @@ TEST_CASE("lab5.hidden.painter_many_ties_stable", "[lab05][points:2][hidden]") {
     }
 }
 
-TEST_CASE("lab5.hidden.reversed_z_limit", "[lab05][points:2][hidden][extreme]") {
+TEST_CASE("lab5.hidden.reversed_z_limit", "[lab05][task:T5][points:2][hidden][extreme]") {
     // Reversed-Z float resolves relative separations down to about 2^-22 at any
     // near/far ratio, and no further: at δ = 2^-20 nothing fights; at δ = 1e-9
     // (below one float step) nearly everything does. near = 1e-3, far = 1e5.
@@ -92,7 +92,7 @@ TEST_CASE("lab5.hidden.reversed_z_limit", "[lab05][points:2][hidden][extreme]") 
     }
 }
 
-TEST_CASE("lab5.hidden.zbuffer_storage_reused", "[lab05][points:1][hidden]") {
+TEST_CASE("lab5.hidden.zbuffer_storage_reused", "[lab05][task:T3][points:1][hidden]") {
     engine::ZBuffer z;
     z.begin_frame(100, 50, 4);
     CoverageMask m;
@@ -113,7 +113,7 @@ TEST_CASE("lab5.hidden.zbuffer_storage_reused", "[lab05][points:1][hidden]") {
     CHECK(z.depth(0, 0, 0) == kDepthClear);
 }
 
-TEST_CASE("lab5.hidden.stored_depth_is_not_the_distance", "[lab05][points:1][hidden]") {
+TEST_CASE("lab5.hidden.stored_depth_is_not_the_distance", "[lab05][task:T1][points:1][hidden]") {
     // Errata (docs/errata.md): the notes say the z-buffer holds "z总是正的(距离原点的距离)".
     // What is stored is the window depth (1 − z_ndc)/2: it depends on the
     // view-axis depth only (not the Euclidean distance from the eye) and is a

@@ -11,7 +11,7 @@
 
 using namespace lab6test;
 
-TEST_CASE("lab6.vertex_normals.planar_meshes", "[lab06][points:3][hidden]") {
+TEST_CASE("lab6.vertex_normals.planar_meshes", "[lab06][task:T9][points:3][hidden]") {
     // Any triangulation of a plane, with random vertex positions in the plane:
     // both weightings give the plane's normal at every vertex.
     std::mt19937 rng(11);
@@ -43,7 +43,7 @@ TEST_CASE("lab6.vertex_normals.planar_meshes", "[lab06][points:3][hidden]") {
     }
 }
 
-TEST_CASE("lab6.vertex_normals.angle_weighting_ignores_splits", "[lab06][points:3][hidden]") {
+TEST_CASE("lab6.vertex_normals.angle_weighting_ignores_splits", "[lab06][task:T9][points:3][hidden]") {
     // Split the +z face of corner_cube() at an interior point q into 3 triangles
     // (instead of 2): vertex 7's angles on that face still sum to 90°, so the
     // angle-weighted normal stays (1, 1, 1)/√3; the area weighting changes with
@@ -63,7 +63,7 @@ TEST_CASE("lab6.vertex_normals.angle_weighting_ignores_splits", "[lab06][points:
     CHECK(near(angle[8], {0, 0, 1}, 1e-6f));
 }
 
-TEST_CASE("lab6.gltf.zero_normals_and_a_light_from_a_file", "[lab06][points:2][hidden][extreme]") {
+TEST_CASE("lab6.gltf.zero_normals_and_a_light_from_a_file", "[lab06][task:T10][points:2][hidden][extreme]") {
     // A one-triangle glTF whose second normal is (0, 0, 0), and a point light
     // (KHR_lights_punctual, 12 cd, range 10) on a node at (0, 0, 2).
     std::string bin;

@@ -6,7 +6,7 @@
 
 using namespace lab6test;
 
-TEST_CASE("lab6.specular.finite_everywhere", "[lab06][points:3][hidden][extreme]") {
+TEST_CASE("lab6.specular.finite_everywhere", "[lab06][task:T4][points:3][hidden][extreme]") {
     // Random and degenerate directions (zero, opposite, equal), every stated p:
     // every term finite and within [0, coefficient · E].
     std::mt19937 rng(3);
@@ -31,7 +31,7 @@ TEST_CASE("lab6.specular.finite_everywhere", "[lab06][points:3][hidden][extreme]
                 }
 }
 
-TEST_CASE("lab6.light.spot_cone", "[lab06][points:3][hidden]") {
+TEST_CASE("lab6.light.spot_cone", "[lab06][task:T6][points:3][hidden]") {
     // A spot at the origin shining down −z, inner 10°, outer 20°, 100 cd.
     PunctualLight L = point_light({0, 0, 0}, 100.0f);
     L.type = Light::Type::spot;
@@ -51,7 +51,7 @@ TEST_CASE("lab6.light.spot_cone", "[lab06][points:3][hidden]") {
     CHECK(at(15) == Approx(t * t * 25).epsilon(1e-3));
 }
 
-TEST_CASE("lab6.blinn_phong.benchmark_variant_b", "[lab06][points:3][hidden]") {
+TEST_CASE("lab6.blinn_phong.benchmark_variant_b", "[lab06][task:T7][points:3][hidden]") {
     // shared/bench/llvmpipe/README.md, variant (b): colour = 0.05 + E·(0.7·max(N·L, 0)
     // + 0.4·max(N·H, 0)^64), E = 30/|Lp − P|², Lp = (3, 5, 2), eye (0, 1.5, 4).
     // The benchmark's GLSL, in double, at points of the sphere (centre (0, 1, 0)).
@@ -75,7 +75,7 @@ TEST_CASE("lab6.blinn_phong.benchmark_variant_b", "[lab06][points:3][hidden]") {
     }
 }
 
-TEST_CASE("lab6.frequency.convergence_orders", "[lab06][points:3][hidden]") {
+TEST_CASE("lab6.frequency.convergence_orders", "[lab06][task:T14][points:3][hidden]") {
     // Flat shading's normal is off by O(h) inside a triangle; Gouraud's and
     // Phong's interpolants are off by O(h²). So halving the tessellation
     // spacing halves flat's error and quarters the others' (32×16 → 64×32).

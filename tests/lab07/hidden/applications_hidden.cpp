@@ -13,7 +13,7 @@
 using namespace rasterlab;
 using namespace rasterlab::lab7;
 
-TEST_CASE("lab7.hidden.cube_and_latlong_agree", "[lab07][hidden][points:1]") {
+TEST_CASE("lab7.hidden.cube_and_latlong_agree", "[lab07][task:T18][hidden][points:1]") {
     // f(d) = 0.5 + 0.4·(0.6x + 0.3y − 0.74z): |∇f| ≤ 0.4. Both maps store f at their texel
     // centres; a bilinear lookup is a convex combination of taps whose centres lie within two
     // texel diagonals of d (cube 64²: a texel spans ≤ 2/64 rad, diagonal ≤ 0.044; lat-long
@@ -39,7 +39,7 @@ TEST_CASE("lab7.hidden.cube_and_latlong_agree", "[lab07][hidden][points:1]") {
     }
 }
 
-TEST_CASE("lab7.hidden.sphere_vertex_tangents", "[lab07][hidden][points:1]") {
+TEST_CASE("lab7.hidden.sphere_vertex_tangents", "[lab07][task:T22][hidden][points:1]") {
     // make_uv_sphere: n = (sinθ cosφ, cosθ, sinθ sinφ), u = φ/2π → ∂p/∂u ∝ (−sinφ, 0, cosφ).
     const Mesh s = make_uv_sphere(64, 32, 1.0f);
     const Primitive& p = s.primitives[0];

@@ -26,7 +26,7 @@ cv::Mat rgb_mat(const ImageF& t) {  // channels 0..2 of an RGBA texture as CV_32
 }
 }  // namespace
 
-TEST_CASE("lab7.hidden.bilinear_vs_opencv", "[lab07][hidden][points:2]") {
+TEST_CASE("lab7.hidden.bilinear_vs_opencv", "[lab07][task:T4][hidden][points:2]") {
     // cv::getRectSubPix (1×1 patch, replicated border = clamp-to-edge) is bilinear
     // with OpenCV's pixel centres at integers: our (u·W − ½, v·H − ½).
     const ImageF tex = random_texture(13, 9, 31);
@@ -49,7 +49,7 @@ TEST_CASE("lab7.hidden.bilinear_vs_opencv", "[lab07][hidden][points:2]") {
     CHECK(worst < 2e-5);  // OpenCV's float position
 }
 
-TEST_CASE("lab7.hidden.halve_vs_opencv_area", "[lab07][hidden][points:2][extreme]") {
+TEST_CASE("lab7.hidden.halve_vs_opencv_area", "[lab07][task:T6][hidden][points:2][extreme]") {
     // cv::resize INTER_AREA to ⌊W/2⌋ is the exact area-weighted box, for odd W too.
     for (const int w : {2, 3, 5, 7, 9, 16, 31}) {
         INFO("W = " << w);
@@ -68,7 +68,7 @@ TEST_CASE("lab7.hidden.halve_vs_opencv_area", "[lab07][hidden][points:2][extreme
     }
 }
 
-TEST_CASE("lab7.hidden.trilinear_continuity", "[lab07][hidden][points:1]") {
+TEST_CASE("lab7.hidden.trilinear_continuity", "[lab07][task:T9][hidden][points:1]") {
     // Trilinear is continuous in λ across level boundaries; the nearest level jumps.
     const MipChain chain = build_mipmap(random_texture(64, 64, 7));
     const glm::dvec2 uv(0.3141, 0.2718);
@@ -82,7 +82,7 @@ TEST_CASE("lab7.hidden.trilinear_continuity", "[lab07][hidden][points:1]") {
     CHECK(worst_near > 10 * worst_tri);
 }
 
-TEST_CASE("lab7.hidden.sat_random_boxes", "[lab07][hidden][points:2]") {
+TEST_CASE("lab7.hidden.sat_random_boxes", "[lab07][task:T13][hidden][points:2]") {
     const ImageF tex = random_texture(7, 4, 77);
     const SummedAreaTable sat = build_sat(tex);
     std::mt19937 rng(12);
@@ -108,7 +108,7 @@ TEST_CASE("lab7.hidden.sat_random_boxes", "[lab07][hidden][points:2]") {
     }
 }
 
-TEST_CASE("lab7.hidden.lod_on_a_plane", "[lab07][hidden][points:1]") {
+TEST_CASE("lab7.hidden.lod_on_a_plane", "[lab07][task:T7][hidden][points:1]") {
     // A fronto-parallel square at view depth w: uv changes by 1/(f·k) per pixel
     // ∝ w, so λ grows by exactly 1 each time the distance doubles.
     auto lambda_at = [](double w) {
@@ -128,7 +128,7 @@ TEST_CASE("lab7.hidden.lod_on_a_plane", "[lab07][hidden][points:1]") {
     CHECK(lambda_at(1.0) == Approx(std::log2(256.0 / 200.0)).margin(1e-9));
 }
 
-TEST_CASE("lab7.hidden.ewa_vs_bruteforce", "[lab07][hidden][points:2]") {
+TEST_CASE("lab7.hidden.ewa_vs_bruteforce", "[lab07][task:T14][hidden][points:1]") {
     // Footprints with minor semi-axis < 1 texel and anisotropy ≤ 8 stay on level 0
     // unclamped: EWA must equal Σ exp(−2Q)·T / Σ exp(−2Q) over all texels with
     // Q = xᵀ(JJᵀ + I)⁻¹x ≤ 1, computed here over the whole (repeated) texture.
@@ -184,18 +184,20 @@ TEST_CASE("lab7.hidden.ewa_vs_bruteforce", "[lab07][hidden][points:2]") {
     }
 }
 
-TEST_CASE("lab7.hidden.extreme_all_filters", "[lab07][hidden][points:2][extreme]") {
-    // Every filter, every wrap mode, on 1×1, 1×9 and 9×1 textures and a normal
-    // one, with NaN / inf / 1e6 uv and zero / huge / NaN / grazing derivatives:
-    // finite, and within the texels' range (bicubic: ± its worst-case ringing,
-    // 0.28125 of the range, textures.hpp T5b).
+namespace {
+// Every filter of the table with anisotropic(f) == aniso, every wrap mode, on
+// 1×1, 1×9 and 9×1 textures and a normal one, with NaN / inf / 1e6 uv and
+// zero / huge / NaN / grazing derivatives: finite, and within the texels'
+// range (bicubic: ± its worst-case ringing, 0.28125 of the range, textures.hpp T5b).
+void check_extreme_filters(bool aniso) {
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
     const glm::dvec2 uvs[] = {{0.5, 0.5}, {nan, 0.2}, {inf, -inf}, {1e6 + 0.3, -1e6}, {-0.0, 1.0}};
     const UvDerivatives ds[] = {{}, {{1e9, 0}, {0, 1e9}}, {{nan, 0}, {0, 0}}, {{1e-3, 0}, {0, 10.0}}, {{inf, inf}, {0, 0}},
                                 {{1e-12, 1e-12}, {-1e-12, 1e-12}}};
     for (const auto& size : {std::pair{1, 1}, std::pair{1, 9}, std::pair{9, 1}, std::pair{16, 12}}) {
         const ImageF tex = random_texture(size.first, size.second, 99);
-        for (const FilterMethod& f : filters())
+        for (const FilterMethod& f : filters()) {
+            if (anisotropic(f) != aniso) continue;
             for (Wrap m : {Wrap::repeat, Wrap::mirrored_repeat, Wrap::clamp_to_edge}) {
                 const FilteredTexture t(tex, f, {m, m});
                 for (const glm::dvec2& uv : uvs)
@@ -212,5 +214,18 @@ TEST_CASE("lab7.hidden.extreme_all_filters", "[lab07][hidden][points:2][extreme]
                         }
                     }
             }
+        }
     }
+}
+}  // namespace
+
+TEST_CASE("lab7.hidden.extreme_all_filters", "[lab07][task:T9][hidden][points:2][extreme]") {
+    // The filters of T3–T9 on extreme inputs (check_extreme_filters); the
+    // anisotropic ones: lab7.hidden.extreme_anisotropic_filters.
+    check_extreme_filters(false);
+}
+
+TEST_CASE("lab7.hidden.extreme_anisotropic_filters", "[lab07][task:T14][hidden][points:1][extreme]") {
+    // The same for the anisotropic filters (ripmap, sat, ewa: T10–T14).
+    check_extreme_filters(true);
 }

@@ -5,7 +5,7 @@
 
 using namespace lab8test;
 
-TEST_CASE("lab8.hidden.light_inside_view_frustum", "[lab08][hidden][points:3][extreme]") {
+TEST_CASE("lab8.hidden.light_inside_view_frustum", "[lab08][task:T4][hidden][points:3][extreme]") {
     // A spot light in the middle of the scene, which the eye sees: points behind the
     // light (w ≤ 0 in its camera) are outside its frustum and lit; points under a
     // caster in front of it are shadowed; the light's own position is lit.
@@ -24,7 +24,7 @@ TEST_CASE("lab8.hidden.light_inside_view_frustum", "[lab08][hidden][points:3][ex
     CHECK(light_visibility(sh, {0, 2.8, 0}, 1.0) == 1.0f);      // before near
 }
 
-TEST_CASE("lab8.hidden.extreme_near_far", "[lab08][hidden][points:3][extreme]") {
+TEST_CASE("lab8.hidden.extreme_near_far", "[lab08][task:T4][hidden][points:3][extreme]") {
     // near 1e-4, far 1e4: the matrices stay finite, the ends map to 0 and 1, and
     // depth is squeezed toward 1 (Lab 5's hyperbola): at 10 and 11 units the
     // window depths differ by about n·(1/10 − 1/11) ≈ 9.1e-7 — resolved by a float
@@ -51,7 +51,7 @@ TEST_CASE("lab8.hidden.extreme_near_far", "[lab08][hidden][points:3][extreme]") 
     CHECK(shadow_coord(o.clip, {0, 0, 0}).sc.z == Approx(0.5).margin(1e-6));
 }
 
-TEST_CASE("lab8.hidden.points_outside_the_map_frustum", "[lab08][hidden][points:2][extreme]") {
+TEST_CASE("lab8.hidden.points_outside_the_map_frustum", "[lab08][task:T4][hidden][points:2][extreme]") {
     const TestMesh g = ground(-2, 2, -2, 2, 0.0, 4);
     const Caster casters[] = {g.caster()};
     const LightCamera cam = directional_light_camera({0.2, -1, 0.1}, {{-1, 0, -1}, {1, 1, 1}});
@@ -71,7 +71,7 @@ TEST_CASE("lab8.hidden.points_outside_the_map_frustum", "[lab08][hidden][points:
     }
 }
 
-TEST_CASE("lab8.hidden.nan_inputs", "[lab08][hidden][points:2][extreme]") {
+TEST_CASE("lab8.hidden.nan_inputs", "[lab08][task:T4][hidden][points:2][extreme]") {
     const double nan = std::nan("");
     const LightCamera cam = spot_light_camera({0, 3, 0}, {0, -1, 0}, 0.5, 1, 10);
     CHECK_FALSE(shadow_coord(cam.clip, {nan, 0, 0}).inside);
@@ -92,7 +92,7 @@ TEST_CASE("lab8.hidden.nan_inputs", "[lab08][hidden][points:2][extreme]") {
     CHECK_THROWS_AS(depth_bias({std::nanf(""), 0.0f, 0.02f}, 1.0), InputError);
 }
 
-TEST_CASE("lab8.hidden.grazing_light_acne", "[lab08][hidden][points:3][extreme]") {
+TEST_CASE("lab8.hidden.grazing_light_acne", "[lab08][task:T5][hidden][points:3][extreme]") {
     // The light 85° from the normal: tan θ = 11.4. A constant bias that cures acne at
     // 30° leaves acne; the slope-scaled one (clamped high enough) cures it.
     const double theta = glm::radians(85.0);
@@ -124,7 +124,7 @@ TEST_CASE("lab8.hidden.grazing_light_acne", "[lab08][hidden][points:3][extreme]"
     CHECK(dark({1e-6f, s, static_cast<float>(0.1 * s)}) > 0.2);
 }
 
-TEST_CASE("lab8.hidden.point_light_cube", "[lab08][hidden][points:3]") {
+TEST_CASE("lab8.hidden.point_light_cube", "[lab08][task:T3][hidden][points:3]") {
     // A point light in a box room: a caster on each side of the light, each shadowing
     // the wall behind it; light_cameras gives the six faces, render_light_shadow draws them.
     const TestMesh floor = ground(-4, 4, -4, 4, -2.0, 8);
@@ -151,7 +151,7 @@ TEST_CASE("lab8.hidden.point_light_cube", "[lab08][hidden][points:3]") {
     CHECK(light_visibility(sh, {2, -2, 0}, 1.0) == 1.0f);       // on the +X/−Y edge (the tie picks +X), lit
 }
 
-TEST_CASE("lab8.hidden.pcf_across_a_rendered_edge", "[lab08][hidden][points:2]") {
+TEST_CASE("lab8.hidden.pcf_across_a_rendered_edge", "[lab08][task:T7][hidden][points:2]") {
     // A half-plane occluder x < 0 at height 1 above the ground, light straight down:
     // the shadow edge on the ground lies at x = 0. PCF values along x go from 0 to 1
     // monotonically, reach 1 within r texels and 0 within r texels of the edge.

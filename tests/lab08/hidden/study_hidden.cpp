@@ -12,7 +12,7 @@
 
 using namespace lab8study;
 
-TEST_CASE("lab8.study.hidden.grazing_reference_no_acne", "[lab08][points:1][hidden][extreme]") {
+TEST_CASE("lab8.study.hidden.grazing_reference_no_acne", "[lab08][task:T9][points:1][hidden][extreme]") {
     // Nothing occludes a lone plane or a lone convex sphere: every shaded pixel
     // must be visible in the reference, however grazing the light (89.5° from
     // the plane's normal; the sphere's terminator is grazing by construction).
@@ -46,7 +46,7 @@ TEST_CASE("lab8.study.hidden.grazing_reference_no_acne", "[lab08][points:1][hidd
     }
 }
 
-TEST_CASE("lab8.study.hidden.light_inside_view", "[lab08][points:1][hidden][extreme]") {
+TEST_CASE("lab8.study.hidden.light_inside_view", "[lab08][task:T9][points:1][hidden][extreme]") {
     // A point light above the square, inside the camera's view: the reference
     // agrees with the analytic shadow of a point light, and the cube shadow map
     // (six faces, the light seen by the eye) is wrong on under 1 % of the pixels.
@@ -86,7 +86,7 @@ TEST_CASE("lab8.study.hidden.light_inside_view", "[lab08][points:1][hidden][extr
     }
 }
 
-TEST_CASE("lab8.study.hidden.one_texel_map", "[lab08][points:1][hidden][extreme]") {
+TEST_CASE("lab8.study.hidden.one_texel_map", "[lab08][task:T9][points:1][hidden][extreme]") {
     // A 1×1 map of the square scene with no bias. Its one texel centre looks
     // along the light through the centre of the scene's box c = (0, ½, 0) (the
     // box is symmetric about c, so is its fitted window) and meets the square at
@@ -132,7 +132,7 @@ TEST_CASE("lab8.study.hidden.one_texel_map", "[lab08][points:1][hidden][extreme]
     CHECK(err.false_light + err.false_shadow == err.wrong);
 }
 
-TEST_CASE("lab8.study.hidden.bvh_bench_scene_matches_brute", "[lab08][points:1][hidden]") {
+TEST_CASE("lab8.study.hidden.bvh_bench_scene_matches_brute", "[lab08][task:T9][points:1][hidden]") {
     // The benchmark scene (73,728 triangles, 512 of zero area): primary and
     // shadow rays of random pixels give the same answers with the BVH and by
     // brute force.
@@ -166,7 +166,7 @@ TEST_CASE("lab8.study.hidden.bvh_bench_scene_matches_brute", "[lab08][points:1][
     CHECK(dark > 0);
 }
 
-TEST_CASE("lab8.study.hidden.outside_the_map_is_lit", "[lab08][points:1][hidden][extreme]") {
+TEST_CASE("lab8.study.hidden.outside_the_map_is_lit", "[lab08][task:T9][points:1][hidden][extreme]") {
     // A narrow spot light (outer cone 12°) straight down from (0, 3, 0) over the
     // square: its map's square frustum reaches |x|, |z| ≤ 3·tan 12° ≈ 0.64 on the
     // ground, but the square's shadow reaches 0.75. The stated rule: a point
