@@ -18,6 +18,7 @@ from dataclasses import dataclass, field
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "tools"))
 import registry  # noqa: E402  (tools/registry.py: labs.toml)
+import course  # noqa: E402  (tools/course.py: the tasks, their tests and course.toml)
 
 MAX_SOURCE_BYTES = 2 * 1024 * 1024  # one body file; a real one is a few tens of KiB
 
@@ -437,31 +438,7 @@ def failures_by_lab(log: str, split: bool = False):
 
 # ---------------------------------------------------------------- the tests of a lab (from trusted sources)
 
-TEST_RE = re.compile(r'\bTEST_CASE\s*\(\s*"((?:[^"\\]|\\.)*)"\s*(?:,\s*"((?:[^"\\]|\\.)*)")?\s*\)')
-
-
 def lab_tests(repo: str, lab: Lab) -> list[dict]:
-    """[{name, tags, points, hidden, timeout}] parsed from tests/labNN (never from the
-    binary, which contains student code)."""
-    out = []
-    base = os.path.join(repo, "tests", f"lab{lab.nn}")
-    files = []
-    for sub in ("", "hidden"):
-        d = os.path.join(base, sub)
-        if os.path.isdir(d):
-            files += sorted(os.path.join(d, f) for f in os.listdir(d) if f.endswith(".cpp"))
-    for path in files:
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-        for m in TEST_RE.finditer(text):
-            name = m.group(1).encode().decode("unicode_escape") if "\\" in m.group(1) else m.group(1)
-            tags = re.findall(r"\[([^\]]+)\]", m.group(2) or "")
-            points, timeout = 1.0, None
-            for t in tags:
-                if t.startswith("points:"):
-                    points = float(t.split(":", 1)[1])
-                elif t.startswith("timeout:"):
-                    timeout = float(t.split(":", 1)[1])
-            out.append({"name": name, "tags": tags, "points": points, "hidden": "hidden" in tags,
-                        "timeout": timeout, "file": os.path.relpath(path, repo)})
-    return out
+    """[{name, tags, points, hidden, timeout, task, file}] parsed from tests/labNN (never
+    from the binary, which contains student code): tools/course.py's parse_tests."""
+    return course.parse_tests(repo, lab.nn)

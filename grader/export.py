@@ -1,13 +1,22 @@
 #!/usr/bin/env python3
 """Packages this tree for others (python3 stdlib only). Run through ./lab:
 
-  ./lab export gradescope -o autograder.zip   the Gradescope autograder (instructor-side:
-                                              solutions and hidden tests inside)
+  ./lab export gradescope -o DIR             one Gradescope autograder per unit the course
+                                              assigns (DIR/autograder-unit-4a.zip, …;
+                                              instructor-side: solutions and hidden tests inside)
+  ./lab export gradescope -o autograder.zip [--unit U ...]
+                                              one autograder for these units (default: all)
   ./lab export student -o DIR                 the student release (no solutions, no
                                               hidden tests or data, no grader fixtures)
 
-  export.py gradescope -o ZIP [--packages "p1 p2 ..."]
-  export.py student -o DIR [--force]
+  export.py gradescope -o ZIP|DIR [--unit U ...] [--course FILE] [--packages "p1 p2 ..."]
+  export.py student -o DIR [--course FILE] [--force]
+
+Both follow the course file (course.toml, or --course FILE, which then ships as the
+tree's course.toml): an autograder grades its units as the file says; the release's
+handouts carry its points tables, a task left out with ship = "reference" comes with
+its reference body (given code) and the public tests of every task left out are
+hidden from ./lab test (Catch2's [.] tag).
 
 The Debian package list is ./lab's (`./lab deps --list`): setup.sh installs exactly
 what ./lab installs. See grader/README.md, "Exports".
@@ -28,6 +37,10 @@ import zipfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(REPO, "tools"))
+import course as C  # noqa: E402
+import registry  # noqa: E402
+import skelgen  # noqa: E402
 
 # Never exported: build products, VCS data, caches.
 SKIP_TOP = {"build", "out", ".git"}
@@ -44,6 +57,7 @@ STUDENT_EXCLUDE = [
     re.compile(r"^tools/skelgen\.py$"),                  # makes skeletons from solutions/
     re.compile(r"^tools/unit_sizes\.py$"),               # counts solutions/ (docs/units.md)
     re.compile(r"^tests/tools/test_skelgen\.py$"),
+    re.compile(r"^tests/tools/test_course\.py$"),            # reads solutions/ (the course file's checks)
     re.compile(r"^labs/\.skelgen\.sha256$"),              # what sync wrote (course repository)
     re.compile(r"^grader/release(/|$)"),           # the release's own README and .gitignore
     re.compile(r"^\.ci(/|$)"),                           # the course repository's CI
@@ -58,7 +72,8 @@ RUN_AUTOGRADER = r"""#!/usr/bin/env bash
 # Gradescope calls this for every submission: it grades /autograder/submission and
 # writes /autograder/results/results.json. The root is an option, for tests:
 #   run_autograder [--root DIR]        (or AUTOGRADER_ROOT=DIR)
-# RASTERLAB_GRADE_ARGS: extra arguments for grade.py (e.g. "1 --only NAME").
+# It grades the units it was exported for (@UNITS@). RASTERLAB_GRADE_ARGS: extra
+# arguments for grade.py (e.g. "--only NAME").
 set -uo pipefail
 ROOT="${AUTOGRADER_ROOT:-/autograder}"
 while [ $# -gt 0 ]; do
@@ -71,7 +86,7 @@ SRC="$ROOT/source/rasterlab"
 RESULTS="$ROOT/results"
 mkdir -p "$RESULTS"
 # shellcheck disable=SC2086
-python3 "$SRC/grader/grade.py" ${RASTERLAB_GRADE_ARGS:-} --submission "$ROOT/submission" \
+python3 "$SRC/grader/grade.py" @UNITS@ ${RASTERLAB_GRADE_ARGS:-} --submission "$ROOT/submission" \
   --build-root "$ROOT/build" --json "$RESULTS/results.json" --report "$RESULTS/report" \
   >"$RESULTS/grader.log" 2>&1
 status=$?
@@ -113,7 +128,7 @@ if [ "$INSTALL" -eq 1 ]; then
   # shellcheck disable=SC2086
   apt-get install -y --no-install-recommends $PACKAGES
 fi
-python3 "$SRC/grader/grade.py" --submission "$SRC/labs" --build-root "$ROOT/build" --build-only
+python3 "$SRC/grader/grade.py" @UNITS@ --submission "$SRC/labs" --build-root "$ROOT/build" --build-only
 """
 
 
@@ -189,28 +204,67 @@ def _zinfo(name: str, mode: int, mtime: float) -> zipfile.ZipInfo:
     return zi
 
 
-def export_gradescope(out: str, packages: str | None) -> None:
+def load_course(path: str | None) -> C.Course:
+    try:
+        return C.load(os.path.abspath(path) if path else C.DEFAULT, REPO)
+    except (C.CourseError, registry.RegistryError) as e:
+        raise SystemExit(f"export: {e}")
+
+
+def export_gradescope(out: str, packages: str | None, units: list | None, course_path: str | None) -> None:
+    """One autograder (out ends in .zip) for `units` (default: every assigned unit), or a
+    folder `out` with one autograder per assigned unit."""
     if not os.path.isdir(os.path.join(REPO, "solutions")):
         raise SystemExit("export: the Gradescope autograder needs solutions/ (this is a student release)")
+    course = load_course(course_path)
+    try:
+        chosen = course.expand(units or [])
+    except C.CourseError as e:
+        raise SystemExit(f"export: {e}")
+    left_out = [u for u in chosen if not course.units[u].assigned]
+    if left_out:
+        raise SystemExit(f"export: unit {', '.join(left_out)} is not assigned in {course.path}")
     packages = packages or packages_from_lab()
-    files = tree_files(student=False)
     out = os.path.abspath(out)
+    if out.endswith(".zip"):
+        write_autograder(out, packages, chosen, course)
+        return
+    if os.path.exists(out) and not os.path.isdir(out):
+        raise SystemExit(f"export: {out} is not a folder (give a folder, or a name ending in .zip)")
+    for u in chosen:
+        write_autograder(os.path.join(out, f"autograder-unit-{u}.zip"), packages, [u], course)
+
+
+def write_autograder(out: str, packages: str, units: list, course: C.Course) -> None:
+    files = tree_files(student=False)
     os.makedirs(os.path.dirname(out), exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=".autograder-", suffix=".zip", dir=os.path.dirname(out))
     os.close(fd)
     now = time.time()
+    unit_args = " ".join(units)
+    with open(course.path, "rb") as f:
+        course_bytes = f.read()
     with zipfile.ZipFile(tmp, "w") as z:
-        z.writestr(_zinfo("setup.sh", 0o755, now), SETUP_SH.replace("@PACKAGES@", packages))
-        z.writestr(_zinfo("run_autograder", 0o755, now), RUN_AUTOGRADER)
+        z.writestr(_zinfo("setup.sh", 0o755, now),
+                   SETUP_SH.replace("@PACKAGES@", packages).replace("@UNITS@", unit_args))
+        z.writestr(_zinfo("run_autograder", 0o755, now), RUN_AUTOGRADER.replace("@UNITS@", unit_args))
         for rel in files:
             full = os.path.join(REPO, rel)
             st = os.stat(full)
-            with open(full, "rb") as f:
-                z.writestr(_zinfo("rasterlab/" + rel, st.st_mode & 0o777, st.st_mtime), f.read())
+            if rel == "course.toml":
+                data = course_bytes
+            else:
+                with open(full, "rb") as f:
+                    data = f.read()
+            z.writestr(_zinfo("rasterlab/" + rel, st.st_mode & 0o777, st.st_mtime), data)
     os.chmod(tmp, 0o644)
     os.replace(tmp, out)
-    log(f"wrote {out}: setup.sh, run_autograder and {len(files)} files under rasterlab/ "
-        f"({os.path.getsize(out) // 1024} KiB)")
+    core = sum(course.units[u].points("core") for u in units)
+    bonus = sum(course.units[u].points("bonus") for u in units)
+    total = (f"{core:g} points" + (f" and {bonus:g} bonus" if bonus else "") +
+             f": set the Gradescope assignment to {core:g}" if core else
+             f"{bonus:g} bonus points: an extra-credit assignment")
+    log(f"wrote {out}: unit {', '.join(units)} ({total}); setup.sh, run_autograder and {len(files)} files")
 
 
 def sha256_bytes(data: bytes) -> str:
@@ -218,8 +272,9 @@ def sha256_bytes(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
-def release_contents() -> dict:
-    """{relative path: bytes} of the student release."""
+def release_contents(course: C.Course | None = None) -> dict:
+    """{relative path: bytes} of the student release, as the course file says."""
+    course = course or load_course(None)
     out = {}
     for rel in tree_files(student=True):
         if rel in RELEASE_FILES:
@@ -229,7 +284,61 @@ def release_contents() -> dict:
     for rel, src in RELEASE_FILES.items():
         with open(src, "rb") as f:
             out[rel] = f.read()
+    with open(course.path, "rb") as f:
+        out["course.toml"] = f.read()
+    apply_course(out, course)
     return out
+
+
+def apply_course(out: dict, course: C.Course) -> None:
+    """The release's skeletons, tests and handouts for `course`: a task left out with its
+    reference (ship = "reference") is given code in the skeleton; every task left out has
+    its public tests tagged [.] (Catch2 runs them only when named); the handouts' points
+    tables are the course's."""
+    given = course.given_tasks()
+    out_tests = {t["name"] for up in course.units.values() for tp in up.tasks.values() if tp.grade == "out"
+                 for t in tp.task.tests}
+    for up in course.units.values():
+        lab = up.unit.lab
+        for f in up.unit.files:
+            keys = {tp.task.key for tp in up.tasks.values()} & given
+            if not keys:
+                continue
+            sol = os.path.join(REPO, "solutions", lab.dir, f)
+            rel = f"labs/{lab.dir}/{f}"
+            try:
+                out[rel] = skelgen.skeleton_for_given(sol, os.path.join(REPO, "solutions"), keys).encode()
+            except skelgen.MarkerError as e:
+                raise SystemExit(f"export: {e}")
+    if out_tests:
+        for rel in [r for r in out if re.match(r"^tests/lab\d\d/[^/]+\.cpp$", r)]:
+            text = out[rel].decode("utf-8")
+
+            def hide(m):
+                if m.group(2) not in out_tests:
+                    return m.group(0)
+                return m.group(1) + m.group(3) + "[.]" + m.group(4)
+            out[rel] = re.sub(r'(\bTEST_CASE\s*\(\s*)("(?:[^"\\]|\\.)*")(\s*,\s*")([^"]*")',
+                              lambda m: hide(_TestMatch(m)), text).encode("utf-8")
+    for rel in [r for r in out if re.match(r"^docs/labs/[^/]+\.md$", r)]:
+        text = out[rel].decode("utf-8")
+        new = C.HANDOUT_RE.sub(lambda m: m.group(1) + C.points_table(course, m.group(2)) + m.group(4)
+                               if m.group(2) in course.units else m.group(0), text)
+        out[rel] = new.encode("utf-8")
+
+
+class _TestMatch:
+    """A TEST_CASE match with its name unquoted (group 2) for hide() above."""
+
+    def __init__(self, m):
+        self.m = m
+
+    def group(self, i):
+        if i == 0:
+            return self.m.group(0)
+        if i == 2:
+            return self.m.group(2)[1:-1]
+        return self.m.group(i)
 
 
 def read_marker(out: str) -> dict | None:
@@ -265,7 +374,7 @@ def git(out: str, *args: str) -> subprocess.CompletedProcess:
     return subprocess.run(["git", *ident, "-C", out, *args], capture_output=True, text=True)
 
 
-def export_student(out: str, force: bool = False) -> None:
+def export_student(out: str, force: bool = False, course_path: str | None = None) -> None:
     """The student release in `out`: a git repository (one commit per export) holding
     the public tree, the student README and a .gitignore. A second export into the
     same folder updates it in place, but never overwrites or deletes a file that was
@@ -281,7 +390,7 @@ def export_student(out: str, force: bool = False) -> None:
     if os.path.exists(out) and (not os.path.isdir(out) or os.listdir(out)) and previous is None:
         raise SystemExit(f"export: {out} exists and is not an earlier student export; give a new folder")
     previous = previous or {}
-    wanted = release_contents()
+    wanted = release_contents(load_course(course_path))
     # What would be lost: a file in the way that is not what the last export wrote there.
     conflicts, writes, removes = [], [], []
     kept = []
@@ -384,11 +493,16 @@ def main(argv=None) -> int:
     ap.add_argument("--packages", default=None, help="Debian packages for setup.sh (default: ./lab deps --list)")
     ap.add_argument("--force", action="store_true",
                     help="student: overwrite files changed since the last export, after keeping a copy of each")
+    ap.add_argument("--course", default=None, help="the course file (default: course.toml; docs/course.md)")
+    ap.add_argument("--unit", nargs="+", default=None, metavar="U",
+                    help="gradescope: the units of one autograder (-o NAME.zip); default: every assigned unit")
     a = ap.parse_args(argv)
     if a.what == "gradescope":
-        export_gradescope(a.output, a.packages)
+        export_gradescope(a.output, a.packages, a.unit, a.course)
     else:
-        export_student(a.output, a.force)
+        if a.unit:
+            raise SystemExit("export: --unit is for the Gradescope autograder; the student release holds the course")
+        export_student(a.output, a.force, a.course)
     return 0
 
 

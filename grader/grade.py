@@ -1,15 +1,20 @@
 #!/usr/bin/env python3
 """rasterlab's autograder (python3 stdlib only). See grader/README.md.
 
-  grade.py [N ...] [--submission DIR|ARCHIVE] [--cumulative] [--json results.json]
+  grade.py [UNIT ...] [--submission DIR|ARCHIVE] [--cumulative] [--json results.json]
            [--report DIR] [--build-root DIR] [--jobs N] [--timeout S] [--only NAME ...]
-  grade.py [N ...] --batch DIR --out DIR [--csv grades.csv] ...
+           [--course FILE]
+  grade.py [UNIT ...] --batch DIR --out DIR [--csv grades.csv] ...
 
-Without --submission it grades labs/ of this tree. Isolated (the default): each lab
-N is graded with the labs below it taken from the reference, so one bug in an early
-lab costs points only there. --cumulative: every graded lab and all labs below it
-come from the submission. A student release has no reference: it always grades
-cumulatively.
+A UNIT is a lab (1, 5) or a part of one (4a, 7b; 4 means 4a and 4b); none: every unit
+the course file (course.toml, docs/course.md) assigns. The course file also says which
+tasks are core, bonus or left out (those are not run) and their points.
+
+Without --submission it grades labs/ of this tree. Isolated (per-lab, the default
+unless the course file says grading = "cumulative"): each lab N is graded with the
+labs below it taken from the reference, so one bug in an early lab costs points only
+there. --cumulative: every graded lab and all labs below it come from the submission.
+A student release has no reference: it always grades cumulatively.
 """
 from __future__ import annotations
 
@@ -32,6 +37,7 @@ from concurrent.futures import ThreadPoolExecutor
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
 import build as B  # noqa: E402
+import course as C  # noqa: E402  (tools/course.py, on the path through build.py)
 from files import atomic_write  # noqa: E402
 import hints as H  # noqa: E402
 import runner as R  # noqa: E402
@@ -39,8 +45,6 @@ import session as S  # noqa: E402
 
 REPO = os.path.dirname(HERE)
 HAVE_SOLUTIONS = os.path.isdir(os.path.join(REPO, "solutions"))  # False in a student release
-# The gradebook has a column per lab of the registry (lab1 … lab8).
-LAB_COLUMNS = max(e.number for e in B.registry.load(B.registry.Path(REPO) / "labs.toml"))
 
 
 def log(msg: str) -> None:
@@ -214,7 +218,8 @@ def _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, gr
         ref_times = reference_times(args, labs, graded, tests_by_lab, ref_res)
 
     journal = Journal(os.path.join(args.build_root, "journal",
-                                   f"{digest}-{'iso' if args.isolated else 'cum'}-{'-'.join(map(str, graded))}.jsonl"),
+                                   f"{digest}-{'iso' if args.isolated else 'cum'}-{'-'.join(args.units)}-"
+                                   f"{course_digest(args)}.jsonl"),
                       fresh=args.fresh)
     plan = sandbox_plan(args, out_json, out_report)
     scratch_root = tempfile.mkdtemp(prefix="rasterlab-grade-")
@@ -297,7 +302,9 @@ def _run_graded(args, labs, out_json, out_report, uids, njobs, ref_times, t0, gr
         e["reference_seconds"] = ref_times.get(e["name"])
     gs = gradescope(results, time.monotonic() - t0, build_errors, plan)
     gs["rasterlab"] = {"submission": digest, "mode": "isolated" if args.isolated else "cumulative",
-                       "labs": graded, "sandbox": sandbox_summary(plan),
+                       "labs": graded, "units": unit_totals(results),
+                       "course": {"file": args.course_plan.path, "sha256": sha256_file(args.course_plan.path)},
+                       "sandbox": sandbox_summary(plan),
                        # labs whose verdict came from a test program holding none of the
                        # student's code (grader/remote/README.md); the others ran in one process
                        "split": sorted(servers)}
@@ -335,7 +342,19 @@ def one_process_per_test(plan, jobs: list, uids: list, private: str, scratch_roo
 
 
 def select_tests(args, by_num: dict, graded: list) -> dict:
-    tests_by_lab = {n: B.lab_tests(REPO, by_num[n]) for n in graded}
+    """{lab: [test]} of the graded units: their tests whose task the course grades (core or
+    bonus; a task left out is not run), each with its unit, task and the course's points."""
+    course = args.course_plan
+    plan = course.unit_of_test()
+    tests_by_lab = {}
+    for n in graded:
+        ts = []
+        for t in B.lab_tests(REPO, by_num[n]):
+            up, tp = plan[t["name"]]
+            if up.unit.name not in args.units or tp.grade == "out":
+                continue
+            ts.append(dict(t, unit=up.unit.name, bonus=tp.grade == "bonus", points=course.test_points(tp, t)))
+        tests_by_lab[n] = ts
     if args.only:
         tests_by_lab = {n: [t for t in ts if t["name"] in args.only] for n, ts in tests_by_lab.items()}
     return tests_by_lab
@@ -438,9 +457,25 @@ def reference_times(args, labs: list, graded: list, tests_by_lab: dict, res: B.B
 
 
 def entry(lab: int, t: dict, passed: bool, status: str, message: str, output: str, seconds: float) -> dict:
-    return {"lab": lab, "name": t["name"], "tags": t["tags"], "max_score": t["points"],
-            "score": t["points"] if passed else 0.0, "passed": passed, "status": status,
-            "message": message, "output": output, "seconds": round(seconds, 3), "hidden": t["hidden"]}
+    return {"lab": lab, "unit": t["unit"], "task": t["task"], "bonus": t["bonus"], "name": t["name"],
+            "tags": t["tags"], "max_score": t["points"], "score": t["points"] if passed else 0.0,
+            "passed": passed, "status": status, "message": message, "output": output,
+            "seconds": round(seconds, 3), "hidden": t["hidden"]}
+
+
+def unit_totals(results: list) -> dict:
+    """{unit: {"score", "max", "bonus", "bonus_max", "passed", "tests"}} (bonus: the points of
+    bonus tasks, on top of the unit's core points)."""
+    out: dict = {}
+    for e in results:
+        u = out.setdefault(e["unit"], {"score": 0.0, "max": 0.0, "bonus": 0.0, "bonus_max": 0.0,
+                                       "passed": 0, "tests": 0, "lab": e["lab"]})
+        k = "bonus" if e["bonus"] else "score"
+        u[k] += e["score"]
+        u["bonus_max" if e["bonus"] else "max"] += e["max_score"]
+        u["passed"] += e["passed"]
+        u["tests"] += 1
+    return dict(sorted(out.items(), key=lambda kv: (kv[1]["lab"], kv[0])))   # 1, 2, …, 4a, 4b, …
 
 
 def gradescope(results: list, seconds: float, build_errors: dict, plan) -> dict:
@@ -458,7 +493,8 @@ def gradescope(results: list, seconds: float, build_errors: dict, plan) -> dict:
                 out += f"\nhint: {h['hint']}"
         if e.get("reference_seconds") is not None:
             out += f"\n\n(time: {e['seconds']:.2f} s; the reference: {e['reference_seconds']:.2f} s)"
-        tests.append({"name": e["name"], "score": e["score"], "max_score": e["max_score"],
+        tests.append({"name": e["name"] + (" (bonus)" if e["bonus"] else ""),
+                      "score": e["score"], "max_score": e["max_score"],
                       "status": "passed" if e["passed"] else "failed", "output": out,
                       "visibility": "after_published" if e["hidden"] else "visible",
                       "tags": e["tags"]})
@@ -536,23 +572,26 @@ def _plan_for(args, key, hide, readonly):
 # ---------------------------------------------------------------- reports
 
 def print_table(gs: dict, results: list, build_errors: dict, title: str = "") -> None:
-    labs = sorted({e["lab"] for e in results} | set(build_errors))
+    units = unit_totals(results)
     if title:
         print(title)
-    print(f"  {'lab':<6}{'passed':>8}{'tests':>7}{'points':>10}  status")
-    for n in labs:
-        es = [e for e in results if e["lab"] == n]
-        p = sum(e["passed"] for e in es)
-        pts, mx = sum(e["score"] for e in es), sum(e["max_score"] for e in es)
-        st = "does not compile" if n in build_errors else ("ok" if p == len(es) else f"{len(es) - p} failed")
-        print(f"  lab{n:<3d}{p:>8d}{len(es):>7d}{pts:>6g}/{mx:<4g}  {st}")
-    total = sum(e["max_score"] for e in results)
-    print(f"  total {gs['score']:g}/{total:g} points in {gs['execution_time']:g} s")
+    print(f"  {'unit':<6}{'passed':>8}{'tests':>7}{'points':>12}{'bonus':>12}  status")
+    for u, t in units.items():
+        bad = t["lab"] in build_errors
+        st = "does not compile" if bad else ("ok" if t["passed"] == t["tests"] else f"{t['tests'] - t['passed']} failed")
+        bonus = f"{t['bonus']:g}/{t['bonus_max']:g}" if t["bonus_max"] else ""
+        core = f"{t['score']:>7g}/{t['max']:<4g}" if t["max"] or not t["bonus_max"] else f"{'—':>7} {'':<4}"
+        print(f"  {u:<6}{t['passed']:>8d}{t['tests']:>7d}{core}{bonus:>12}  {st}")
+    core = sum(t["max"] for t in units.values())
+    bonus = sum(t["bonus"] for t in units.values())
+    print(f"  total {gs['score']:g}/{core:g} points" + (f" ({bonus:g} of them bonus)" if bonus else "") +
+          f" in {gs['execution_time']:g} s")
     if split_summary(gs):
         print(f"  ({split_summary(gs)})")
     for e in results:
         if not e["passed"] and e["status"] != "not compiled":
-            print(f"    FAILED {R.printable(e['name'])} ({e['status']}): {R.printable(e['message'], 160)}")
+            print(f"    FAILED {R.printable(e['name'])}{' (bonus)' if e['bonus'] else ''} ({e['status']}): "
+                  f"{R.printable(e['message'], 160)}")
     for n in sorted(build_errors):
         print(f"    lab {n}: " + R.printable(build_errors[n], newlines=True).replace("\n", "\n      "))
 
@@ -577,11 +616,11 @@ def split_summary(gs: dict) -> str:
 def write_html(d: str, gs: dict, results: list, build_errors: dict) -> None:
     esc = html.escape
     rows, fails = [], []
-    for n in sorted({e["lab"] for e in results}):
-        es = [e for e in results if e["lab"] == n]
-        pts, mx = sum(e["score"] for e in es), sum(e["max_score"] for e in es)
-        rows.append(f"<tr><td>lab {n}</td><td>{sum(e['passed'] for e in es)}/{len(es)}</td>"
-                    f"<td>{pts:g}/{mx:g}</td><td>{'does not compile' if n in build_errors else ''}</td></tr>")
+    for u, t in unit_totals(results).items():
+        bonus = f"{t['bonus']:g}/{t['bonus_max']:g}" if t["bonus_max"] else ""
+        rows.append(f"<tr><td>unit {esc(u)}</td><td>{t['passed']}/{t['tests']}</td>"
+                    f"<td>{t['score']:g}/{t['max']:g}</td><td>{bonus}</td>"
+                    f"<td>{'does not compile' if t['lab'] in build_errors else ''}</td></tr>")
     for n in sorted(build_errors):
         fails.append(f"<h2>lab {n} does not compile</h2><pre>{esc(build_errors[n])}</pre>")
     for e in results:
@@ -606,6 +645,7 @@ def write_html(d: str, gs: dict, results: list, build_errors: dict) -> None:
                      f"<pre class='msg'>{esc(e['message'])}</pre>{''.join(pics)}{out}")
     table = "".join(
         f"<tr class='{'ok' if e['passed'] else 'bad'}'><td>{esc(e['name'])}{' (hidden)' if e['hidden'] else ''}"
+        f"{' (bonus)' if e['bonus'] else ''}"
         f"</td><td>{e['score']:g}/{e['max_score']:g}</td><td>{esc(e['status'])}</td>"
         f"<td class='n'>{_secs(e['seconds'])}</td><td class='n'>{_secs(e.get('reference_seconds'))}</td>"
         f"<td>{esc(e['message'][:200]) if not e['passed'] else ''}</td></tr>" for e in results)
@@ -618,7 +658,7 @@ p.hint{{background:#fff7d6;padding:.4em}}</style></head><body><h1>rasterlab: {gs
 <p>{esc(gs.get('rasterlab', {}).get('mode', ''))} grading, {gs['execution_time']:g} s;
 sandbox: {esc(gs.get('rasterlab', {}).get('sandbox', ''))};
 {esc(split_summary(gs))}</p>
-<table><tr><th>lab</th><th>tests passed</th><th>points</th><th></th></tr>{''.join(rows)}</table>
+<table><tr><th>unit</th><th>tests passed</th><th>points</th><th>bonus</th><th></th></tr>{''.join(rows)}</table>
 <h2>Failed</h2>{''.join(fails) or '<p>none</p>'}
 <h2>Every test</h2><table><tr><th>test</th><th>points</th><th>status</th><th>time (s)</th>
 <th>reference (s)</th><th>error</th></tr>{table}</table></body></html>
@@ -630,7 +670,10 @@ sandbox: {esc(gs.get('rasterlab', {}).get('sandbox', ''))};
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="grade.py", description="rasterlab autograder")
-    ap.add_argument("labs", nargs="*", type=int, help="lab numbers (default: all)")
+    ap.add_argument("labs", nargs="*", metavar="UNIT",
+                    help="units (1, 4a, 7b) or labs (4 = 4a and 4b); default: every unit the course assigns")
+    ap.add_argument("--course", default=C.DEFAULT,
+                    help="the course file (default: course.toml of this tree; docs/course.md)")
     ap.add_argument("--submission", default=None, help="folder or .zip/.tar.gz (default: this tree's labs/)")
     mode = ap.add_mutually_exclusive_group()
     mode.add_argument("--isolated", action="store_true",
@@ -660,6 +703,18 @@ def main(argv=None) -> int:
                     help="start the test program once per test case, not once per lab (slower; for comparison)")
     ap.add_argument("-v", "--verbose", action="store_true")
     args = ap.parse_args(argv)
+    try:
+        args.course_plan = C.load(os.path.abspath(args.course), REPO)
+        args.units = args.course_plan.expand(args.labs)
+    except (C.CourseError, B.registry.RegistryError) as e:
+        raise SystemExit(f"grade: {e}")
+    left_out = [u for u in args.units if not args.course_plan.units[u].assigned]
+    if left_out:
+        raise SystemExit(f"grade: unit {', '.join(left_out)} is not assigned in {args.course_plan.path} "
+                         f"(every task of it is grade = \"out\")")
+    args.labs = sorted({args.course_plan.units[u].unit.lab.number for u in args.units})
+    if args.course_plan.grading == "cumulative" and not args.isolated:
+        args.cumulative = True
     if args.isolated and not HAVE_SOLUTIONS:
         raise SystemExit("grade: --isolated needs the reference (solutions/); this is a student release")
     if args.tree and (HAVE_SOLUTIONS or args.submission or args.batch):
@@ -708,9 +763,15 @@ class Progress:
                 log(line + (f" ({note})" if note else ""))
 
 
+def course_digest(args) -> str:
+    """What of the course file decides a result (its bytes): a journal or batch result of
+    another course is not taken."""
+    return sha256_file(args.course_plan.path)[:16]
+
+
 def batch_key(args, files: dict) -> str:
     return B.submission_digest(files) + ("-iso" if args.isolated else "") + \
-        "-" + "-".join(map(str, args.labs or [])) + ("-" + ",".join(args.only) if args.only else "")
+        "-" + "-".join(args.units) + "-" + course_digest(args) + ("-" + ",".join(args.only) if args.only else "")
 
 
 def batch(args, labs) -> int:
@@ -771,7 +832,7 @@ def batch(args, labs) -> int:
     with ThreadPoolExecutor(max_workers=workers) as pool:
         list(pool.map(work, todo))
     if args.csv:
-        write_gradebook(os.path.abspath(args.csv), rows)
+        write_gradebook(os.path.abspath(args.csv), rows, args.course_plan)
         log(f"gradebook: {args.csv}")
     if not args.build_only:
         review_batch(base, out, graded)
@@ -796,21 +857,20 @@ def review_batch(base: str, out: str, graded: list) -> None:
         log(f"review: not written: {type(ex).__name__}")
 
 
-def write_gradebook(path: str, rows: dict) -> None:
-    """student, lab1 … lab8, total: points per lab (empty where the lab was not graded)."""
+def write_gradebook(path: str, rows: dict, course) -> None:
+    """student, then a column per unit of the course (lab1, lab2, lab3, lab4a, lab4b, …:
+    its points, bonus included; empty where the unit was not graded), bonus, total."""
     import io
     s = io.StringIO()
     w = csv.writer(s)
-    w.writerow(["student"] + [f"lab{n}" for n in range(1, LAB_COLUMNS + 1)] + ["total"])
+    units = list(course.units)
+    w.writerow(["student"] + [f"lab{u}" for u in units] + ["bonus", "total"])
     for student in sorted(rows):
         gs = rows[student]
-        per: dict = {}
-        for t in gs["tests"]:
-            m = re.match(r"lab(\d+)\.", t["name"])
-            if m:
-                per[int(m.group(1))] = per.get(int(m.group(1)), 0.0) + t["score"]
-        w.writerow([student] + [f"{per[n]:g}" if n in per else "" for n in range(1, LAB_COLUMNS + 1)] +
-                   [f"{gs['score']:g}"])
+        per = gs.get("rasterlab", {}).get("units", {})
+        bonus = sum(t.get("bonus", 0.0) for t in per.values())
+        w.writerow([student] + [f"{per[u]['score'] + per[u]['bonus']:g}" if u in per else "" for u in units] +
+                   [f"{bonus:g}", f"{gs['score']:g}"])
     atomic_write(path, s.getvalue())
 
 

@@ -88,6 +88,13 @@ if(RASTERLAB_COMMON_TESTS)
     # from solutions/ now (issue 21).
     add_test(NAME tools.unit_sizes_in_sync COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/unit_sizes.py --check)
     set_tests_properties(tools.unit_sizes_in_sync PROPERTIES LABELS tools)
+    # The course file (docs/course.md): tasks, their tests and the checks of a bad file;
+    # the handouts' points tables are what course.toml says.
+    add_test(NAME tools.course COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_course.py)
+    set_tests_properties(tools.course PROPERTIES LABELS tools)
+    add_test(NAME tools.course_handouts_in_sync
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tools/course.py handouts --check)
+    set_tests_properties(tools.course_handouts_in_sync PROPERTIES LABELS tools)
   endif()
 endif()
 

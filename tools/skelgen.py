@@ -112,10 +112,19 @@ def strip_code(line: str, in_block_comment: bool) -> tuple[str, bool]:
     return "".join(out), in_block_comment
 
 
-def generate(text: str, name: str) -> str:
-    """The skeleton of one solution file; raises MarkerError('name:line: why')."""
+TASK = re.compile(r"\bTODO\((Lab\d+\.[A-Z]+\d+)[a-z]?\)")
+
+
+def generate(text: str, name: str, given: set | frozenset = frozenset()) -> str:
+    """The skeleton of one solution file; raises MarkerError('name:line: why').
+
+    given: tasks ("Lab4.T4") a course leaves out with their reference shipped (course.toml,
+    ship = "reference"): a solution block whose STUDENT lines name one of them keeps its
+    reference code, under a GIVEN(...) line, instead of the STUDENT lines."""
     lines = text.splitlines(keepends=True)
     out: list[str] = []
+    solution: list[str] = []   # the lines of the last solution block
+    student: list[str] = []    # the STUDENT lines after it
     # Brace scopes: True for a function (or other code) body, False otherwise.
     scopes: list[bool] = []
     pending = ""  # code since the last ';', '{' or '}', to classify the next '{'
@@ -135,6 +144,7 @@ def generate(text: str, name: str) -> str:
                 fail(lineno, "BEGIN SOLUTION outside a function body")
             in_solution = lineno
             after_end = False
+            solution, student = [], []
             continue
         if END.match(line):
             if in_solution is None:
@@ -150,10 +160,12 @@ def generate(text: str, name: str) -> str:
                 fail(lineno, f"STUDENT line inside the solution opened at line {in_solution}")
             if not after_end:
                 fail(lineno, "STUDENT line does not follow an END SOLUTION marker")
-            out.append(m.group(1) + m.group(3).rstrip() + "\n")
+            student.append(m.group(1) + m.group(3).rstrip() + "\n")
             continue
         if ANY_MARKER.search(STRING_LITERAL.sub('""', line)):
             fail(lineno, "solution marker must stand alone on its line")
+        if after_end:
+            out.extend(_block(solution, student, given))
         after_end = False
 
         # Track braces in code (solution code included: it must balance too).
@@ -173,15 +185,40 @@ def generate(text: str, name: str) -> str:
         pending += " "
         if in_solution is None:
             out.append(line)
+        else:
+            solution.append(line)
+    if after_end:
+        out.extend(_block(solution, student, given))
     if in_solution is not None:
         fail(in_solution, "BEGIN SOLUTION is never closed by END SOLUTION")
     return "".join(out)
+
+
+def _block(solution: list, student: list, given) -> list:
+    """What the skeleton holds for one solution block: its STUDENT lines, or, for a task
+    the course gives, the reference code under a GIVEN line."""
+    tasks = {m.group(1) for line in student for m in TASK.finditer(line)}
+    if not tasks or not tasks <= set(given):
+        return student
+    indent = re.match(r"\s*", student[0]).group(0) if student else ""
+    mark = ", ".join(f"GIVEN({t})" for t in sorted(tasks))
+    return [f"{indent}// {mark}: not assigned in this course (course.toml); the reference, for what builds on it.\n",
+            *solution]
 
 
 def skeleton_for(solution: Path, solutions_root: Path) -> str:
     # The same text whether the tool is called with relative or absolute paths.
     rel = f"{solutions_root.resolve().name}/{solution.parent.name}/{solution.name}"
     body = generate(solution.read_text(encoding="utf-8"), rel)
+    return HEADER.format(source=rel) + body
+
+
+def skeleton_for_given(solution, solutions_root, given) -> str:
+    """skeleton_for, with the tasks `given` ("Lab4.T4") kept as reference code (a course
+    that leaves them out with ship = "reference": grader/export.py)."""
+    solution, solutions_root = Path(solution), Path(solutions_root)
+    rel = f"{solutions_root.resolve().name}/{solution.parent.name}/{solution.name}"
+    body = generate(solution.read_text(encoding="utf-8"), rel, frozenset(given))
     return HEADER.format(source=rel) + body
 
 

@@ -10,6 +10,8 @@ holds). For each unit it counts, over the solution blocks (`// BEGIN SOLUTION` â
 `// END SOLUTION`) of its files in solutions/NN_topic/:
 
   reference lines   lines of code a student writes: not blank, not only a comment;
+  core lines        the same, over the tasks course.toml grades as core (a block's task
+                    is the TODO(LabN.ID) of the STUDENT lines after it);
   functions         solution blocks, one per function body to write.
 
 Stdlib only; reads labs.toml through tools/registry.py.
@@ -25,15 +27,16 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import registry  # noqa: E402
+import course as C  # noqa: E402
 
 DOC = os.path.join(REPO, "docs", "units.md")
 BEGIN, END = "<!-- unit_sizes: begin -->", "<!-- unit_sizes: end -->"
 LIMIT = 250  # reference lines a unit's core should not pass (issue 21)
 
 
-def count(path: str) -> tuple[int, int]:
-    """(reference lines, solution blocks) of one body file."""
-    lines = blocks = 0
+def blocks(path: str) -> list[tuple[str | None, int]]:
+    """(task key "Lab4.T4", reference lines) of each solution block of one body file."""
+    out: list = []
     inside = False
     with open(path, encoding="utf-8") as f:
         for line in f:
@@ -41,16 +44,27 @@ def count(path: str) -> tuple[int, int]:
             if s == "// BEGIN SOLUTION":
                 if inside:
                     raise SystemExit(f"unit_sizes: {path}: a BEGIN SOLUTION inside another")
-                inside, blocks = True, blocks + 1
+                inside = True
+                out.append([None, 0])
             elif s == "// END SOLUTION":
                 if not inside:
                     raise SystemExit(f"unit_sizes: {path}: an END SOLUTION without its BEGIN")
                 inside = False
             elif inside and s and not s.startswith("//"):
-                lines += 1
+                out[-1][1] += 1
+            elif not inside and out and out[-1][0] is None and s.startswith("// STUDENT:"):
+                m = C.TODO_RE.search(s)
+                if m:
+                    out[-1][0] = f"Lab{m.group(1)}.{m.group(2)}"
     if inside:
         raise SystemExit(f"unit_sizes: {path}: a BEGIN SOLUTION without its END")
-    return lines, blocks
+    return [tuple(b) for b in out]
+
+
+def count(path: str) -> tuple[int, int]:
+    """(reference lines, solution blocks) of one body file."""
+    b = blocks(path)
+    return sum(n for _, n in b), len(b)
 
 
 def units() -> list[tuple[str, str, list[str]]]:
@@ -72,12 +86,16 @@ def units() -> list[tuple[str, str, list[str]]]:
 
 
 def table() -> str:
-    rows = ["| unit | what | reference lines | functions | files |", "| --- | --- | --- | --- | --- |"]
+    course = C.load(C.DEFAULT, REPO)
+    core = {tp.task.key for up in course.units.values() for tp in up.tasks.values() if tp.grade == "core"}
+    rows = ["| unit | what | reference lines | core lines (course.toml) | functions | files |",
+            "| --- | --- | --- | --- | --- | --- |"]
     for name, what, files in units():
-        n = [count(f) for f in files]
-        lines, blocks = sum(a for a, _ in n), sum(b for _, b in n)
-        flag = f" (over {LIMIT})" if lines > LIMIT else ""
-        rows.append(f"| {name} | {what} | {lines}{flag} | {blocks} | "
+        bs = [b for f in files for b in blocks(f)]
+        lines = sum(n for _, n in bs)
+        core_lines = sum(n for k, n in bs if k in core)
+        flag = f" (over {LIMIT})" if core_lines > LIMIT else ""
+        rows.append(f"| {name} | {what} | {lines} | {core_lines}{flag} | {len(bs)} | "
                     f"{', '.join(os.path.basename(f) for f in files)} |")
     return "\n".join(rows) + "\n"
 

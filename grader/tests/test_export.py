@@ -77,8 +77,8 @@ class Gradescope(unittest.TestCase):
         cls.root = ROOT
         os.makedirs(cls.root, exist_ok=True)
         cls.zip = os.path.join(WORK, "autograder.zip")
-        r = subprocess.run([sys.executable, os.path.join(GRADER, "export.py"), "gradescope", "-o", cls.zip],
-                           capture_output=True, text=True)
+        r = subprocess.run([sys.executable, os.path.join(GRADER, "export.py"), "gradescope", "-o", cls.zip,
+                            "--unit", "1"], capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
         for d in ("source", "submission", "results"):
             shutil.rmtree(os.path.join(cls.root, d), ignore_errors=True)
@@ -91,7 +91,7 @@ class Gradescope(unittest.TestCase):
         # a hidden test that does not call angle_between (the fixture's broken function)
         cls.hidden = next((n for n in hidden if "transform2d" in n), hidden[0])
         e = env()
-        e["RASTERLAB_GRADE_ARGS"] = f"1 --timeout 5 --only {AFFECTED} {HEALTHY} {cls.hidden}"
+        e["RASTERLAB_GRADE_ARGS"] = f"--timeout 5 --only {AFFECTED} {HEALTHY} {cls.hidden}"
         t0 = time.monotonic()
         cls.proc = subprocess.run(["bash", os.path.join(cls.root, "source", "run_autograder"), "--root", cls.root],
                                   capture_output=True, text=True, env=e, timeout=1500)
@@ -117,6 +117,33 @@ class Gradescope(unittest.TestCase):
                                     capture_output=True, text=True).stdout.split():
                 self.assertIn(p, setup)  # the same package list as ./lab
             self.assertEqual((z.getinfo("run_autograder").external_attr >> 16) & 0o111, 0o111)
+            # it grades (and setup.sh builds) its unit only
+            self.assertIn('grade.py" 1 ${RASTERLAB_GRADE_ARGS', z.read("run_autograder").decode())
+            self.assertIn('grade.py" 1 --submission', setup)
+
+    def test_one_autograder_per_unit(self):
+        # A course with Lab 7's applications left out: an autograder for each of the
+        # other nine units, each grading its unit only, each with that course file.
+        course = os.path.join(WORK, "course-no-7b.toml")
+        with open(course, "w", encoding="utf-8") as f:
+            f.write('[unit.7b]\ngrade = "out"\n')
+        out = os.path.join(WORK, "per-unit")
+        shutil.rmtree(out, ignore_errors=True)
+        r = subprocess.run([sys.executable, os.path.join(GRADER, "export.py"), "gradescope", "-o", out,
+                            "--course", course, "--packages", "p"], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        units = ["1", "2", "3", "4a", "4b", "5", "6", "7a", "8"]
+        self.assertEqual(sorted(os.listdir(out)), sorted(f"autograder-unit-{u}.zip" for u in units))
+        self.assertIn("unit 4b (60 points: set the Gradescope assignment to 60)", r.stderr)  # its core points
+        with zipfile.ZipFile(os.path.join(out, "autograder-unit-4b.zip")) as z:
+            self.assertIn('grade.py" 4b ${RASTERLAB_GRADE_ARGS', z.read("run_autograder").decode())
+            self.assertEqual(z.read("rasterlab/course.toml").decode(), '[unit.7b]\ngrade = "out"\n')
+        # a unit the course leaves out has no autograder, and asking for one is an error
+        r = subprocess.run([sys.executable, os.path.join(GRADER, "export.py"), "gradescope", "-o",
+                            os.path.join(WORK, "x.zip"), "--unit", "7b", "--course", course, "--packages", "p"],
+                           capture_output=True, text=True)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("unit 7b is not assigned", r.stderr)
 
     def test_results_json(self):
         self.assertEqual(self.proc.returncode, 0, self.proc.stdout[-3000:] + self.proc.stderr[-3000:])

@@ -243,12 +243,65 @@ class GraderFixtures(unittest.TestCase):
 
     def test_csv(self):
         rows = read(os.path.join(self.out, "grades.csv")).splitlines()
-        self.assertEqual(rows[0], "student,lab1,lab2,lab3,lab4,lab5,lab6,lab7,lab8,total")
+        # a column per unit of the course (course.toml), then the bonus points and the total
+        self.assertEqual(rows[0], "student,lab1,lab2,lab3,lab4a,lab4b,lab5,lab6,lab7a,lab7b,lab8,bonus,total")
         self.assertEqual(len(rows), 1 + len(EXPECT))
         by = {r.split(",")[0]: r.split(",") for r in rows[1:]}
         self.assertEqual(by["compile_error"][1], "0")
         self.assertEqual(by["nan"][-1], by["nan"][1])   # only lab 1 graded: total = lab1
         self.assertEqual(by["nan"][2], "")              # lab 2 not graded: empty
+
+
+class CourseFile(unittest.TestCase):
+    """The grader follows the course file (docs/course.md): a task left out is not run, a
+    bonus task's tests are apart from the core points, a task's points are scaled."""
+
+    COURSE = (
+        '[unit.1.tasks]\n'
+        'T1 = "bonus"                              # angle_between: AFFECTED\n'
+        'T6 = "out"                                # homogeneous.point_vector\n'
+        'T7 = { grade = "core", points = 22 }      # its tests (11 points) doubled\n')
+
+    def grade(self, *args, course: str | None = None, timeout: int = 900):
+        with tempfile.TemporaryDirectory(prefix="rasterlab-course-test-") as tmp:
+            path = os.path.join(tmp, "course.toml")
+            with open(path, "w", encoding="utf-8") as f:
+                f.write(course if course is not None else self.COURSE)
+            out = os.path.join(tmp, "results.json")
+            sub = fixtures.write(tmp, "nan")
+            proc = subprocess.run([sys.executable, os.path.join(GRADER, "grade.py"), *args, "--course", path,
+                                   "--submission", sub, "--json", out, "--no-reference", "--timeout", "5"],
+                                  capture_output=True, text=True, timeout=timeout)
+            results = json.loads(read(out)) if os.path.exists(out) else None
+            return proc, results, path
+
+    def test_bad_course_file_is_refused_before_any_build(self):
+        proc, results, path = self.grade("1", course='[unit.1.tasks]\nT1 = "core"\nT77 = "bonus"\n', timeout=60)
+        self.assertNotEqual(proc.returncode, 0)
+        self.assertIn(f"{path}:3: unit 1 has no task 'T77'", proc.stderr)
+        self.assertIsNone(results)
+        self.assertNotIn("built", proc.stderr)
+
+    def test_unknown_unit_is_refused(self):
+        proc, results, _ = self.grade("4c", timeout=60)
+        self.assertNotEqual(proc.returncode, 0)
+        self.assertIn("there is no unit 4c", proc.stderr)
+
+    def test_grades_as_the_course_says(self):
+        proc, results, _ = self.grade("1", "--only", AFFECTED, *HEALTHY)
+        self.assertEqual(proc.returncode, 0, proc.stderr[-3000:])
+        tests = {t["name"]: t for t in results["tests"]}
+        self.assertNotIn("lab1.homogeneous.point_vector", tests)            # T6: out, not run
+        bonus = tests[AFFECTED + " (bonus)"]                                  # T1: bonus, and broken
+        self.assertEqual((bonus["score"], bonus["max_score"]), (0, 2))
+        rotate = tests["lab1.transform2d.rotate"]                             # T7: 2 of 11 points, × 2
+        self.assertEqual((rotate["score"], rotate["max_score"]), (4, 4))
+        self.assertEqual(tests["lab1.quat.multiply_rotate"]["max_score"], 2)  # T14: as its tag says
+        u = results["rasterlab"]["units"]["1"]
+        self.assertEqual((u["score"], u["max"], u["bonus"], u["bonus_max"]), (6, 6, 0, 2))
+        self.assertEqual(results["score"], 6)
+        self.assertTrue(results["rasterlab"]["course"]["file"].endswith("course.toml"))
+        self.assertRegex(proc.stdout, r"total 6/6 points")
 
 
 class NinjaLogParsing(unittest.TestCase):

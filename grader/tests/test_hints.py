@@ -274,7 +274,8 @@ class Collect(unittest.TestCase):
             # the heat map is black where the pictures agree
             diff = pngio.read_png(os.path.join(out, "images", r["diff"]))
             self.assertEqual(diff.width, ref.width)
-            e = {"lab": 3, "name": "lab3.golden.benchmark_flat", "tags": ["points:0"], "max_score": 0, "score": 0,
+            e = {"lab": 3, "unit": "3", "task": "T6", "bonus": False, "name": "lab3.golden.benchmark_flat",
+                 "tags": ["task:T6", "points:0"], "max_score": 0, "score": 0,
                  "passed": False, "status": "failed", "message": "failed: CHECK( diff == 0 )", "output": "",
                  "seconds": 0.5, "hidden": False, "images": recs, "reference_seconds": 0.25}
             gs = G.gradescope([e], 1.0, {}, None)

@@ -195,6 +195,28 @@ Scene sphere_on_plane() {
     return scene;
 }
 
+// The sphere on a plane in memory and written as `file` (in the scratch folder) and
+// loaded back, both framed by flatten_scene (whose draws point into the scenes, kept
+// here: built in place, never copied), and its one-sample-per-pixel picture.
+struct GltfViews {
+    static constexpr int w = 96, h = 54;
+    Scene scene, loaded;
+    lab3::SceneView memory, file;
+    ImageF none;
+    explicit GltfViews(const char* name) : scene(sphere_on_plane()) {
+        const std::filesystem::path glb = scratch_dir("lab04") / name;
+        write_glb(glb, scene);
+        loaded = load_gltf(glb);
+        memory = lab3::flatten_scene(scene, w, h);
+        file = lab3::flatten_scene(loaded, w, h);
+        REQUIRE(memory.draws.size() == 2);
+        REQUIRE(file.draws.size() == 2);
+        none = render_method(find_method("none"), memory.draws, w, h, {0, 0, 0, 1}, CullMode::back);
+    }
+    GltfViews(const GltfViews&) = delete;
+    GltfViews& operator=(const GltfViews&) = delete;
+};
+
 // Method m on the scene in memory (va) and loaded back from its .glb (vb): the
 // same picture; against one sample per pixel (`none`) it changes some pixels,
 // never most of them (none itself: no pixel).
@@ -218,19 +240,11 @@ TEST_CASE("lab4.aa.renderer.gltf_file_every_method", "[lab04][task:T3][points:1]
     // write_glb, loaded back and drawn with every method but FXAA (that one is
     // lab4.aa.fxaa.gltf_file) gives the same pictures as the scene in memory;
     // antialiasing changes some pixels (the edges), never most of them.
-    const Scene scene = sphere_on_plane();
-    const std::filesystem::path glb = scratch_dir("lab04") / "sphere_plane.glb";
-    write_glb(glb, scene);
-    const Scene loaded = load_gltf(glb);
-    const int w = 96, h = 54;
-    const lab3::SceneView va = lab3::flatten_scene(scene, w, h), vb = lab3::flatten_scene(loaded, w, h);
-    REQUIRE(va.draws.size() == 2);
-    REQUIRE(vb.draws.size() == 2);
-    const ImageF none = render_method(find_method("none"), va.draws, w, h, {0, 0, 0, 1}, CullMode::back);
+    const GltfViews v("sphere_plane.glb");
     for (const Method& m : methods()) {
         if (m.kind == MethodKind::fxaa) continue;
         INFO(m.name);
-        check_gltf_method(m, va, vb, none, w, h);
+        check_gltf_method(m, v.memory, v.file, v.none, v.w, v.h);
     }
 }
 
@@ -239,16 +253,8 @@ TEST_CASE("lab4.aa.fxaa.gltf_file", "[lab04][task:T4][points:0]") {
     // (written to a file of its own), loaded back and drawn with fxaa, gives the
     // same picture as the scene in memory; FXAA changes some pixels (the edges),
     // never most of them.
-    const Scene scene = sphere_on_plane();
-    const std::filesystem::path glb = scratch_dir("lab04") / "sphere_plane_fxaa.glb";
-    write_glb(glb, scene);
-    const Scene loaded = load_gltf(glb);
-    const int w = 96, h = 54;
-    const lab3::SceneView va = lab3::flatten_scene(scene, w, h), vb = lab3::flatten_scene(loaded, w, h);
-    REQUIRE(va.draws.size() == 2);
-    REQUIRE(vb.draws.size() == 2);
-    const ImageF none = render_method(find_method("none"), va.draws, w, h, {0, 0, 0, 1}, CullMode::back);
+    const GltfViews v("sphere_plane_fxaa.glb");
     const Method m = find_method("fxaa");
     INFO(m.name);
-    check_gltf_method(m, va, vb, none, w, h);
+    check_gltf_method(m, v.memory, v.file, v.none, v.w, v.h);
 }
