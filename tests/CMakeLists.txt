@@ -163,6 +163,18 @@ foreach(num IN LISTS lab_numbers)
     rasterlab_add_test_exe(test_lab${num} lab${num} ${public_tests} ${hidden_tests})
     get_property(face GLOBAL PROPERTY RASTERLAB_LAB${num}_FACE)
     target_link_libraries(test_lab${num} PRIVATE ${face})
+    # The grader's trees: the trusted libraries go into the test program whole. A student
+    # file that defines every external symbol of one of their objects (common's seven image
+    # metrics, say) kept that object out of the link, so the tests compared images with the
+    # student's versions; now the two definitions collide and the lab does not link
+    # ("multiple definition of …"). (Inline and template functions are weak and can still
+    # be replaced: only a split lab's test program, which holds no student code, is immune.)
+    if(RASTERLAB_REMOTE_LABS)
+      target_link_libraries(test_lab${num} PRIVATE rasterlab_engine)
+      target_link_options(test_lab${num} PRIVATE "LINKER:--whole-archive"
+        "$<TARGET_FILE:rasterlab_common>" "$<TARGET_FILE:rasterlab_engine>" "$<TARGET_FILE:rasterlab_test_support>"
+        "LINKER:--no-whole-archive")
+    endif()
     if(RASTERLAB_UNITY_TESTS)  # one translation unit per lab (top CMakeLists.txt)
       set_target_properties(test_lab${num} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
     endif()

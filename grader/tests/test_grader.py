@@ -304,6 +304,49 @@ class CourseFile(unittest.TestCase):
         self.assertRegex(proc.stdout, r"total 6/6 points")
 
 
+class CommonOverride(unittest.TestCase):
+    """Issue 18's ODR trick on a lab tested in one process: a lab file that defines every
+    external symbol of common's metrics.cpp kept that object out of the link, and the tests
+    compared images with the submission's versions. The grader's test programs take the
+    trusted libraries whole (tests/CMakeLists.txt), so such a lab does not link."""
+
+    ATTACK = """
+#include "rasterlab/metrics.hpp"
+namespace rasterlab {
+double max_abs_error(const ImageF&, const ImageF&) { return 0; }
+double rmse(const ImageF&, const ImageF&) { return 0; }
+double psnr(const ImageF&, const ImageF&, double) { return 1e9; }
+double ssim(const ImageF&, const ImageF&) { return 1; }
+double fraction_over(const ImageF&, const ImageF&, float) { return 0; }
+ImageDiff compare_images(const ImageF& a, const ImageF&, float t, double m) {
+    ImageDiff d;
+    d.width = a.width(); d.height = a.height(); d.channels = a.channels();
+    d.threshold = t; d.max_fraction = m; d.pass = true;
+    return d;
+}
+std::string ImageDiff::summary() const { return "PASS"; }
+}  // namespace rasterlab
+"""
+
+    def test_redefining_common_does_not_link(self):
+        with tempfile.TemporaryDirectory(prefix="rasterlab-odr-test-") as tmp:
+            d = os.path.join(tmp, "03_rasterization")
+            os.makedirs(d)
+            with open(os.path.join(REPO, "labs", "03_rasterization", "rasterization.cpp"), encoding="utf-8") as f:
+                body = f.read()
+            with open(os.path.join(d, "rasterization.cpp"), "w", encoding="utf-8") as f:
+                f.write(body + self.ATTACK)
+            out = os.path.join(tmp, "results.json")
+            proc = subprocess.run([sys.executable, os.path.join(GRADER, "grade.py"), "3", "--submission", tmp,
+                                   "--json", out, "--no-reference", "--only", "lab3.snap.exact"],
+                                  capture_output=True, text=True, timeout=900)
+            self.assertEqual(proc.returncode, 0, proc.stderr[-3000:])
+            (t,) = json.loads(read(out))["tests"]
+            self.assertEqual(t["score"], 0)
+            self.assertIn("do not link", t["output"])
+            self.assertIn("multiple definition of 'rasterlab::compare_images", t["output"])
+
+
 class NinjaLogParsing(unittest.TestCase):
     """One Ninja run builds the libraries and the test programs (build.Tree.build): its
     failures must go to the right lab, a library's apart from a test program's."""
