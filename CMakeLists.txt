@@ -17,7 +17,7 @@ option(RASTERLAB_BUILD_TESTS "Build the Catch2 tests" ON)
 option(RASTERLAB_COMMON_TESTS "Build the tests of common/ and the tools (not lab tests)" ON)
 option(RASTERLAB_HIDDEN_TESTS "Compile tests/labNN/hidden/ when present" ON)
 option(RASTERLAB_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
-# The engine's fast paths (engine/include/rasterlab/engine/lab_calls.hpp) replace a
+# The engine's fast paths (engine/include/rasterlab/engine/zbuffer.hpp, resolve.hpp: RASTERLAB_FAST_LABNN) replace a
 # lab function in the renderer where that lab is built from the reference; never
 # where it is built from a student's files. The grader's trees turn them off.
 option(RASTERLAB_FAST_PATHS "Use the engine's fast paths for labs built from the reference" ON)

@@ -123,7 +123,7 @@ function(rasterlab_add_lab NUM TOPIC)
   target_link_libraries(lab${NUM} PUBLIC rasterlab_common rasterlab_engine)
   if(NOT student AND RASTERLAB_FAST_PATHS)
     # Users of this lab (the renderer in apps, figures, tests) may run the engine's
-    # fast path of its functions instead (lab_calls.hpp): the same bits.
+    # fast path of its functions instead (RASTERLAB_FAST_LABNN: engine/.../zbuffer.hpp, resolve.hpp): the same bits.
     target_compile_definitions(lab${NUM} INTERFACE RASTERLAB_FAST_LAB${NUM}=1)
   endif()
   foreach(dep IN LISTS LAB_DEPENDS)

@@ -694,7 +694,7 @@ def main(argv=None) -> int:
     ap.add_argument("--only", nargs="+", default=None, metavar="NAME", help="run only these test cases")
     ap.add_argument("--batch", default=None, help="grade every folder/archive in DIR (one submission each)")
     ap.add_argument("--out", default=None, help="with --batch: results go to OUT/<name>/ (default: out/grade/batch)")
-    ap.add_argument("--csv", default=None, help="with --batch: the gradebook (student, lab1 … lab8, total)")
+    ap.add_argument("--csv", default=None, help="with --batch: the gradebook (student, a column per unit of the course, bonus, total)")
     ap.add_argument("--fresh", action="store_true", help="ignore the journal of an interrupted run")
     ap.add_argument("--build-only", action="store_true", help="build the trees, run nothing (warm-up)")
     ap.add_argument("--no-reference", action="store_true", help="do not time the reference solution")

@@ -1,7 +1,7 @@
 #pragma once
 // How rasterlab_render draws a planned frame (given; read it, do not edit it).
 //
-// The render plan (common/src/pipeline.cpp, scene_depth_need) decides whether
+// The render plan (engine/src/render_plan.cpp, scene_depth_need) decides whether
 // the scene needs a depth buffer; this header picks the renderer accordingly,
 // so a scene that needs none never allocates one:
 //   depth needed     → lab5::MethodRenderer<engine::ZBuffer>: Lab 4's method (1 sample,
