@@ -2,7 +2,8 @@
 // rasterlab_render's glue from a Scene to the shaders of Lab 6 (Blinn-Phong)
 // and Lab 7 (textures). Not a lab file: it only calls the labs' functions.
 //
-//   build_scene_shading()  once per scene: lights from the node tree
+//   build_scene_shading()  once per scene, as the named steps of detail::
+//                          below: lights from the node tree
 //                          (lab6::make_light), normals repaired
 //                          (lab6::repair_normals) for lit primitives only,
 //                          one lab6::LitDraw per draw (Vertex Processing),
@@ -242,40 +243,78 @@ inline CameraPose camera_pose(const std::vector<detail::Placed>& cams, int camer
     return pose;
 }
 
-// Builds the shading of every draw of `view` (lab3::flatten_scene of the same
-// scene and camera option). Bad lights are InputErrors naming the light.
-// `visible` (optional, one entry per draw of view, from visible_draws): a draw
-// with 0 gets no work at all (no Vertex Processing, no texture decoded for it)
-// and is removed from the result, so the caller removes it from its draws too.
-inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneView& view, int camera,
-                                        const ShadingOptions& opt, const std::vector<char>* visible = nullptr) {
-    using detail::count_of;
-    SceneShading out;
-    std::vector<detail::Placed> meshes, cams, placed_lights;
-    for (int r : scene.roots) detail::walk(scene, r, glm::mat4(1.0f), meshes, cams, placed_lights);
-    const CameraPose pose = camera_pose(cams, camera, view.draws, meshes.empty() ? glm::mat4(1.0f) : meshes[0].world);
-    ShadingPlan& plan = out.plan;
-    plan.declared = true;
+namespace detail {
 
-    // Lights: every light a node places, or the headlight.
-    const lab6::ShadingFrequency freq = opt.lighting == Lighting::flat      ? lab6::ShadingFrequency::flat
-                                        : opt.lighting == Lighting::gouraud ? lab6::ShadingFrequency::gouraud
-                                                                            : lab6::ShadingFrequency::phong;
-    bool lighting = opt.lighting != Lighting::unlit;
-    std::string lab6_missing;
-    if (lighting && !(lab6_missing = opt.lab6_unavailable.empty() ? missing_lab6(freq, opt.tone) : opt.lab6_unavailable).empty()) {
-        lighting = false;
-        plan.left_out.emplace_back("lighting", fmt::format("{}: Lab 6 is not finished, every draw is unlit", lab6_missing));
-    }
-    std::string light_text;
+// The steps of build_scene_shading, in the order it runs them.
+
+// The node tree, walked once: placed meshes (their primitives are the draws), cameras and lights.
+struct NodeTree {
+    std::vector<Placed> meshes, cameras, lights;
+};
+
+// Walks every root of the scene in lab3::flatten_scene's order (so the meshes match its draws).
+inline NodeTree walk_tree(const Scene& scene) {
+    NodeTree tree;
+    for (int r : scene.roots) walk(scene, r, glm::mat4(1.0f), tree.meshes, tree.cameras, tree.lights);
+    return tree;
+}
+
+// What every draw's shading reads: fixed for the scene once its lights are gathered.
+struct ShadeContext {
+    const Scene& scene;
+    const lab3::SceneView& view;
+    const ShadingOptions& opt;
+    CameraPose pose;
+    lab6::ShadingFrequency freq;
+    bool lighting;  // Lab 6 lights the lit materials (not --shading unlit, Lab 6 finished)
+};
+
+// What the draws needed, counted while they are built: the numbers of the plan.
+struct DrawTally {
+    std::size_t drawn = 0, lit = 0, textured = 0, vertices = 0, mask = 0;
+    std::size_t no_texture = 0, no_uv = 0, bad_image = 0, gouraud0 = 0;
+    std::size_t nm = 0, nm_no_uv = 0, nm_frequency = 0, nm_unlit = 0, nm_bad = 0, nm_file_t = 0;
+    std::size_t mirror = 0, mirror_gouraud = 0, mirror_no_env = 0;
+    std::size_t unlit() const { return drawn - lit; }
+};
+
+// The labs probed while building: each probe runs once, when a draw first needs it.
+struct LabProbes {
+    std::vector<std::string> lab7_missing = std::vector<std::string>(lab7::filters().size());  // per filter; "-" ends a probed one
+    std::set<std::string> no_lab7;  // why Lab 7 cannot sample a base-colour texture
+    std::set<int> lab7_skipped;     // base-colour textures not decoded for that reason
+    std::string bump_missing;       // non-empty: Lab 7 part 2 is not finished
+    bool bump_probed = false;
+};
+
+// Lab 6's shading frequency for --shading (unlit: Phong, which nothing then uses).
+inline lab6::ShadingFrequency frequency_of(Lighting l) {
+    return l == Lighting::flat      ? lab6::ShadingFrequency::flat
+           : l == Lighting::gouraud ? lab6::ShadingFrequency::gouraud
+                                    : lab6::ShadingFrequency::phong;
+}
+
+// Whether Lab 6 lights the scene: not with --shading unlit, nor when Lab 6 is unfinished (the plan says so).
+inline bool lab6_lights(const ShadingOptions& opt, lab6::ShadingFrequency freq, ShadingPlan& plan) {
+    if (opt.lighting == Lighting::unlit) return false;
+    const std::string missing = opt.lab6_unavailable.empty() ? missing_lab6(freq, opt.tone) : opt.lab6_unavailable;
+    if (missing.empty()) return true;
+    plan.left_out.emplace_back("lighting", fmt::format("{}: Lab 6 is not finished, every draw is unlit", missing));
+    return false;
+}
+
+// When lit: every light a node places (lab6::make_light; a bad one throws) or else the headlight, into
+// out.lights; the lights no node places go to the plan. Returns the plan's text for the lights.
+inline std::string gather_lights(const Scene& scene, const std::vector<Placed>& placed, const CameraPose& pose,
+                                 bool lighting, SceneShading& out) {
+    if (!lighting) return {};
     std::vector<bool> light_used(scene.lights.size(), false);
-    for (const detail::Placed& l : lighting ? placed_lights : std::vector<detail::Placed>{}) {
+    for (const Placed& l : placed) {
         out.lights.push_back(lab6::make_light(scene.lights[static_cast<std::size_t>(l.index)], l.world));
         light_used[static_cast<std::size_t>(l.index)] = true;
     }
-    if (!lighting) {
-        out.lights.clear();
-    } else if (!out.lights.empty()) {
+    std::string light_text;
+    if (!out.lights.empty()) {
         light_text = fmt::format("{} of the scene (KHR_lights_punctual) + ambient {}", count_of(out.lights.size(), "light", "lights"),
                                  kAmbient);
     } else {
@@ -290,330 +329,469 @@ inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneVie
                                  kHeadlightLux, pose.gaze.x, pose.gaze.y, pose.gaze.z, kAmbient);
     }
     for (std::size_t i = 0; i < scene.lights.size(); ++i)
-        if (lighting && !light_used[i])
-            plan.left_out.emplace_back(fmt::format("light {} '{}'", i, scene.lights[i].name), "no node of the scene places it");
+        if (!light_used[i])
+            out.plan.left_out.emplace_back(fmt::format("light {} '{}'", i, scene.lights[i].name), "no node of the scene places it");
+    return light_text;
+}
 
-    // Per draw, in flatten_scene's order.
-    const Material default_material;  // glTF's default: base 1, metallic 1, roughness 1
-    std::vector<std::vector<std::vector<glm::vec3>>> normals(scene.meshes.size());
-    std::size_t n_lit = 0, n_textured = 0, n_vertices = 0, n_mask = 0;
-    std::size_t n_no_texture = 0, n_no_uv = 0, n_bad_image = 0, n_gouraud0 = 0;
-    out.textures.resize(scene.textures.size());
-    out.normal_maps.resize(scene.textures.size());
-    std::size_t n_nm = 0, n_nm_no_uv = 0, n_nm_frequency = 0, n_nm_unlit = 0, n_nm_bad = 0, n_nm_file_t = 0;
-    std::string bump_missing;
-    bool bump_probed = false;
-    std::size_t n_mirror = 0, n_mirror_gouraud = 0, n_mirror_no_env = 0;
-    std::vector<std::string> lab7_missing(lab7::filters().size());
-    std::set<std::string> no_lab7;
-    std::set<int> lab7_skipped;
+// A primitive's glTF material, or glTF's default (base 1, metallic 1, roughness 1) when it names none.
+inline const Material& material_of(const Scene& scene, const Primitive& prim) {
+    static const Material default_material;
+    return prim.material >= 0 ? scene.materials[static_cast<std::size_t>(prim.material)] : default_material;
+}
+
+// Base-colour texture `index` prepared for filter m: this build's, the view's cache's, or decoded now
+// (lab7::texture_from_srgb8) and prepared for m (lab7::FilteredTexture), counted in out.built.
+inline const lab7::FilteredTexture& prepared_texture(const ShadeContext& c, int index, const lab7::FilterMethod& m,
+                                                     SceneShading& out) {
+    const Texture& tx = c.scene.textures[static_cast<std::size_t>(index)];
+    auto& ft = out.textures[static_cast<std::size_t>(index)];
+    if (!ft && c.opt.cache) {
+        const auto it = c.opt.cache->textures.find({index, &m});
+        if (it != c.opt.cache->textures.end()) ft = it->second, ++out.built.reused;
+    }
+    if (!ft) {
+        ft = std::make_shared<lab7::FilteredTexture>(
+            lab7::texture_from_srgb8(c.scene.images[static_cast<std::size_t>(tx.image)].pixels), m,
+            lab7::WrapMode{tx.sampler.wrap_s, tx.sampler.wrap_t});
+        ++out.built.textures_decoded;
+        out.built.mip_chains += m.prepared == lab7::Prepared::mipmap;
+        out.built.ripmaps += m.prepared == lab7::Prepared::ripmap;
+        out.built.sats += m.prepared == lab7::Prepared::sat;
+        if (c.opt.cache) c.opt.cache->textures[{index, &m}] = ft;
+    }
+    return *ft;
+}
+
+// A draw's base colour: factor x texture (Lab 7) when its material's texture can be sampled (uvs, an
+// image, Lab 7 finished for its filter: probed once per filter), else the factor alone, tallied by why.
+inline void sample_base_colour(const ShadeContext& c, const Material& mat, const Primitive& prim, SceneDraw& d,
+                               SceneShading& out, DrawTally& n, LabProbes& probes) {
+    if (mat.base_color_texture < 0) {
+        ++n.no_texture;
+        return;
+    }
+    if (prim.uvs.empty()) {
+        ++n.no_uv;
+        return;
+    }
+    const Texture& tx = c.scene.textures[static_cast<std::size_t>(mat.base_color_texture)];
+    const lab7::FilterMethod& m = c.opt.filter ? *c.opt.filter : filter_of_sampler(tx.sampler);
+    std::string& missing = probes.lab7_missing[static_cast<std::size_t>(&m - lab7::filters().data())];
+    if (missing.empty())  // "-": probed
+        missing = (c.opt.lab7_unavailable.empty() ? missing_lab7(m) : c.opt.lab7_unavailable) + "-";
+    if (tx.image < 0) {
+        ++n.bad_image;
+        return;
+    }
+    if (missing != "-") {
+        probes.no_lab7.insert(missing.substr(0, missing.size() - 1));
+        probes.lab7_skipped.insert(mat.base_color_texture);
+        return;
+    }
+    const lab7::FilteredTexture& ft = prepared_texture(c, mat.base_color_texture, m, out);
+    d.tex.uvs = prim.uvs;
+    d.tex.texture = &ft;
+    d.derivatives = ft.method().uses_derivatives;
+    ++n.textured;
+}
+
+// A lit primitive's normals, repaired by lab6::repair_normals once per mesh primitive (kept in `normals`), counted.
+inline const std::vector<glm::vec3>& repaired_normals(const Primitive& prim, std::vector<glm::vec3>& normals,
+                                                      SceneShading& out) {
+    if (normals.empty()) {
+        normals = lab6::repair_normals(prim.positions, prim.indices, prim.normals);
+        out.built.normals_computed += static_cast<long long>(normals.size());
+    }
+    return normals;
+}
+
+// A lit draw's lab6::LitDraw (Vertex Processing, material of base = factor) and, when it is textured, the
+// material of base 0 (m0) and, for Gouraud, that material's vertex colours (lit0): the blend of the header.
+inline void light_draw(const ShadeContext& c, const Placed& inst, const Primitive& prim, const lab3::DrawCall& call,
+                       const Material& mat, const std::vector<glm::vec3>& nrm, SceneDraw& d, SceneShading& out,
+                       DrawTally& n) {
+    lab6::Uniforms u;
+    u.model = inst.world;
+    u.mvp = glm::mat4(call.mvp);
+    u.normal = lab6::normal_matrix(inst.world);
+    u.eye = c.pose.eye;
+    u.ambient = glm::vec3(kAmbient);
+    u.lights = out.lights;
+    u.material = render_material(mat);
+    u.frequency = c.freq;
+    u.double_sided = mat.double_sided;
+    d.lit = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
+    n.vertices += d.lit.vertices.size();
+    out.built.vertices_processed += static_cast<long long>(d.lit.vertices.size());
+    if (d.tex.texture) {
+        Material black = mat;
+        black.base_color_factor = glm::vec4(0.0f, 0.0f, 0.0f, mat.base_color_factor.a);
+        d.m0 = render_material(black);
+        if (c.freq == lab6::ShadingFrequency::gouraud) {
+            u.material = d.m0;
+            d.lit0 = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
+            n.gouraud0 += d.lit0.vertices.size();
+            out.built.vertices_processed += static_cast<long long>(d.lit0.vertices.size());
+        }
+    }
+    ++n.lit;
+}
+
+// Whether a lit draw of a mirror material reflects the environment (with --env, not Gouraud); tallied when not.
+inline void choose_reflection(const ShadeContext& c, const Material& mat, SceneDraw& d, DrawTally& n) {
+    if (!is_mirror(mat)) return;
+    if (!c.opt.environment) {
+        ++n.mirror_no_env;
+    } else if (c.freq == lab6::ShadingFrequency::gouraud) {
+        ++n.mirror_gouraud;
+    } else {
+        d.mirror = true;
+        d.emissive = mat.emissive;
+        ++n.mirror;
+    }
+}
+
+// Normal map `nt` as linear data (code / 255, RGBA32F): this build's, the view's cache's, or decoded now, counted.
+inline const ImageF& normal_map_image(const ShadeContext& c, int nt, const Texture& ntx, SceneShading& out) {
+    auto& img = out.normal_maps[static_cast<std::size_t>(nt)];
+    if (!img && c.opt.cache && c.opt.cache->normal_maps.count(nt)) img = c.opt.cache->normal_maps[nt], ++out.built.reused;
+    if (!img) {  // linear data, not colour: code / 255
+        const Image8& src = c.scene.images[static_cast<std::size_t>(ntx.image)].pixels;
+        img = std::make_shared<ImageF>(src.width(), src.height(), 4);
+        const int ch = src.channels();
+        for (int y = 0; y < src.height(); ++y)
+            for (int x = 0; x < src.width(); ++x)
+                for (int k = 0; k < 4; ++k)
+                    img->at(x, y, k) = k < ch ? static_cast<float>(src.at(x, y, k)) / 255.0f : (k == 3 ? 1.0f : 0.0f);
+        ++out.built.normal_maps_decoded;
+        if (c.opt.cache) c.opt.cache->normal_maps[nt] = img;
+    }
+    return *img;
+}
+
+// A normal-mapped draw's world tangents: the file's TANGENT (by the model matrix, w kept, flipped by a mirroring
+// matrix) when it has one per vertex, else lab7::vertex_tangents of world positions, unit world normals and uvs.
+inline void draw_tangents(const Placed& inst, const Primitive& prim, SceneDraw& d, SceneShading& out, DrawTally& n) {
+    const std::size_t nv = d.lit.vertices.size();
+    if (prim.tangents.size() == nv) {
+        const glm::mat3 m3(inst.world);
+        const float flip = glm::determinant(m3) < 0.0f ? -1.0f : 1.0f;
+        d.tangents.resize(nv);
+        for (std::size_t v = 0; v < nv; ++v)
+            d.tangents[v] = glm::vec4(m3 * glm::vec3(prim.tangents[v]), prim.tangents[v].w * flip);
+        out.built.tangents_from_file += static_cast<long long>(nv);
+        ++n.nm_file_t;
+    } else {
+        std::vector<glm::vec3> wp(nv), wn(nv);
+        for (std::size_t v = 0; v < nv; ++v) wp[v] = d.lit.vertices[v].world, wn[v] = d.lit.vertices[v].normal;
+        d.tangents = lab7::vertex_tangents(wp, wn, prim.uvs, prim.indices);
+        out.built.tangents_computed += static_cast<long long>(nv);
+    }
+}
+
+// A lit draw's normal map (glTF normalTexture): applied to Phong draws with uvs and a loaded image when Lab 7
+// part 2 is finished (probed at the first normal-mapped lit draw), else tallied by why.
+inline void apply_normal_map(const ShadeContext& c, const Placed& inst, const Primitive& prim, const Material& mat,
+                             SceneDraw& d, SceneShading& out, DrawTally& n, LabProbes& probes) {
+    if (mat.normal_texture < 0) return;
+    const int nt = mat.normal_texture;
+    const Texture* ntx = nt < static_cast<int>(c.scene.textures.size()) ? &c.scene.textures[static_cast<std::size_t>(nt)] : nullptr;
+    if (!probes.bump_probed)
+        probes.bump_missing = c.opt.bump_unavailable.empty() ? missing_bump() : c.opt.bump_unavailable, probes.bump_probed = true;
+    if (prim.uvs.empty()) ++n.nm_no_uv;
+    else if (c.freq != lab6::ShadingFrequency::phong) ++n.nm_frequency;
+    else if (!ntx || ntx->image < 0) ++n.nm_bad;
+    else if (probes.bump_missing.empty()) {
+        d.normal_map = &normal_map_image(c, nt, *ntx, out);
+        d.normal_wrap = lab7::WrapMode{ntx->sampler.wrap_s, ntx->sampler.wrap_t};
+        d.normal_scale = mat.normal_scale;
+        d.normal_uvs = prim.uvs;
+        draw_tangents(inst, prim, d, out, n);
+        ++n.nm;
+    }
+}
+
+// One visible draw: its base colour (texture), then unlit (unlit material or no lighting) or lit (repaired
+// normals, Vertex Processing, reflection, normal map, and out.instances.back() marked lit); tallied.
+inline SceneDraw shade_draw(const ShadeContext& c, const Placed& inst, const Primitive& prim, const lab3::DrawCall& call,
+                            std::vector<glm::vec3>& normals, SceneShading& out, DrawTally& n, LabProbes& probes) {
+    const Material& mat = material_of(c.scene, prim);
+    n.mask += mat.alpha_mode != AlphaMode::opaque;
+    out.any_double_sided = out.any_double_sided || mat.double_sided;
+    SceneDraw d;
+    const glm::vec4 factor(glm::vec3(mat.base_color_factor), 1.0f);
+    d.tex.factor = factor;
+    sample_base_colour(c, mat, prim, d, out, n, probes);
+    if (!c.lighting || mat.unlit) {  // unlit materials (and --shading unlit) get the base colour
+        d.lit = lab6::unlit_draw(factor);
+        n.nm_unlit += mat.normal_texture >= 0;
+        return d;
+    }
+    light_draw(c, inst, prim, call, mat, repaired_normals(prim, normals, out), d, out, n);
+    out.instances.back().lit = true;
+    choose_reflection(c, mat, d, n);
+    apply_normal_map(c, inst, prim, mat, d, out, n, probes);
+    return d;
+}
+
+// Every draw of the view in flatten_scene's order: its Instance (shadow pass) and its SceneDraw, an empty
+// placeholder when `visible` culls it. Throws an InputError when the draws do not match the node tree.
+inline void shade_draws(const ShadeContext& c, const std::vector<Placed>& meshes, const std::vector<char>* visible,
+                        SceneShading& out, DrawTally& n, LabProbes& probes) {
+    std::vector<std::vector<std::vector<glm::vec3>>> normals(c.scene.meshes.size());  // repaired, per mesh primitive
+    out.textures.resize(c.scene.textures.size());
+    out.normal_maps.resize(c.scene.textures.size());
     std::size_t k = 0;
-    for (const detail::Placed& inst : meshes) {
-        const Mesh& mesh = scene.meshes[static_cast<std::size_t>(inst.index)];
+    for (const Placed& inst : meshes) {
+        const Mesh& mesh = c.scene.meshes[static_cast<std::size_t>(inst.index)];
         normals[static_cast<std::size_t>(inst.index)].resize(mesh.primitives.size());
         for (std::size_t pi = 0; pi < mesh.primitives.size(); ++pi, ++k) {
-            if (k >= view.draws.size()) throw InputError("rasterlab_render", "the scene's draws do not match its node tree");
+            if (k >= c.view.draws.size()) throw InputError("rasterlab_render", "the scene's draws do not match its node tree");
             const Primitive& prim = mesh.primitives[pi];
             out.instances.push_back({prim.positions, prim.indices, inst.world, !visible || (*visible)[k] != 0, false});
-            if (visible && !(*visible)[k]) {  // culled: a placeholder, removed below
+            if (visible && !(*visible)[k]) {  // culled: a placeholder, removed by drop_culled
                 out.draws.emplace_back();
                 ++out.built.draws_culled;
                 continue;
             }
-            const Material& mat = prim.material >= 0 ? scene.materials[static_cast<std::size_t>(prim.material)] : default_material;
-            n_mask += mat.alpha_mode != AlphaMode::opaque;
-            out.any_double_sided = out.any_double_sided || mat.double_sided;
-            SceneDraw d;
-            const glm::vec4 factor(glm::vec3(mat.base_color_factor), 1.0f);
-            d.tex.factor = factor;
-            // The base-colour texture, when it can be sampled.
-            if (mat.base_color_texture < 0) ++n_no_texture;
-            else if (prim.uvs.empty()) ++n_no_uv;
-            else {
-                const Texture& tx = scene.textures[static_cast<std::size_t>(mat.base_color_texture)];
-                const lab7::FilterMethod& m = opt.filter ? *opt.filter : filter_of_sampler(tx.sampler);
-                std::string& missing = lab7_missing[static_cast<std::size_t>(&m - lab7::filters().data())];
-                if (missing.empty())  // "-": probed
-                    missing = (opt.lab7_unavailable.empty() ? missing_lab7(m) : opt.lab7_unavailable) + "-";
-                if (tx.image < 0) ++n_bad_image;
-                else if (missing != "-") {
-                    no_lab7.insert(missing.substr(0, missing.size() - 1));
-                    lab7_skipped.insert(mat.base_color_texture);
-                }
-                else {
-                    auto& ft = out.textures[static_cast<std::size_t>(mat.base_color_texture)];
-                    if (!ft && opt.cache) {
-                        const auto it = opt.cache->textures.find({mat.base_color_texture, &m});
-                        if (it != opt.cache->textures.end()) ft = it->second, ++out.built.reused;
-                    }
-                    if (!ft) {
-                        ft = std::make_shared<lab7::FilteredTexture>(
-                            lab7::texture_from_srgb8(scene.images[static_cast<std::size_t>(tx.image)].pixels), m,
-                            lab7::WrapMode{tx.sampler.wrap_s, tx.sampler.wrap_t});
-                        ++out.built.textures_decoded;
-                        out.built.mip_chains += m.prepared == lab7::Prepared::mipmap;
-                        out.built.ripmaps += m.prepared == lab7::Prepared::ripmap;
-                        out.built.sats += m.prepared == lab7::Prepared::sat;
-                        if (opt.cache) opt.cache->textures[{mat.base_color_texture, &m}] = ft;
-                    }
-                    d.tex.uvs = prim.uvs;
-                    d.tex.texture = ft.get();
-                    d.derivatives = ft->method().uses_derivatives;
-                    ++n_textured;
-                }
-            }
-            // Lighting: unlit materials (and --shading unlit) get the base colour.
-            if (!lighting || mat.unlit) {
-                d.lit = lab6::unlit_draw(factor);
-                n_nm_unlit += mat.normal_texture >= 0;
-            } else {
-                auto& nrm = normals[static_cast<std::size_t>(inst.index)][pi];
-                if (nrm.empty()) {
-                    nrm = lab6::repair_normals(prim.positions, prim.indices, prim.normals);
-                    out.built.normals_computed += static_cast<long long>(nrm.size());
-                }
-                lab6::Uniforms u;
-                u.model = inst.world;
-                u.mvp = glm::mat4(view.draws[k].mvp);
-                u.normal = lab6::normal_matrix(inst.world);
-                u.eye = pose.eye;
-                u.ambient = glm::vec3(kAmbient);
-                u.lights = out.lights;
-                u.material = render_material(mat);
-                u.frequency = freq;
-                u.double_sided = mat.double_sided;
-                d.lit = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
-                n_vertices += d.lit.vertices.size();
-                out.built.vertices_processed += static_cast<long long>(d.lit.vertices.size());
-                if (d.tex.texture) {
-                    Material black = mat;
-                    black.base_color_factor = glm::vec4(0.0f, 0.0f, 0.0f, mat.base_color_factor.a);
-                    d.m0 = render_material(black);
-                    if (freq == lab6::ShadingFrequency::gouraud) {
-                        u.material = d.m0;
-                        d.lit0 = lab6::vertex_stage(prim.positions, nrm, prim.indices, u);
-                        n_gouraud0 += d.lit0.vertices.size();
-                        out.built.vertices_processed += static_cast<long long>(d.lit0.vertices.size());
-                    }
-                }
-                ++n_lit;
-                out.instances.back().lit = true;
-                if (opt.environment && is_mirror(mat)) {
-                    if (freq == lab6::ShadingFrequency::gouraud) ++n_mirror_gouraud;
-                    else {
-                        d.mirror = true;
-                        d.emissive = mat.emissive;
-                        ++n_mirror;
-                    }
-                } else if (!opt.environment && is_mirror(mat)) {
-                    ++n_mirror_no_env;
-                }
-                // Normal map: lit Phong draws with uvs; tangents only for these.
-                if (mat.normal_texture >= 0) {
-                    const int nt = mat.normal_texture;
-                    const Texture* ntx = nt < static_cast<int>(scene.textures.size()) ? &scene.textures[static_cast<std::size_t>(nt)] : nullptr;
-                    if (!bump_probed)
-                        bump_missing = opt.bump_unavailable.empty() ? missing_bump() : opt.bump_unavailable, bump_probed = true;
-                    if (prim.uvs.empty()) ++n_nm_no_uv;
-                    else if (freq != lab6::ShadingFrequency::phong) ++n_nm_frequency;
-                    else if (!ntx || ntx->image < 0) ++n_nm_bad;
-                    else if (bump_missing.empty()) {
-                        auto& img = out.normal_maps[static_cast<std::size_t>(nt)];
-                        if (!img && opt.cache && opt.cache->normal_maps.count(nt)) img = opt.cache->normal_maps[nt], ++out.built.reused;
-                        if (!img) {  // linear data, not colour: code / 255
-                            const Image8& src = scene.images[static_cast<std::size_t>(ntx->image)].pixels;
-                            img = std::make_shared<ImageF>(src.width(), src.height(), 4);
-                            const int ch = src.channels();
-                            for (int y = 0; y < src.height(); ++y)
-                                for (int x = 0; x < src.width(); ++x)
-                                    for (int c = 0; c < 4; ++c)
-                                        img->at(x, y, c) = c < ch ? static_cast<float>(src.at(x, y, c)) / 255.0f
-                                                                  : (c == 3 ? 1.0f : 0.0f);
-                            ++out.built.normal_maps_decoded;
-                            if (opt.cache) opt.cache->normal_maps[nt] = img;
-                        }
-                        d.normal_map = img.get();
-                        d.normal_wrap = lab7::WrapMode{ntx->sampler.wrap_s, ntx->sampler.wrap_t};
-                        d.normal_scale = mat.normal_scale;
-                        d.normal_uvs = prim.uvs;
-                        const std::size_t nv = d.lit.vertices.size();
-                        if (prim.tangents.size() == nv) {  // the file's TANGENT: by the model matrix, w kept
-                            const glm::mat3 m3(inst.world);
-                            const float flip = glm::determinant(m3) < 0.0f ? -1.0f : 1.0f;
-                            d.tangents.resize(nv);
-                            for (std::size_t v = 0; v < nv; ++v)
-                                d.tangents[v] = glm::vec4(m3 * glm::vec3(prim.tangents[v]), prim.tangents[v].w * flip);
-                            out.built.tangents_from_file += static_cast<long long>(nv);
-                            ++n_nm_file_t;
-                        } else {  // computed from world positions, unit world normals and uvs
-                            std::vector<glm::vec3> wp(nv), wn(nv);
-                            for (std::size_t v = 0; v < nv; ++v) wp[v] = d.lit.vertices[v].world, wn[v] = d.lit.vertices[v].normal;
-                            d.tangents = lab7::vertex_tangents(wp, wn, prim.uvs, prim.indices);
-                            out.built.tangents_computed += static_cast<long long>(nv);
-                        }
-                        ++n_nm;
-                    }
-                }
-            }
-            out.draws.push_back(std::move(d));
+            ++n.drawn;
+            out.draws.push_back(shade_draw(c, inst, prim, c.view.draws[k],
+                                           normals[static_cast<std::size_t>(inst.index)][pi], out, n, probes));
         }
     }
-    if (k != view.draws.size()) throw InputError("rasterlab_render", "the scene's draws do not match its node tree");
-    if (visible) {  // drop the culled draws' placeholders (the caller drops the same draws)
-        std::size_t j = 0;
-        for (std::size_t i = 0; i < out.draws.size(); ++i)
-            if ((*visible)[i]) {
-                if (i != j) out.draws[j] = std::move(out.draws[i]);  // never a self-move
-                ++j;
-            }
-        out.draws.resize(j);
-    }
-    const std::size_t n = out.draws.size(), n_unlit = n - n_lit;
-    out.any_lit = n_lit > 0;
-    out.any_textured = n_textured > 0 || n_nm > 0 || n_mirror > 0;  // SceneShader draws textures, normal maps, mirrors
-    if (!out.any_textured) {  // lab6::BlinnPhongShader draws it: hand it the LitDraws
+    if (k != c.view.draws.size()) throw InputError("rasterlab_render", "the scene's draws do not match its node tree");
+}
+
+// Removes the culled draws' placeholders (the caller drops the same draws from its own).
+inline void drop_culled(std::vector<SceneDraw>& draws, const std::vector<char>* visible) {
+    if (!visible) return;
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < draws.size(); ++i)
+        if ((*visible)[i]) {
+            if (i != j) draws[j] = std::move(draws[i]);  // never a self-move
+            ++j;
+        }
+    draws.resize(j);
+}
+
+// The Fragment Processing: SceneShader when a draw has a texture, normal map or mirror, else
+// lab6::BlinnPhongShader, which gets the LitDraws (out.lit; out.draws left empty).
+inline void choose_shader(SceneShading& out, const DrawTally& n) {
+    out.any_lit = n.lit > 0;
+    out.any_textured = n.textured > 0 || n.nm > 0 || n.mirror > 0;  // SceneShader draws textures, normal maps, mirrors
+    if (!out.any_textured) {
         for (SceneDraw& d : out.draws) out.lit.push_back(std::move(d.lit));
         out.draws.clear();
     }
+}
 
-    // The plan: the main pass.
+// The plan's name of a shading frequency.
+inline const char* frequency_name(lab6::ShadingFrequency f) {
     static const char* const kFreq[] = {"flat", "Gouraud", "Phong"};
-    const char* fq = kFreq[static_cast<int>(freq)];
-    if (n_lit > 0) {
-        plan.main = fmt::format("Blinn-Phong (Lab 6, {} shading) for {} of {}", fq, n_lit, count_of(n, "draw", "draws"));
-        if (n_unlit > 0) plan.main += fmt::format(", base colour unlit for {}", n_unlit);
+    return kFreq[static_cast<int>(f)];
+}
+
+// Why no draw is lit when Lab 6 does not run: --shading unlit, or Lab 6 is not finished.
+inline std::string why_unlit(const ShadeContext& c) {
+    return c.opt.lighting == Lighting::unlit ? "--shading unlit" : "Lab 6 is not finished";
+}
+
+// The plan's main pass (what is lit and textured, the eye, lights and tone map), the lights left out
+// when nothing is lit, and the culled draws.
+inline void plan_main_pass(const ShadeContext& c, const DrawTally& n, const std::string& light_text, SceneShading& out) {
+    ShadingPlan& plan = out.plan;
+    if (n.lit > 0) {
+        plan.main = fmt::format("Blinn-Phong (Lab 6, {} shading) for {} of {}", frequency_name(c.freq), n.lit,
+                                count_of(n.drawn, "draw", "draws"));
+        if (n.unlit() > 0) plan.main += fmt::format(", base colour unlit for {}", n.unlit());
     } else {
-        plan.main = fmt::format("base colour unlit for {}", count_of(n, "draw", "draws"));
+        plan.main = fmt::format("base colour unlit for {}", count_of(n.drawn, "draw", "draws"));
     }
-    if (n_textured > 0) plan.main += fmt::format("; base colour x texture (Lab 7) for {}", count_of(n_textured, "draw", "draws"));
-    if (n_lit > 0)
+    if (n.textured > 0) plan.main += fmt::format("; base colour x texture (Lab 7) for {}", count_of(n.textured, "draw", "draws"));
+    if (n.lit > 0)
         plan.main += fmt::format("; eye ({:.4g}, {:.4g}, {:.4g}); lights: {}; HDR to display: {} (Lab 6 to_display)",
-                                 pose.eye.x, pose.eye.y, pose.eye.z, light_text,
-                                 opt.tone == lab6::ToneMap::clamp ? "clamp" : "reinhard");
-    const std::string why_unlit = opt.lighting == Lighting::unlit ? "--shading unlit" : "Lab 6 is not finished";
-    if (n_lit == 0 && n > 0)
-        plan.left_out.emplace_back("lights", lighting ? "every drawn material is unlit (KHR_materials_unlit)" : why_unlit);
+                                 c.pose.eye.x, c.pose.eye.y, c.pose.eye.z, light_text,
+                                 c.opt.tone == lab6::ToneMap::clamp ? "clamp" : "reinhard");
+    if (n.lit == 0 && n.drawn > 0)
+        plan.left_out.emplace_back("lights", c.lighting ? "every drawn material is unlit (KHR_materials_unlit)" : why_unlit(c));
     // (The shadow passes are planned by scene_shadows.hpp.)
     if (out.built.draws_culled > 0)
         plan.left_out.emplace_back(count_of(static_cast<std::size_t>(out.built.draws_culled), "draw", "draws"),
                                    "outside the view frustum (bounding box test): culled before Vertex Processing, "
                                    "texture decoding and triangle setup");
+}
 
-    // Attributes: only what the draws' shading reads.
-    if (n_lit > 0) {
-        if (freq == lab6::ShadingFrequency::phong)
+// Lighting's attributes (only what the frequency reads) and the Vertex Processing outputs; the normals left out.
+inline void plan_lighting(const ShadeContext& c, const DrawTally& n, ShadingPlan& plan) {
+    if (n.lit > 0) {
+        if (c.freq == lab6::ShadingFrequency::phong)
             plan.attributes.push_back(fmt::format("world position + normal (Phong), perspective-correct, for {}",
-                                                  count_of(n_lit, "draw", "draws")));
-        else if (freq == lab6::ShadingFrequency::gouraud)
+                                                  count_of(n.lit, "draw", "draws")));
+        else if (c.freq == lab6::ShadingFrequency::gouraud)
             plan.attributes.push_back(fmt::format("vertex colour (Gouraud), perspective-correct, for {}",
-                                                  count_of(n_lit, "draw", "draws")));
-        plan.buffers.push_back(fmt::format("Vertex Processing outputs: {} vertices x {} B", n_vertices + n_gouraud0,
+                                                  count_of(n.lit, "draw", "draws")));
+        plan.buffers.push_back(fmt::format("Vertex Processing outputs: {} vertices x {} B", n.vertices + n.gouraud0,
                                            sizeof(lab6::VertexOut)));
     }
-    if (freq == lab6::ShadingFrequency::flat && n_lit > 0)
+    if (c.freq == lab6::ShadingFrequency::flat && n.lit > 0)
         plan.left_out.emplace_back("normals", "not interpolated: flat shading uses one face normal per triangle");
-    else if (freq == lab6::ShadingFrequency::gouraud && n_lit > 0)
+    else if (c.freq == lab6::ShadingFrequency::gouraud && n.lit > 0)
         plan.left_out.emplace_back("normals", "not interpolated: Gouraud interpolates the vertex colours");
-    if (n_unlit > 0)
-        plan.left_out.emplace_back(fmt::format("normals for {}", count_of(n_unlit, "draw", "draws")),
-                                   lighting ? "unlit material (KHR_materials_unlit): not lit, no normals"
-                                            : why_unlit + ": not lit, no normals");
-    if (n_textured > 0)
-        plan.attributes.push_back(fmt::format("uv (TEXCOORD_0), perspective-correct, for {}", count_of(n_textured, "draw", "draws")));
-    if (n_no_texture > 0)
-        plan.left_out.emplace_back(fmt::format("uv for {}", count_of(n_no_texture, "draw", "draws")), "no base-colour texture");
-    if (n_no_uv > 0)
-        plan.left_out.emplace_back(fmt::format("base-colour texture for {}", count_of(n_no_uv, "draw", "draws")),
-                                   "the primitive has no TEXCOORD_0: base colour factor only");
-    if (n_bad_image > 0)
-        plan.left_out.emplace_back(fmt::format("base-colour texture for {}", count_of(n_bad_image, "draw", "draws")),
-                                   "its image could not be loaded: base colour factor only");
+    if (n.unlit() > 0)
+        plan.left_out.emplace_back(fmt::format("normals for {}", count_of(n.unlit(), "draw", "draws")),
+                                   c.lighting ? "unlit material (KHR_materials_unlit): not lit, no normals"
+                                              : why_unlit(c) + ": not lit, no normals");
+}
 
-    // Textures: only those a draw samples, with only what their filter uses.
-    for (std::size_t t = 0; t < out.textures.size(); ++t) {
-        const lab7::FilteredTexture* ft = out.textures[t].get();
-        const std::string name = fmt::format("texture {}", t);
-        if (!ft) {
-            if (!lab7_skipped.count(static_cast<int>(t)) && !out.normal_maps[t])
-                plan.left_out.emplace_back(name, "no drawn material samples it: not decoded");
-            continue;
-        }
-        const lab7::FilterMethod& m = ft->method();
-        const ImageF& l0 = ft->level0();
-        const std::string how = fmt::format("{}x{} RGBA32F sRGB-decoded, filter {}{}, wrap {}/{}", l0.width(), l0.height(),
-                                            m.name, opt.filter ? " (--filter)" : " (from the glTF sampler)",
-                                            detail::wrap_name(ft->wrap().s), detail::wrap_name(ft->wrap().t));
-        switch (m.prepared) {
-            case lab7::Prepared::mipmap:
-                plan.buffers.push_back(fmt::format("mip chain of {} ({} levels, {}): {} B ({})", name, ft->chain().count(), how,
-                                                   ft->bytes(), detail::mib(ft->bytes())));
-                break;
-            case lab7::Prepared::ripmap:
-                plan.buffers.push_back(fmt::format("ripmap of {} ({}x{} levels, {}): {} B ({})", name, ft->ripmap().nx,
-                                                   ft->ripmap().ny, how, ft->bytes(), detail::mib(ft->bytes())));
-                break;
-            case lab7::Prepared::sat:
-                plan.buffers.push_back(fmt::format("summed-area table of {} (+ level 0, {}): {} B ({})", name, how,
-                                                   ft->bytes(), detail::mib(ft->bytes())));
-                break;
-            case lab7::Prepared::none:
-                plan.buffers.push_back(fmt::format("{} level 0 ({}): {} B ({})", name, how, ft->bytes(), detail::mib(ft->bytes())));
-                plan.left_out.emplace_back(fmt::format("mip chain of {}", name),
-                                           fmt::format("filter {} samples level 0 only", m.name));
-                break;
-        }
-        if (!m.uses_derivatives)
-            plan.left_out.emplace_back(fmt::format("d(uv)/dx, d(uv)/dy for {}", name), fmt::format("filter {} does not use them", m.name));
+// One prepared base-colour texture's buffer (mip chain, ripmap, summed-area table or level 0) and what its
+// filter leaves out.
+inline void plan_texture(std::size_t t, const lab7::FilteredTexture& ft, bool filter_given, ShadingPlan& plan) {
+    const std::string name = fmt::format("texture {}", t);
+    const lab7::FilterMethod& m = ft.method();
+    const ImageF& l0 = ft.level0();
+    const std::string how = fmt::format("{}x{} RGBA32F sRGB-decoded, filter {}{}, wrap {}/{}", l0.width(), l0.height(),
+                                        m.name, filter_given ? " (--filter)" : " (from the glTF sampler)",
+                                        wrap_name(ft.wrap().s), wrap_name(ft.wrap().t));
+    switch (m.prepared) {
+        case lab7::Prepared::mipmap:
+            plan.buffers.push_back(fmt::format("mip chain of {} ({} levels, {}): {} B ({})", name, ft.chain().count(), how,
+                                               ft.bytes(), mib(ft.bytes())));
+            break;
+        case lab7::Prepared::ripmap:
+            plan.buffers.push_back(fmt::format("ripmap of {} ({}x{} levels, {}): {} B ({})", name, ft.ripmap().nx,
+                                               ft.ripmap().ny, how, ft.bytes(), mib(ft.bytes())));
+            break;
+        case lab7::Prepared::sat:
+            plan.buffers.push_back(fmt::format("summed-area table of {} (+ level 0, {}): {} B ({})", name, how,
+                                               ft.bytes(), mib(ft.bytes())));
+            break;
+        case lab7::Prepared::none:
+            plan.buffers.push_back(fmt::format("{} level 0 ({}): {} B ({})", name, how, ft.bytes(), mib(ft.bytes())));
+            plan.left_out.emplace_back(fmt::format("mip chain of {}", name),
+                                       fmt::format("filter {} samples level 0 only", m.name));
+            break;
     }
-    for (const std::string& what : no_lab7)
+    if (!m.uses_derivatives)
+        plan.left_out.emplace_back(fmt::format("d(uv)/dx, d(uv)/dy for {}", name), fmt::format("filter {} does not use them", m.name));
+}
+
+// Base colour: the uv attribute, the draws without a texture and why, each texture's buffer (only those a
+// draw samples) or why it is not decoded, Lab 7 unfinished, and the alpha modes drawn opaque.
+inline void plan_base_colour(const ShadeContext& c, const DrawTally& n, const LabProbes& probes, SceneShading& out) {
+    ShadingPlan& plan = out.plan;
+    if (n.textured > 0)
+        plan.attributes.push_back(fmt::format("uv (TEXCOORD_0), perspective-correct, for {}", count_of(n.textured, "draw", "draws")));
+    if (n.no_texture > 0)
+        plan.left_out.emplace_back(fmt::format("uv for {}", count_of(n.no_texture, "draw", "draws")), "no base-colour texture");
+    if (n.no_uv > 0)
+        plan.left_out.emplace_back(fmt::format("base-colour texture for {}", count_of(n.no_uv, "draw", "draws")),
+                                   "the primitive has no TEXCOORD_0: base colour factor only");
+    if (n.bad_image > 0)
+        plan.left_out.emplace_back(fmt::format("base-colour texture for {}", count_of(n.bad_image, "draw", "draws")),
+                                   "its image could not be loaded: base colour factor only");
+    for (std::size_t t = 0; t < out.textures.size(); ++t) {
+        if (out.textures[t]) plan_texture(t, *out.textures[t], c.opt.filter != nullptr, plan);
+        else if (!probes.lab7_skipped.count(static_cast<int>(t)) && !out.normal_maps[t])
+            plan.left_out.emplace_back(fmt::format("texture {}", t), "no drawn material samples it: not decoded");
+    }
+    for (const std::string& what : probes.no_lab7)
         plan.left_out.emplace_back("base-colour textures", fmt::format("{}: Lab 7 is not finished, base colour factor only", what));
-    if (n_mask > 0)
-        plan.left_out.emplace_back(fmt::format("alpha mode MASK/BLEND of {}", count_of(n_mask, "draw", "draws")),
+    if (n.mask > 0)
+        plan.left_out.emplace_back(fmt::format("alpha mode MASK/BLEND of {}", count_of(n.mask, "draw", "draws")),
                                    "drawn opaque (no alpha test or blending)");
-    // Normal maps (glTF normalTexture): where they apply, and why not elsewhere.
-    if (n_nm > 0) {
+}
+
+// Normal maps (glTF normalTexture): the tangent (and uv) attributes and the decoded maps where they apply,
+// and why not elsewhere.
+inline void plan_normal_maps(const ShadeContext& c, const DrawTally& n, SceneShading& out) {
+    ShadingPlan& plan = out.plan;
+    if (n.nm > 0) {
         plan.attributes.push_back(fmt::format("tangent ({}), perspective-correct, for {} (normal-mapped)",
-                                              n_nm_file_t == n_nm ? "TANGENT of the file"
-                                              : n_nm_file_t == 0  ? "computed: Lab7 vertex_tangents"
+                                              n.nm_file_t == n.nm ? "TANGENT of the file"
+                                              : n.nm_file_t == 0  ? "computed: Lab7 vertex_tangents"
                                                                   : "TANGENT of the file, or computed",
-                                              count_of(n_nm, "draw", "draws")));
-        if (n_textured == 0)
+                                              count_of(n.nm, "draw", "draws")));
+        if (n.textured == 0)
             plan.attributes.push_back(fmt::format("uv (TEXCOORD_0), perspective-correct, for {} (normal map only)",
-                                                  count_of(n_nm, "draw", "draws")));
+                                                  count_of(n.nm, "draw", "draws")));
         for (std::size_t t = 0; t < out.normal_maps.size(); ++t)
             if (out.normal_maps[t])
                 plan.buffers.push_back(fmt::format("normal map texture {}: {}x{} RGBA32F linear (code/255), bilinear, no mip "
                                                    "chain: {}",
                                                    t, out.normal_maps[t]->width(), out.normal_maps[t]->height(),
-                                                   detail::mib(out.normal_maps[t]->size() * sizeof(float))));
+                                                   mib(out.normal_maps[t]->size() * sizeof(float))));
     }
-    if (n_lit > n_nm)
-        plan.left_out.emplace_back(fmt::format("tangents for {}", count_of(n_lit - n_nm, "lit draw", "lit draws")),
+    if (n.lit > n.nm)
+        plan.left_out.emplace_back(fmt::format("tangents for {}", count_of(n.lit - n.nm, "lit draw", "lit draws")),
                                    "no normal map applied: not computed");
-    if (n_nm_no_uv > 0)
-        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n_nm_no_uv, "draw", "draws")),
+    if (n.nm_no_uv > 0)
+        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n.nm_no_uv, "draw", "draws")),
                                    "the primitive has no TEXCOORD_0: vertex normals");
-    if (n_nm_frequency > 0)
-        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n_nm_frequency, "draw", "draws")),
-                                   fmt::format("{} shading has no per-fragment normal (--shading phong applies it)", fq));
-    if (n_nm_unlit > 0)
-        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n_nm_unlit, "draw", "draws")),
+    if (n.nm_frequency > 0)
+        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n.nm_frequency, "draw", "draws")),
+                                   fmt::format("{} shading has no per-fragment normal (--shading phong applies it)",
+                                               frequency_name(c.freq)));
+    if (n.nm_unlit > 0)
+        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n.nm_unlit, "draw", "draws")),
                                    "not lit: no normals at all");
-    if (n_nm_bad > 0)
-        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n_nm_bad, "draw", "draws")),
+    if (n.nm_bad > 0)
+        plan.left_out.emplace_back(fmt::format("normal map of {}", count_of(n.nm_bad, "draw", "draws")),
                                    "its image could not be loaded: vertex normals");
-    if (n_mirror > 0)
+}
+
+// Mirrors: the reflection pass of those that reflect --env, and why the others do not.
+inline void plan_reflections(const DrawTally& n, ShadingPlan& plan) {
+    if (n.mirror > 0)
         plan.passes.push_back(fmt::format("reflections: {} (metallic 1, roughness 0) reflect the environment map "
                                           "(Lab 7 reflect_incident), tinted by the base colour",
-                                          count_of(n_mirror, "mirror draw", "mirror draws")));
-    if (n_mirror_gouraud > 0)
-        plan.left_out.emplace_back(fmt::format("reflections of {}", count_of(n_mirror_gouraud, "mirror draw", "mirror draws")),
+                                          count_of(n.mirror, "mirror draw", "mirror draws")));
+    if (n.mirror_gouraud > 0)
+        plan.left_out.emplace_back(fmt::format("reflections of {}", count_of(n.mirror_gouraud, "mirror draw", "mirror draws")),
                                    "Gouraud shading has no per-fragment normal: Blinn-Phong instead");
-    if (n_mirror_no_env > 0)
-        plan.left_out.emplace_back(fmt::format("reflections of {}", count_of(n_mirror_no_env, "mirror draw", "mirror draws")),
+    if (n.mirror_no_env > 0)
+        plan.left_out.emplace_back(fmt::format("reflections of {}", count_of(n.mirror_no_env, "mirror draw", "mirror draws")),
                                    "no --env to reflect: Blinn-Phong instead");
-    if (!bump_missing.empty())
-        plan.left_out.emplace_back("normal maps", bump_missing + ": Lab 7 part 2 is not finished, vertex normals");
+}
+
+// Lab 7 part 2 unfinished (found at the first normal-mapped lit draw): every normal map is left out.
+inline void plan_unfinished_bump(const LabProbes& probes, ShadingPlan& plan) {
+    if (!probes.bump_missing.empty())
+        plan.left_out.emplace_back("normal maps", probes.bump_missing + ": Lab 7 part 2 is not finished, vertex normals");
+}
+
+}  // namespace detail
+
+// Builds the shading of every draw of `view` (lab3::flatten_scene of the same
+// scene and camera option). Bad lights are InputErrors naming the light.
+// `visible` (optional, one entry per draw of view, from visible_draws): a draw
+// with 0 gets no work at all (no Vertex Processing, no texture decoded for it)
+// and is removed from the result, so the caller removes it from its draws too.
+inline SceneShading build_scene_shading(const Scene& scene, const lab3::SceneView& view, int camera,
+                                        const ShadingOptions& opt, const std::vector<char>* visible = nullptr) {
+    SceneShading out;
+    out.plan.declared = true;
+    // Lights from the node tree (or the headlight), seen from the camera's pose.
+    const detail::NodeTree tree = detail::walk_tree(scene);
+    const CameraPose pose =
+        camera_pose(tree.cameras, camera, view.draws, tree.meshes.empty() ? glm::mat4(1.0f) : tree.meshes[0].world);
+    const lab6::ShadingFrequency freq = detail::frequency_of(opt.lighting);
+    const bool lighting = detail::lab6_lights(opt, freq, out.plan);
+    const std::string light_text = detail::gather_lights(scene, tree.lights, pose, lighting, out);
+    // Per draw: lit, unlit, mirror or textured; normals, Vertex Processing and textures only where used.
+    const detail::ShadeContext context{scene, view, opt, pose, freq, lighting};
+    detail::DrawTally tally;
+    detail::LabProbes probes;
+    detail::shade_draws(context, tree.meshes, visible, out, tally, probes);
+    detail::drop_culled(out.draws, visible);
+    detail::choose_shader(out, tally);
+    // The plan: what runs, what is interpolated and built, what is left out and why.
+    detail::plan_main_pass(context, tally, light_text, out);
+    detail::plan_lighting(context, tally, out.plan);
+    detail::plan_base_colour(context, tally, probes, out);
+    detail::plan_normal_maps(context, tally, out);
+    detail::plan_reflections(tally, out.plan);
+    detail::plan_unfinished_bump(probes, out.plan);
     return out;
 }
 
