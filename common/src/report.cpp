@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include "rasterlab/json.hpp"
+
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 namespace rasterlab {
@@ -89,6 +92,21 @@ std::string RunReport::format() const {
         for (const auto& [what, why] : omitted_) out += fmt::format("  {}: {}\n", what, why);
     }
     return out;
+}
+
+std::string RunReport::to_json() const {
+    std::string s = "{\"stages\":[";
+    for (std::size_t i = 0; i < stages_.size(); ++i)
+        s += fmt::format("{}{{\"name\":{},\"ms\":{}}}", i ? "," : "", json_string(stages_[i].first),
+                         std::isfinite(stages_[i].second) ? fmt::format("{}", stages_[i].second) : std::string("null"));
+    s += "],\"counters\":{";
+    for (std::size_t i = 0; i < counters_.size(); ++i)
+        s += fmt::format("{}{}:{}", i ? "," : "", json_string(counters_[i].first.id), counters_[i].second);
+    s += "},\"left_out\":[";
+    for (std::size_t i = 0; i < omitted_.size(); ++i)
+        s += fmt::format("{}{{\"what\":{},\"why\":{}}}", i ? "," : "", json_string(omitted_[i].first),
+                         json_string(omitted_[i].second));
+    return s + "]}";
 }
 
 ScopedStage::ScopedStage(RunReport& report, std::string stage)

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <glm/glm.hpp>
 
+#include "rasterlab/json.hpp"
 #include "rasterlab/thread_pool.hpp"
 
 namespace rasterlab {
@@ -32,6 +33,26 @@ std::string RenderPlan::format() const {
         for (const auto& [what, why] : left_out) s += fmt::format("    - {}: {}\n", what, why);
     }
     return s;
+}
+
+std::string RenderPlan::to_json() const {
+    auto list = [](const std::vector<std::string>& v) {
+        std::string s = "[";
+        for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + json_string(v[i]);
+        return s + "]";
+    };
+    std::string s = fmt::format("{{\"width\":{},\"height\":{},\"threads\":{},\"tile\":{},\"cull\":{},\"cull_reason\":{},"
+                                "\"depth\":{},\"camera\":{}",
+                                width, height, threads, tile, json_string(cull == CullMode::back ? "back" : "none"),
+                                json_string(cull_reason), depth ? "true" : "false", json_string(camera));
+    s += ",\"passes\":" + list(passes);
+    s += ",\"buffers\":" + list(buffers);
+    s += ",\"attributes\":" + list(attributes);
+    s += ",\"left_out\":[";
+    for (std::size_t i = 0; i < left_out.size(); ++i)
+        s += fmt::format("{}{{\"what\":{},\"why\":{}}}", i ? "," : "", json_string(left_out[i].first),
+                         json_string(left_out[i].second));
+    return s + "]}";
 }
 
 namespace {

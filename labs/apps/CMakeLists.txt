@@ -80,7 +80,7 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   add_test(NAME apps.render.missing_file
            COMMAND sh -c "\"$0\" /nonexistent/scene.glb -o x.png 2>&1 | grep -q '/nonexistent/scene.glb'; [ $? -eq 0 ] && ! \"$0\" /nonexistent/scene.glb -o x.png 2>/dev/null"
                    $<TARGET_FILE:rasterlab_render>)
-  # --aa: every method of Lab 4's table renders; --explain lists a sample buffer only when samples > 1;
+  # --aa: every method of Lab 4's table renders (the plan's sample buffer: aa_explain_* below);
   # an unknown method is a bad option (exit 2, one line naming --aa).
   foreach(aa none ssaa4 ssaa16 ssaa-rgss4 msaa4 fxaa taa8)
     add_test(NAME apps.render.aa_${aa}
@@ -88,61 +88,119 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
                      -o "${CMAKE_CURRENT_BINARY_DIR}/bench_${aa}.png")
     set_tests_properties(apps.render.aa_${aa} PROPERTIES LABELS apps)
   endforeach()
-  add_test(NAME apps.render.aa_explain_msaa
-           COMMAND rasterlab_render --scene benchmark --width 64 --height 36 --aa msaa4 --explain -o "${CMAKE_CURRENT_BINARY_DIR}/explain_msaa.png")
-  set_tests_properties(apps.render.aa_explain_msaa PROPERTIES PASS_REGULAR_EXPRESSION "sample colour RGBA32F 64x64x4 per worker")
-  add_test(NAME apps.render.aa_explain_none
-           COMMAND sh -c "out=$(\"$0\" --scene benchmark --width 64 --height 36 --explain -o \"$1\"); printf '%s\\n' \"$out\"; ! printf '%s' \"$out\" | grep -q 'sample colour' && printf '%s' \"$out\" | grep -q 'sample buffer: one sample per pixel'"
-                   $<TARGET_FILE:rasterlab_render> "${CMAKE_CURRENT_BINARY_DIR}/explain_none.png")
   add_test(NAME apps.render.aa_bad_method
            COMMAND sh -c "out=$(\"$0\" --scene benchmark --aa msaa64 -o x.png 2>&1); code=$?; printf '%s\\n' \"$out\"; [ $code -eq 2 ] && printf '%s' \"$out\" | grep -q -- '--aa.*msaa64.*known: none'"
                    $<TARGET_FILE:rasterlab_render>)
-  set_tests_properties(apps.render.aa_explain_msaa apps.render.aa_explain_none apps.render.aa_bad_method PROPERTIES LABELS apps)
+  set_tests_properties(apps.render.aa_bad_method PROPERTIES LABELS apps)
   set_tests_properties(apps.bench.smoke apps.render.benchmark apps.render.bad_option apps.render.missing_file
                        PROPERTIES LABELS apps)
 
-  # rasterlab_render_check(NAME [CODE c] ARGS ... [EXPECT regex...] [REJECT regex...]):
-  # runs rasterlab_render ARGS; passes when the exit status is c (default 0), every
-  # EXPECT matches a line of stdout+stderr and no REJECT does (grep -E; no single
-  # quotes in a regex: write . instead).
+  # rasterlab_render_check(NAME [CODE c] ARGS ... [EXPECT regex...] [REJECT regex...]
+  #                        [ENTRY list regex]... [NO_ENTRY list regex]... [COUNTER id op value]...
+  #                        [DEPTH yes|no] [CULL back|none] [CULL_REASON regex] [CAMERA regex]):
+  # runs rasterlab_render ARGS; passes when the exit status is c (default 0) and every check holds.
+  # The plan checks (ENTRY ... CAMERA; exit status 0 only) read what --plan-json wrote
+  # (check_plan.py): ENTRY: some entry of the plan's list (passes, buffers, attributes,
+  # left_out as "what: why", or the report's stages) matches regex (Python re.search);
+  # NO_ENTRY: none does; COUNTER: the report's counter `id` (its C++ id in
+  # engine/include/rasterlab/engine/counters.hpp) compares to the integer value by op
+  # (=, >, <, >=, <=, !=; a counter the run did not report fails). EXPECT / REJECT are
+  # for the printed text only (error messages): a line of stdout+stderr matches
+  # (grep -E). No single quotes in a regex: write . instead.
   function(rasterlab_render_check name)
-    cmake_parse_arguments(C "" "CODE" "ARGS;EXPECT;REJECT" ${ARGN})
+    cmake_parse_arguments(C "" "CODE;DEPTH;CULL;CULL_REASON;CAMERA" "ARGS;EXPECT;REJECT;ENTRY;NO_ENTRY;COUNTER" ${ARGN})
+    if(C_UNPARSED_ARGUMENTS)
+      message(FATAL_ERROR "rasterlab_render_check(${name}): unexpected arguments ${C_UNPARSED_ARGUMENTS}")
+    endif()
     if(NOT DEFINED C_CODE)
       set(C_CODE 0)
     endif()
-    set(s "out=$(\"$0\" \"$@\" 2>&1); code=$?; printf '%s\\n' \"$out\"; [ $code -eq ${C_CODE} ] || { echo \"exit $code, expected ${C_CODE}\"; exit 1; }")
+    set(checks "")
+    foreach(kw ENTRY NO_ENTRY COUNTER)
+      if(kw STREQUAL "COUNTER")
+        set(arity 3)
+        set(flag --counter)
+      else()
+        set(arity 2)
+        string(TOLOWER "${kw}" flag)
+        string(REPLACE "_" "-" flag "--${flag}")
+      endif()
+      list(LENGTH C_${kw} n)
+      math(EXPR rest "${n} % ${arity}")
+      if(NOT rest EQUAL 0)
+        message(FATAL_ERROR "rasterlab_render_check(${name}): ${kw} takes ${arity} values each (${C_${kw}})")
+      endif()
+      set(i 0)
+      while(i LESS n)
+        string(APPEND checks " ${flag}")
+        foreach(k RANGE 1 ${arity})
+          list(GET C_${kw} ${i} v)
+          string(APPEND checks " '${v}'")
+          math(EXPR i "${i} + 1")
+        endforeach()
+      endwhile()
+    endforeach()
+    foreach(kw DEPTH CULL CULL_REASON CAMERA)
+      if(DEFINED C_${kw})
+        string(TOLOWER "${kw}" flag)
+        string(REPLACE "_" "-" flag "--${flag}")
+        string(APPEND checks " ${flag} '${C_${kw}}'")
+      endif()
+    endforeach()
+    set(json "${CMAKE_CURRENT_BINARY_DIR}/plan_${name}.json")
+    set(plan_args "")
+    set(s "")
+    if(checks)
+      if(NOT C_CODE EQUAL 0)
+        message(FATAL_ERROR "rasterlab_render_check(${name}): plan checks need CODE 0 (a failed render writes no plan)")
+      endif()
+      set(plan_args --plan-json "${json}")
+      set(s "rm -f '${json}'; ")  # a file of an earlier run cannot pass
+    endif()
+    string(APPEND s "out=$(\"$0\" \"$@\" 2>&1); code=$?; printf '%s\\n' \"$out\"; [ $code -eq ${C_CODE} ] || { echo \"exit $code, expected ${C_CODE}\"; exit 1; }")
     foreach(e IN LISTS C_EXPECT)
       string(APPEND s "; printf '%s\\n' \"$out\" | grep -qE -- '${e}' || { echo 'missing: ${e}'; exit 1; }")
     endforeach()
     foreach(e IN LISTS C_REJECT)
       string(APPEND s "; ! printf '%s\\n' \"$out\" | grep -qE -- '${e}' || { echo 'unexpected: ${e}'; exit 1; }")
     endforeach()
-    add_test(NAME apps.render.${name} COMMAND sh -c "${s}" $<TARGET_FILE:rasterlab_render> ${C_ARGS})
+    if(checks)
+      string(APPEND s "; '${Python3_EXECUTABLE}' '${CMAKE_CURRENT_SOURCE_DIR}/check_plan.py' '${json}'${checks}")
+    endif()
+    add_test(NAME apps.render.${name} COMMAND sh -c "${s}" $<TARGET_FILE:rasterlab_render> ${C_ARGS} ${plan_args})
     set_tests_properties(apps.render.${name} PROPERTIES LABELS apps)
   endfunction()
   set(out "${CMAKE_CURRENT_BINARY_DIR}")
-  set(finite "non-finite values in the picture +0$")
+  set(finite COUNTER non_finite_values = 0)  # no NaN or infinity reaches the picture
   set(small --width 96 --height 54 --explain --stats --shadow-res 256)  # small shadow maps: CI time
+
+  # --aa (the plan): a sample buffer only when samples > 1 (one tile's per worker).
+  rasterlab_render_check(aa_explain_msaa ARGS --scene benchmark --width 64 --height 36 --aa msaa4 --explain -o "${out}/explain_msaa.png"
+    ENTRY buffers "sample colour RGBA32F 64x64x4 per worker")
+  rasterlab_render_check(aa_explain_none ARGS --scene benchmark --width 64 --height 36 --explain -o "${out}/explain_none.png"
+    NO_ENTRY buffers "sample colour" ENTRY left_out "^sample buffer: one sample per pixel")
 
   # Lab 7: every filter of the table renders the benchmark (its 1024x1024 checker),
   # builds only the structure it uses, and no NaN reaches the picture.
   foreach(f nearest bilinear bicubic)
     rasterlab_render_check(filter_${f} ARGS --scene benchmark ${small} --filter ${f} -o "${out}/filter_${f}.png"
-      EXPECT "filter ${f} \\(--filter\\)" "mip chain of texture 0: filter ${f} samples level 0 only" "${finite}"
-      REJECT "mip chain of texture 0 \\(" "ripmap of" "summed-area table of")
+      ENTRY buffers "filter ${f} \\(--filter\\)" ENTRY left_out "^mip chain of texture 0: filter ${f} samples level 0 only" ${finite}
+      NO_ENTRY buffers "mip chain of texture 0 \\(" NO_ENTRY buffers "ripmap of" NO_ENTRY buffers "summed-area table of")
   endforeach()
   foreach(f mip-nearest trilinear ewa)
     rasterlab_render_check(filter_${f} ARGS --scene benchmark ${small} --filter ${f} -o "${out}/filter_${f}.png"
-      EXPECT "mip chain of texture 0 \\(11 levels, 1024x1024 RGBA32F sRGB-decoded, filter ${f} \\(--filter\\), wrap REPEAT/REPEAT\\): 22369616 B" "${finite}"
-      REJECT "mip chain of texture 0:" "ripmap of" "summed-area table of")
+      ENTRY buffers "^mip chain of texture 0 \\(11 levels, 1024x1024 RGBA32F sRGB-decoded, filter ${f} \\(--filter\\), wrap REPEAT/REPEAT\\): 22369616 B" ${finite}
+      NO_ENTRY left_out "^mip chain of texture 0:" NO_ENTRY buffers "ripmap of" NO_ENTRY buffers "summed-area table of")
   endforeach()
   rasterlab_render_check(filter_ripmap ARGS --scene benchmark ${small} --filter ripmap -o "${out}/filter_ripmap.png"
-    EXPECT "ripmap of texture 0 \\(11x11 levels" "${finite}" REJECT "mip chain of texture 0 \\(" "summed-area table of")
+    ENTRY buffers "^ripmap of texture 0 \\(11x11 levels" ${finite}
+    NO_ENTRY buffers "mip chain of texture 0 \\(" NO_ENTRY buffers "summed-area table of")
   rasterlab_render_check(filter_sat ARGS --scene benchmark ${small} --filter sat -o "${out}/filter_sat.png"
-    EXPECT "summed-area table of texture 0 \\(\\+ level 0" "${finite}" REJECT "mip chain of texture 0 \\(" "ripmap of")
+    ENTRY buffers "^summed-area table of texture 0 \\(\\+ level 0" ${finite}
+    NO_ENTRY buffers "mip chain of texture 0 \\(" NO_ENTRY buffers "ripmap of")
   # Without --filter: the glTF sampler's min filter (the benchmark's LINEAR_MIPMAP_LINEAR = trilinear).
   rasterlab_render_check(filter_from_sampler ARGS --scene benchmark ${small} -o "${out}/filter_default.png"
-    EXPECT "filter trilinear \\(from the glTF sampler\\)" "${finite}")
+    ENTRY buffers "filter trilinear \\(from the glTF sampler\\)" ${finite})
   rasterlab_render_check(filter_bad CODE 2 ARGS --scene benchmark --filter box -o "${out}/x.png"
     EXPECT "^rasterlab_render: --filter: .box. is not a texture filter \\(known: nearest.bilinear.bicubic.mip-nearest.trilinear.ripmap.sat.ewa\\)")
 
@@ -150,38 +208,49 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   # for unlit draws; lights from the scene (the benchmark's point light casts shadows: Lab 8).
   set(phong_attr "world position \\+ normal \\(Phong\\), perspective-correct, for 2 draws")
   rasterlab_render_check(shading_phong ARGS --scene benchmark ${small} -o "${out}/shading_phong.png"
-    EXPECT "Blinn-Phong \\(Lab 6, Phong shading\\) for 2 of 2 draws" "1 light of the scene" "${phong_attr}"
-           "uv \\(TEXCOORD_0\\), perspective-correct, for 2 draws" "${finite}"
-           "shadow pass for light 0 \\(point\\): depth only \\(no colour buffer\\), 5 map.s. 256x256"
-           "1 of the 6 cube faces of light 0: no visible lit receiver" "shadow passes +5$" "shadow colour pixels allocated +0$"
-    REJECT "shadow pass: ")
+    ENTRY passes "Blinn-Phong \\(Lab 6, Phong shading\\) for 2 of 2 draws" ENTRY passes "1 light of the scene"
+    ENTRY attributes "${phong_attr}" ENTRY attributes "^uv \\(TEXCOORD_0\\), perspective-correct, for 2 draws" ${finite}
+    ENTRY passes "^shadow pass for light 0 \\(point\\): depth only \\(no colour buffer\\), 5 map.s. 256x256"
+    ENTRY left_out "^1 of the 6 cube faces of light 0: no visible lit receiver"
+    COUNTER shadow_passes = 5 COUNTER shadow_colour_pixels_allocated = 0
+    NO_ENTRY left_out "^shadow pass: ")
   rasterlab_render_check(shading_gouraud ARGS --scene benchmark ${small} --shading gouraud -o "${out}/shading_gouraud.png"
-    EXPECT "vertex colour \\(Gouraud\\), perspective-correct, for 2 draws" "normals: not interpolated: Gouraud" "${finite}"
-           "shadow pass: --shading gouraud sums the lights at the vertices" "shadow passes +0$"
-    REJECT "normal \\(Phong\\)")
+    ENTRY attributes "vertex colour \\(Gouraud\\), perspective-correct, for 2 draws" ENTRY left_out "^normals: not interpolated: Gouraud" ${finite}
+    ENTRY left_out "^shadow pass: --shading gouraud sums the lights at the vertices" COUNTER shadow_passes = 0
+    NO_ENTRY attributes "normal \\(Phong\\)")
   rasterlab_render_check(shading_flat ARGS --scene benchmark ${small} --shading flat -o "${out}/shading_flat.png"
-    EXPECT "normals: not interpolated: flat shading" "${finite}" REJECT "normal \\(Phong\\)" "vertex colour \\(Gouraud\\)")
+    ENTRY left_out "^normals: not interpolated: flat shading" ${finite}
+    NO_ENTRY attributes "normal \\(Phong\\)" NO_ENTRY attributes "vertex colour \\(Gouraud\\)")
   rasterlab_render_check(shading_unlit ARGS --scene benchmark ${small} --shading unlit -o "${out}/shading_unlit.png"
-    EXPECT "base colour unlit for 2 draws" "normals for 2 draws: --shading unlit" "lights: --shading unlit" "${finite}"
-    REJECT "normal \\(Phong\\)" "Vertex Processing outputs" "shadow pass[: ]" "Blinn-Phong")
+    ENTRY passes "base colour unlit for 2 draws" ENTRY left_out "^normals for 2 draws: --shading unlit"
+    ENTRY left_out "^lights: --shading unlit" ${finite}
+    NO_ENTRY attributes "normal \\(Phong\\)" NO_ENTRY buffers "^Vertex Processing outputs"
+    NO_ENTRY passes "^shadow pass" NO_ENTRY left_out "^shadow pass:" NO_ENTRY passes "Blinn-Phong")
   # Flat shading of an untextured scene: nothing at all is interpolated.
   rasterlab_render_check(untextured_flat ARGS "${fx}/strip_fan.gltf" ${small} --shading flat -o "${out}/strip_fan_flat.png"
-    EXPECT "uv for 3 draws: no base-colour texture" "vertex attributes: the shading interpolates none" "${finite}"
-    REJECT "uv \\(TEXCOORD_0\\)" "normal \\(Phong\\)" "mip chain" "texture 0")
+    ENTRY left_out "^uv for 3 draws: no base-colour texture" ENTRY left_out "^vertex attributes: the shading interpolates none" ${finite}
+    NO_ENTRY attributes "uv \\(TEXCOORD_0\\)" NO_ENTRY attributes "normal \\(Phong\\)" NO_ENTRY buffers "mip chain"
+    NO_ENTRY buffers "texture 0" NO_ENTRY left_out "texture 0")
   # No light in the file: the stated headlight.
   rasterlab_render_check(headlight ARGS "${fx}/strip_fan.gltf" ${small} -o "${out}/strip_fan.png"
-    EXPECT "a headlight, directional 1 lux along the camera.s gaze \\(0.000, -0.330, -0.944\\), \\+ ambient 0.1"
-           "world position \\+ normal \\(Phong\\), perspective-correct, for 3 draws" "uv for 3 draws: no base-colour texture" "${finite}"
-    REJECT "uv \\(TEXCOORD_0\\)")
+    ENTRY passes "a headlight, directional 1 lux along the camera.s gaze \\(0.000, -0.330, -0.944\\), \\+ ambient 0.1"
+    ENTRY attributes "^world position \\+ normal \\(Phong\\), perspective-correct, for 3 draws"
+    ENTRY left_out "^uv for 3 draws: no base-colour texture" ${finite}
+    NO_ENTRY attributes "uv \\(TEXCOORD_0\\)")
   # The textured fixture: lit by its spot and sun lights, its sampler's wrap modes
   # and min filter, double-sided (so not culled), alpha MASK drawn opaque.
+  # Lit (phong): by the scene's two lights.
   foreach(mode phong gouraud flat unlit)
+    set(lights "")
+    if(mode STREQUAL "phong")
+      set(lights ENTRY passes "2 lights of the scene")
+    endif()
     rasterlab_render_check(fixture_${mode} ARGS "${fx}/quad_textured.gltf" --width 120 --height 80 --explain --stats --shading ${mode}
                            -o "${out}/quad_${mode}.png"
-      EXPECT "wrap CLAMP_TO_EDGE/MIRRORED_REPEAT" "filter trilinear \\(from the glTF sampler\\)"
-             "culling +none \\(a drawn material is double-sided" "alpha mode MASK/BLEND of 1 draw: drawn opaque" "${finite}")
+      ENTRY buffers "wrap CLAMP_TO_EDGE/MIRRORED_REPEAT" ENTRY buffers "filter trilinear \\(from the glTF sampler\\)"
+      CULL none CULL_REASON "^a drawn material is double-sided" ENTRY left_out "^alpha mode MASK/BLEND of 1 draw: drawn opaque"
+      ${lights} ${finite})
   endforeach()
-  set_tests_properties(apps.render.fixture_phong PROPERTIES PASS_REGULAR_EXPRESSION "2 lights of the scene")
   # An unlit material (KHR_materials_unlit): no normals, no lights, no vertex stage.
   file(WRITE "${out}/unlit_triangle.gltf" [=[{"asset":{"version":"2.0"},"extensionsUsed":["KHR_materials_unlit"],
 "buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
@@ -191,15 +260,16 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
 "meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0}
 ]=])
   rasterlab_render_check(unlit_material ARGS "${out}/unlit_triangle.gltf" ${small} -o "${out}/unlit_triangle.png"
-    EXPECT "base colour unlit for 1 draw" "normals for 1 draw: unlit material \\(KHR_materials_unlit\\)"
-           "lights: every drawn material is unlit" "vertex attributes: the shading interpolates none" "${finite}"
-    REJECT "Blinn-Phong" "shadow pass[: ]" "Vertex Processing outputs")
+    ENTRY passes "base colour unlit for 1 draw" ENTRY left_out "^normals for 1 draw: unlit material \\(KHR_materials_unlit\\)"
+    ENTRY left_out "^lights: every drawn material is unlit" ENTRY left_out "^vertex attributes: the shading interpolates none" ${finite}
+    NO_ENTRY passes "Blinn-Phong" NO_ENTRY passes "^shadow pass" NO_ENTRY left_out "^shadow pass:"
+    NO_ENTRY buffers "^Vertex Processing outputs")
 
   # Lab 8 options: --shadows none runs no pass; PCF sizes; bad values are bad options (exit 2).
   rasterlab_render_check(shadows_none ARGS --scene benchmark ${small} --shadows none -o "${out}/shadows_none.png"
-    EXPECT "shadow pass: --shadows none" "shadow passes +0$" "${finite}" REJECT "shadow pass for light")
+    ENTRY left_out "^shadow pass: --shadows none" COUNTER shadow_passes = 0 ${finite} NO_ENTRY passes "^shadow pass for light")
   rasterlab_render_check(shadows_pcf5 ARGS --scene benchmark ${small} --shadows pcf5 -o "${out}/shadows_pcf5.png"
-    EXPECT "PCF 5x5 \\(Lab8.T7\\)" "shadow passes +5$" "${finite}")
+    ENTRY passes "PCF 5x5 \\(Lab8.T7\\)" COUNTER shadow_passes = 5 ${finite})
   foreach(bad pcf4 pcf9 pcf soft)
     rasterlab_render_check(shadows_bad_${bad} CODE 2 ARGS --scene benchmark --shadows ${bad} -o "${out}/x.png"
       EXPECT "^rasterlab_render: --shadows: .${bad}. is not one of none, hard, pcf1, pcf3, pcf5, pcf7")
@@ -211,30 +281,31 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
 
   # Lab 7 part 2: --env as the background (any image as a lat-long map); bad files exit 1 naming them.
   rasterlab_render_check(env_latlong ARGS --scene benchmark ${small} --env "${CMAKE_SOURCE_DIR}/common/assets/camera.png" -o "${out}/env.png"
-    EXPECT "background: environment map .*camera.png \\(lat-long 512x512\\)" "environment lookups \\(pixels\\) +[1-9]" "${finite}")
+    ENTRY passes "background: environment map .*camera.png \\(lat-long 512x512\\)" COUNTER environment_lookups > 0 ${finite})
   rasterlab_render_check(env_missing CODE 1 ARGS --scene benchmark --env "${out}/no_such_sky.exr" -o "${out}/x.png"
     EXPECT "^rasterlab_render: .*no_such_sky.exr: ")
   rasterlab_render_check(env_bad_cube CODE 1 ARGS --scene benchmark --env "${CMAKE_CURRENT_SOURCE_DIR}" -o "${out}/x.png"
     EXPECT "^rasterlab_render: .*apps: .*px")
   rasterlab_render_check(env_none ARGS --scene benchmark ${small} -o "${out}/env_none.png"
-    EXPECT "environment map: no --env" "environment lookups \\(pixels\\) +0$")
+    ENTRY left_out "^environment map: no --env" COUNTER environment_lookups = 0)
 
   # Output: EXR by extension, --linear PNG, --tone-map, a bad extension.
-  rasterlab_render_check(output_exr ARGS --scene benchmark ${small} -o "${out}/bench.exr" EXPECT "write: OpenEXR float32, linear" "write exr" "${finite}")
+  rasterlab_render_check(output_exr ARGS --scene benchmark ${small} -o "${out}/bench.exr"
+    ENTRY passes "^write: OpenEXR float32, linear" ENTRY stages "^write exr$" ${finite})
   rasterlab_render_check(output_linear ARGS --scene benchmark ${small} --linear -o "${out}/bench_linear.png"
-    EXPECT "write: PNG 8-bit, linear \\(clamped to \\[0, 1\\], no sRGB curve")
+    ENTRY passes "^write: PNG 8-bit, linear \\(clamped to \\[0, 1\\], no sRGB curve")
   rasterlab_render_check(tone_map ARGS --scene benchmark ${small} --tone-map reinhard -o "${out}/bench_reinhard.png"
-    EXPECT "HDR to display: reinhard" "${finite}")
+    ENTRY passes "HDR to display: reinhard" ${finite})
   rasterlab_render_check(output_bad_extension CODE 2 ARGS --scene benchmark -o "${out}/x.jpg"
     EXPECT "^rasterlab_render: -o: .*x.jpg. must end in .png or .exr")
   # An explicit camera (--eye, --target, ...: what ./lab view reports); near and far fitted when not given;
   # bad cameras are bad options (exit 2, one line naming the option).
   rasterlab_render_check(look_at ARGS --scene benchmark ${small} --eye 0,3,8 --target 0,0.5,0 --up 0,1,0 --fov 40 --near 0.5 --far 50
                          -o "${out}/look_at.png"
-    EXPECT "camera +explicit: --eye 0,3,8 --target 0,0.5,0 --up 0,1,0 --fov 40 --near 0.5 --far 50 \\(perspective, viewport aspect 1.7778\\)$"
-           "eye \\(-?0, 3, 8\\)" "${finite}")
+    CAMERA "^explicit: --eye 0,3,8 --target 0,0.5,0 --up 0,1,0 --fov 40 --near 0.5 --far 50 \\(perspective, viewport aspect 1.7778\\)$"
+    ENTRY passes "eye \\(-?0, 3, 8\\)" ${finite})
   rasterlab_render_check(look_at_fitted ARGS --scene benchmark ${small} --eye 0,3,8 --target 0,0,0 -o "${out}/look_at_fitted.png"
-    EXPECT "camera +explicit: --eye 0,3,8 --target 0,0,0 \\(perspective.*near 0.0141774 and far 29.5124 fitted to the scene.s bounds" "${finite}")
+    CAMERA "^explicit: --eye 0,3,8 --target 0,0,0 \\(perspective.*near 0.0141774 and far 29.5124 fitted to the scene.s bounds" ${finite})
   foreach(bad "eye_only;--eye;1,2,3;--eye: needs --target too"
               "same_point;--eye;1,2,3;--target;1,2,3;--target: .1,2,3. is the same point as --eye"
               "up_parallel;--eye;0,5,0;--target;0,0,0;--up: .0,1,0 \\(the default\\). is parallel to the view direction"
@@ -251,13 +322,15 @@ if(RASTERLAB_BUILD_TESTS AND RASTERLAB_COMMON_TESTS)
   endforeach()
   # MSAA with lighting and textures: shaded once per pixel, depth per sample.
   rasterlab_render_check(msaa_lit ARGS --scene benchmark ${small} --aa msaa4 -o "${out}/bench_msaa_lit.png"
-    EXPECT "shaded once per pixel \\(msaa4\\)" "depth float32 96x54x4 \\(one per sample\\)" "${phong_attr}" "${finite}")
+    ENTRY passes "shaded once per pixel \\(msaa4\\)" ENTRY buffers "^depth float32 96x54x4 \\(one per sample\\)"
+    ENTRY attributes "${phong_attr}" ${finite})
 
   # Optional: a textured box of Debian's assimp-testmodels (skipped when the package is absent).
   set(box "/usr/share/assimp/models/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb")
   add_test(NAME apps.render.assimp_box_textured
-           COMMAND sh -c "[ -f \"$1\" ] || exit 77; out=$(\"$0\" \"$1\" --width 96 --height 72 --explain --stats -o \"$2\" 2>&1); code=$?; printf '%s\\n' \"$out\"; [ $code -eq 0 ] && printf '%s\\n' \"$out\" | grep -qE 'uv \\(TEXCOORD_0\\)' && printf '%s\\n' \"$out\" | grep -qE '${finite}'"
-                   $<TARGET_FILE:rasterlab_render> "${box}" "${out}/assimp_box.png")
+           COMMAND sh -c "[ -f \"$1\" ] || exit 77; rm -f \"$3\"; \"$0\" \"$1\" --width 96 --height 72 --explain --stats -o \"$2\" --plan-json \"$3\" 2>&1 || exit 1; \"$4\" \"$5\" \"$3\" --entry attributes '^uv \\(TEXCOORD_0\\)' --counter non_finite_values = 0"
+                   $<TARGET_FILE:rasterlab_render> "${box}" "${out}/assimp_box.png" "${out}/plan_assimp_box_textured.json"
+                   "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_plan.py")
   set_tests_properties(apps.render.assimp_box_textured PROPERTIES LABELS apps SKIP_RETURN_CODE 77)
 
   # Every glTF 2.0 model of Debian's assimp-testmodels (./lab test installs it), one test each

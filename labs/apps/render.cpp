@@ -62,6 +62,10 @@
 //                       Perfect mirrors (metallic 1, roughness 0) reflect it.
 //   --explain           print the render plan (what runs, what was left out, why)
 //   --stats             print the run report (stage times, counters)
+//   --plan-json FILE    after the render, write {"plan": RenderPlan::to_json(),
+//                       "report": RunReport::to_json()} to FILE (FILE.tmp, then
+//                       renamed): the plan's entries and the counters by their C++
+//                       id, for tests (labs/apps/check_plan.py). Unwritable: exit 1.
 //
 // Bad options: one line naming the option and the reason, exit 2.
 // Bad files (unreadable scene, bad light, unwritable output): one line naming
@@ -70,11 +74,15 @@
 #include <cctype>
 #include <cstdlib>
 #include <cmath>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <string>
 #include <string_view>
+
+#include <fmt/format.h>
 
 #include "03_rasterization/scene_draws.hpp"
 #include "04_antialiasing/methods.hpp"
@@ -100,11 +108,34 @@ constexpr const char* kUsage =
     "                        --threads N --cull back|none --aa METHOD --shading MODE --filter NAME\n"
     "                        --shadows none|hard|pcf1|pcf3|pcf5|pcf7 --shadow-res N\n"
     "                        --tone-map clamp|reinhard --linear --background R,G,B --env FILE|DIR\n"
-    "                        --explain --stats]\n"
+    "                        --explain --stats --plan-json FILE]\n"
     "  --aa: none, ssaa4, ssaa16, ssaa-rgss4, msaa4, fxaa, taa8 (Lab 4's methods)\n"
     "  --shading: phong (default), gouraud, flat, unlit (Lab 6)\n"
     "  --filter: nearest, bilinear, bicubic, mip-nearest, trilinear, ripmap, sat, ewa (Lab 7;\n"
-    "            default: each glTF sampler's min filter)\n";
+    "            default: each glTF sampler's min filter)\n"
+    "  --plan-json FILE: write the render plan and the run report (counters by id) as JSON\n";
+
+// Writes `text` to `path` atomically (path.tmp, then renamed over path); an
+// InputError naming the file when it cannot.
+void write_file_atomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    std::FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f)
+        throw InputError(path, fmt::format("cannot write the plan (--plan-json): {} ({})", std::strerror(errno), tmp));
+    const bool written = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    const bool closed = std::fclose(f) == 0;
+    std::error_code ec;
+    if (!written || !closed) {
+        std::filesystem::remove(tmp, ec);
+        throw InputError(path, fmt::format("cannot write the plan (--plan-json): write error ({})", tmp));
+    }
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw InputError(path, fmt::format("cannot write the plan (--plan-json): {}", ec.message()));
+    }
+}
 
 }  // namespace
 
@@ -158,6 +189,9 @@ int main(int argc, char** argv) {
             else write_png(args.output, image, PngOptions{8, args.linear ? Encoding::linear : Encoding::srgb});
         }
         if (args.stats) std::fputs(report.format().c_str(), stdout);
+        if (!args.plan_json.empty())
+            write_file_atomically(args.plan_json,
+                                  "{\"plan\":" + result.plan.to_json() + ",\"report\":" + report.to_json() + "}\n");
         return 0;
     } catch (const InputError& e) {
         std::fprintf(stderr, "rasterlab_render: %s\n", e.what());

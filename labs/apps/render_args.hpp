@@ -47,6 +47,7 @@ struct RenderArgs {
     std::string env;
     glm::vec4 background{0.05f, 0.06f, 0.08f, 1.0f};  // linear
     bool explain = false, stats = false;
+    std::string plan_json;  // --plan-json FILE: the plan and the run report as JSON (empty: not written)
     // An explicit camera (--eye and --target given); near = far = 0: fitted to the scene's bounds.
     std::optional<lab3::LookAt> look_at;
     std::string camera_text;  // the explicit camera's options, as given ("--eye 1,2,3 --target 0,0,0 ...")
@@ -197,6 +198,11 @@ inline RenderArgs parse_render_args(std::span<const std::string> args, ArgsMode 
             a.procedural = true;
         } else if (arg == "--explain") render_only(), a.explain = true;
         else if (arg == "--stats") render_only(), a.stats = true;
+        else if (arg == "--plan-json") {
+            render_only();
+            a.plan_json = value();
+            if (a.plan_json.empty()) throw OptionError{"--plan-json: needs a file name"};
+        }
         else if (arg == "-h" || arg == "--help") throw OptionError{""};
         else if (!arg.empty() && arg[0] == '-') throw OptionError{fmt::format("{}: unknown option", arg)};
         else {

@@ -39,6 +39,12 @@ public:
 
     // Human-readable table: stages with ms and share, counters, omissions.
     std::string format() const;
+    // The report as one JSON object, for tests that check counters, not prose
+    // (rasterlab_render --plan-json; labs/apps/check_plan.py):
+    //   {"stages":[{"name","ms"}],"counters":{"<Counter id>":n,...},"left_out":[{"what","why"}]}
+    // Counters are keyed by their C++ id (shadow_passes), in first-seen order;
+    // a counter the run never reported is absent (not 0).
+    std::string to_json() const;
 
 private:
     std::vector<std::pair<std::string, double>> stages_;

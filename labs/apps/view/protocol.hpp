@@ -37,6 +37,8 @@
 #include <string_view>
 #include <vector>
 
+#include "rasterlab/json.hpp"  // json_string: the JSON of the replies
+
 namespace rasterlab::view {
 
 inline constexpr std::uint32_t kMaxMessage = 256u << 20;
@@ -134,31 +136,6 @@ inline void split_reply(const std::string& msg, std::string& status, std::string
     const std::size_t nl = msg.find('\n');
     status = msg.substr(0, nl);
     json = nl == std::string::npos ? std::string("{}") : msg.substr(nl + 1);
-}
-
-// JSON text: a string literal with the escapes JSON needs.
-inline std::string json_string(std::string_view s) {
-    std::string o = "\"";
-    for (const char ch : s) {
-        const unsigned char c = static_cast<unsigned char>(ch);
-        switch (c) {
-            case '"': o += "\\\""; break;
-            case '\\': o += "\\\\"; break;
-            case '\n': o += "\\n"; break;
-            case '\r': o += "\\r"; break;
-            case '\t': o += "\\t"; break;
-            default:
-                if (c < 0x20) {
-                    static const char* hex = "0123456789abcdef";
-                    o += "\\u00";
-                    o += hex[c >> 4];
-                    o += hex[c & 15];
-                } else {
-                    o += ch;
-                }
-        }
-    }
-    return o + "\"";
 }
 
 }  // namespace rasterlab::view

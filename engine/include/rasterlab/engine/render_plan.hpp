@@ -69,6 +69,13 @@ struct RenderPlan {
     std::vector<std::pair<std::string, std::string>> left_out;  // what, why
 
     std::string format() const;
+    // The plan as one JSON object, for tests that check entries, not prose
+    // (rasterlab_render --plan-json; labs/apps/check_plan.py):
+    //   {"width","height","threads","tile","cull" ("back"|"none"),"cull_reason",
+    //    "depth" (bool),"camera","passes":[..],"buffers":[..],"attributes":[..],
+    //    "left_out":[{"what","why"}]}
+    // Each entry is the text format() prints for it.
+    std::string to_json() const;
 };
 
 // Whether a scene needs a depth buffer (Lab 5's rule for the plan). It does NOT
