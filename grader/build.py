@@ -166,7 +166,8 @@ def first_errors(log: str, max_lines: int = 25) -> str:
     keep: list[str] = []
     seen: set = set()  # a linker repeats one undefined reference for every use
     for i, line in enumerate(lines):
-        if re.search(r"\b(error|undefined reference|fatal error)\b", line):
+        # (GNU ld's "multiple definition of" lines carry no "error": gold's do)
+        if re.search(r"\b(error|undefined reference|fatal error|multiple definition of)\b", line):
             if line in seen:
                 continue
             start = i

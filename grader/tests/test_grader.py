@@ -15,6 +15,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))   # grader/tests
@@ -104,6 +105,14 @@ def sandbox_processes() -> list[str]:
         except OSError:
             pass
     return left
+
+
+def process_name(pid: str) -> str:
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            return f"{pid}: " + f.read().replace(b"\0", b" ").decode(errors="replace")[:200]
+    except OSError:
+        return f"{pid}: (gone)"
 
 
 class GraderFixtures(unittest.TestCase):
@@ -227,7 +236,13 @@ class GraderFixtures(unittest.TestCase):
                 self.assertTrue(any("/submission/01_transforms/" in p for p in inputs("lab01_server")))
 
     def test_no_process_left(self):
-        self.assertEqual(sandbox_processes(), [])
+        # A process the grader killed may still be on its way out (a PID namespace is torn
+        # down after its init dies): give it a few seconds, then name what is left.
+        deadline = time.monotonic() + 10
+        while sandbox_processes() and time.monotonic() < deadline:
+            time.sleep(0.5)
+        left = sandbox_processes()
+        self.assertEqual(left, [], [process_name(p) for p in left])
 
     def test_second_run_resumes(self):
         self.assertEqual(self.again.returncode, 0, self.again.stderr[-2000:])
@@ -344,7 +359,8 @@ std::string ImageDiff::summary() const { return "PASS"; }
             (t,) = json.loads(read(out))["tests"]
             self.assertEqual(t["score"], 0)
             self.assertIn("do not link", t["output"])
-            self.assertIn("multiple definition of 'rasterlab::compare_images", t["output"])
+            # (gold quotes the name 'so', GNU ld `so')
+            self.assertRegex(t["output"], r"multiple definition of .rasterlab::compare_images")
 
 
 class NinjaLogParsing(unittest.TestCase):
