@@ -10,6 +10,7 @@
 #include "rasterlab/color.hpp"
 #include "rasterlab/error.hpp"
 #include "rasterlab/image_io.hpp"
+#include "rasterlab/json.hpp"
 #include "rasterlab/metrics.hpp"
 
 namespace rasterlab::inline test {
@@ -75,23 +76,6 @@ fs::path image_report_dir() {
 }
 
 namespace {
-
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (unsigned char c : s) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += static_cast<char>(c);
-        } else if (c < 0x20) {
-            char buf[8];
-            std::snprintf(buf, sizeof buf, "\\u%04x", c);
-            out += buf;
-        } else {
-            out += static_cast<char>(c);
-        }
-    }
-    return out + "\"";
-}
 
 std::string json_number(double v) {
     if (!std::isfinite(v)) return "null";
