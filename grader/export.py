@@ -313,32 +313,15 @@ def apply_course(out: dict, course: C.Course) -> None:
     if out_tests:
         for rel in [r for r in out if re.match(r"^tests/lab\d\d/[^/]+\.cpp$", r)]:
             text = out[rel].decode("utf-8")
-
-            def hide(m):
-                if m.group(2) not in out_tests:
-                    return m.group(0)
-                return m.group(1) + m.group(3) + "[.]" + m.group(4)
-            out[rel] = re.sub(r'(\bTEST_CASE\s*\(\s*)("(?:[^"\\]|\\.)*")(\s*,\s*")([^"]*")',
-                              lambda m: hide(_TestMatch(m)), text).encode("utf-8")
+            # (the name kept, "[.]" put before the tags: Catch2 then runs the test only when named)
+            out[rel] = re.sub(r'(\bTEST_CASE\s*\(\s*"((?:[^"\\]|\\.)*)"\s*,\s*")',
+                              lambda m: m.group(1) + "[.]" if m.group(2) in out_tests else m.group(0),
+                              text).encode("utf-8")
     for rel in [r for r in out if re.match(r"^docs/labs/[^/]+\.md$", r)]:
         text = out[rel].decode("utf-8")
         new = C.HANDOUT_RE.sub(lambda m: m.group(1) + C.points_table(course, m.group(2)) + m.group(4)
                                if m.group(2) in course.units else m.group(0), text)
         out[rel] = new.encode("utf-8")
-
-
-class _TestMatch:
-    """A TEST_CASE match with its name unquoted (group 2) for hide() above."""
-
-    def __init__(self, m):
-        self.m = m
-
-    def group(self, i):
-        if i == 0:
-            return self.m.group(0)
-        if i == 2:
-            return self.m.group(2)[1:-1]
-        return self.m.group(i)
 
 
 def read_marker(out: str) -> dict | None:

@@ -181,6 +181,20 @@ class Refused(unittest.TestCase):
                      "grading is cumulative and lab 3's Lab3.T7 are left out")
 
 
+class ReleaseTests(unittest.TestCase):
+    def test_tests_of_tasks_left_out_are_hidden_not_renamed(self):
+        sys.path.insert(0, os.path.join(REPO, "grader"))
+        import export  # noqa: E402
+        c = C.load(write('[unit.4b.tasks]\nT4 = "out"\n'), REPO)
+        src = ('TEST_CASE("lab4.aa.fxaa.staircase", "[lab04][task:T4][points:2]") {}\n'
+               'TEST_CASE("lab4.aa.resolve.average", "[lab04][task:T3][points:1]") {}\n')
+        out = {"tests/lab04/aa_fxaa_taa.cpp": src.encode()}
+        export.apply_course(out, c)
+        self.assertEqual(out["tests/lab04/aa_fxaa_taa.cpp"].decode(),
+                         'TEST_CASE("lab4.aa.fxaa.staircase", "[.][lab04][task:T4][points:2]") {}\n'
+                         'TEST_CASE("lab4.aa.resolve.average", "[lab04][task:T3][points:1]") {}\n')
+
+
 class GivenSkeleton(unittest.TestCase):
     def test_given_task_keeps_the_reference(self):
         sol = os.path.join(REPO, "solutions", "04_antialiasing", "antialiasing.cpp")
